@@ -1,0 +1,133 @@
+"""Frozen configuration dataclasses with the paper's defaults (units in the field docs).
+
+The CLI and TOML files fill them; nothing else mutates them.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+
+class ConfigError(ValueError):
+    """A configuration value or file is unusable; the message names it."""
+
+
+@dataclass(frozen=True)
+class VehicleConfig:
+    """Geometry and limits of an autonomous vehicle (paper §4, MetaDrive's default car)."""
+
+    length: float = 4.5
+    """Bumper-to-bumper length [m]."""
+    width: float = 1.85
+    """Body width [m]."""
+    wheelbase: float = 2.5
+    """Distance between the axles [m]; the overhangs front and rear are equal."""
+    max_speed: float = 8.3
+    """Speed limit v_max [m/s]; the model never goes faster, nor backwards."""
+    max_accel: float = 3.06
+    """Largest acceleration [m/s^2]."""
+    max_decel: float = 10.0
+    """Largest braking deceleration, a positive number [m/s^2]."""
+    max_steer_deg: float = 40.0
+    """Largest front-wheel steering angle, either side [deg]."""
+
+    @property
+    def max_steer(self) -> float:
+        """Largest steering angle [rad]."""
+        return math.radians(self.max_steer_deg)
+
+    @property
+    def rear_overhang(self) -> float:
+        """Rear bumper to rear axle [m]."""
+        return 0.5 * (self.length - self.wheelbase)
+
+    @property
+    def rear_to_centre(self) -> float:
+        """Rear axle to the centre of the body box [m]."""
+        return 0.5 * self.length - self.rear_overhang
+
+    @property
+    def rear_to_front(self) -> float:
+        """Rear axle to the front bumper (SUMO's reference point) [m]."""
+        return self.length - self.rear_overhang
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """One co-simulation scenario: network, demand, horizon and checks."""
+
+    net: str = "roundabout"
+    """A bundled network name (`roundabout`, `intersection`) or a path to a SUMO .net.xml."""
+    agents: int | None = None
+    """AVs kept active at once; None takes the network's default (roundabout 40, intersection 30, else 30)."""
+    horizon: int = 1000
+    """Episode length [primitive steps]."""
+    step_length: float = 0.1
+    """Primitive step [s]."""
+    background: float = 0.0
+    """SUMO-driven background traffic per entry [veh/h]; 0 as in the paper."""
+    vehicle_time_limit: int = 900
+    """Steps an AV may drive after entering before it times out [primitive steps] (90 s: 1.6 times the
+    free-flow time of the longest bundled route, 466 m at 8.3 m/s)."""
+    success_distance: float = 5.0
+    """An AV succeeds when its rear axle is this close to the end of its route [m]."""
+    offroad_tolerance: float = 0.1
+    """A footprint corner may lie this far outside the lane and junction polygons before the AV is off-road
+    [m]; it absorbs the polylines' discretisation."""
+    spawn_gap: float = 12.0
+    """Spacing of the reset placements along each entry lane, front to front [m]."""
+    spawn_start: float = 10.0
+    """Front-bumper position of the first reset placement on an entry lane [m from the lane start]."""
+    backend: str = "libsumo"
+    """`libsumo` (in-process, fast) or `traci` (socket; needed for the GUI)."""
+    gui: bool = False
+    """Run sumo-gui (through TraCI; needs a display)."""
+    vehicle: VehicleConfig = field(default_factory=VehicleConfig)
+    """The AV model."""
+
+    def validate(self) -> "SimConfig":
+        """Raise ConfigError naming the first unusable value; return self."""
+        checks = [
+            (self.agents is None or self.agents >= 1, "--agents must be at least 1"),
+            (self.horizon >= 1, "--horizon must be at least 1 step"),
+            (self.step_length > 0, "step_length must be positive"),
+            (self.background >= 0 and math.isfinite(self.background), "--background must be >= 0 veh/h"),
+            (self.vehicle_time_limit >= 1, "vehicle_time_limit must be at least 1 step"),
+            (self.backend in ("libsumo", "traci"), f"--backend must be libsumo or traci, not {self.backend!r}"),
+            (self.spawn_gap > self.vehicle.length, "spawn_gap must exceed the vehicle length"),
+        ]
+        for ok, message in checks:
+            if not ok:
+                raise ConfigError(message)
+        return self
+
+
+def _from_dict(cls, values: dict[str, Any], where: str):
+    """Build dataclass `cls` from a TOML table, rejecting unknown keys."""
+    known = {f.name: f for f in dataclasses.fields(cls)}
+    kwargs = {}
+    for key, value in values.items():
+        if key not in known:
+            raise ConfigError(f"{where}: unknown key {key!r}")
+        if key == "vehicle":
+            value = _from_dict(VehicleConfig, value, f"{where}[vehicle]")
+        kwargs[key] = value
+    return cls(**kwargs)
+
+
+def load_sim_config(path: str | Path, **overrides: Any) -> SimConfig:
+    """Read a SimConfig from the `[sim]` table of a TOML file, then apply non-None overrides."""
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text())
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: no such file") from None
+    except tomllib.TOMLDecodeError as error:
+        raise ConfigError(f"{path}: not valid TOML ({error})") from None
+    config = _from_dict(SimConfig, data.get("sim", {}), str(path))
+    return dataclasses.replace(config, **{k: v for k, v in overrides.items() if v is not None})

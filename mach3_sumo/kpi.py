@@ -1,0 +1,128 @@
+"""Per-AV records -> the paper's ten KPIs per episode -> CSV tables.
+
+Every AV that entered the network during an episode ends with exactly one outcome, so
+SR + OR + WR + TR + CR = 100 %. Definitions (DESIGN.md):
+
+    SR, OR, WR, TR, CR   share of AVs [%] that succeeded, went off-road, had no valid trajectory,
+                         timed out (still driving at the horizon or past the per-vehicle limit), collided
+    EFF                  (N_succ - N_fail) per 1000 primitive steps of episode, N_fail = every non-success
+    ATS                  mean steps from entry to success, successful AVs only [steps]
+    Avg SCR              mean over AVs of mean |d steer / dt| [rad/s]
+    Avg Acc              mean over AVs of mean |acceleration| [m/s^2]
+    Avg ACR              mean over AVs of mean |d acceleration / dt| (jerk) [m/s^3]
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .io import atomic_write_text
+
+OUTCOMES = ("success", "offroad", "no_trajectory", "timeout", "collision")
+"""The five ways an AV's run ends, in the order of the rate KPIs."""
+RATE_KPIS = ("SR", "OR", "WR", "TR", "CR")
+KPIS = (*RATE_KPIS, "EFF", "ATS", "Avg SCR", "Avg Acc", "Avg ACR")
+"""The ten KPIs in the paper's Table 1 order."""
+KPI_UNITS = {"SR": "%", "OR": "%", "WR": "%", "TR": "%", "CR": "%", "EFF": "1/1000 steps", "ATS": "steps",
+             "Avg SCR": "rad/s", "Avg Acc": "m/s^2", "Avg ACR": "m/s^3"}
+
+
+@dataclass(frozen=True)
+class VehicleRecord:
+    """What one AV did, from entry to its outcome."""
+
+    vehicle_id: str
+    route: str
+    entry_step: int
+    """Episode step at which SUMO inserted the AV."""
+    end_step: int
+    """Episode step of its outcome."""
+    outcome: str
+    """One of OUTCOMES."""
+    steps: int
+    """Primitive steps driven (end_step - entry_step)."""
+    distance: float
+    """Progress along its reference path [m]."""
+    mean_abs_steer_rate: float
+    """Mean |d steer / dt| over its steps [rad/s] (0 with fewer than two steps)."""
+    mean_abs_accel: float
+    """Mean |acceleration| [m/s^2]."""
+    mean_abs_jerk: float
+    """Mean |d acceleration / dt| [m/s^3]."""
+
+
+VEHICLE_COLUMNS = ("episode", *(f.name for f in fields(VehicleRecord)))
+
+
+def episode_kpis(records: pd.DataFrame, horizon: int) -> dict[str, float]:
+    """The ten KPIs of one episode from its vehicle records (NaN where no AV qualifies)."""
+    count = len(records)
+    shares = {kpi: 100.0 * float(np.sum(records["outcome"] == outcome)) / count if count else np.nan
+              for kpi, outcome in zip(RATE_KPIS, OUTCOMES)}
+    successes = records["outcome"] == "success"
+    n_succ = int(successes.sum())
+    return {
+        **shares,
+        "EFF": (n_succ - (count - n_succ)) * 1000.0 / horizon,
+        "ATS": float(records.loc[successes, "steps"].mean()) if n_succ else np.nan,
+        "Avg SCR": float(records["mean_abs_steer_rate"].mean()) if count else np.nan,
+        "Avg Acc": float(records["mean_abs_accel"].mean()) if count else np.nan,
+        "Avg ACR": float(records["mean_abs_jerk"].mean()) if count else np.nan,
+    }
+
+
+def summarise(episodes: pd.DataFrame) -> pd.DataFrame:
+    """Average and standard deviation (over episodes, ddof 0 for one episode) per KPI, Table 1 order."""
+    ddof = 1 if len(episodes) > 1 else 0
+    return pd.DataFrame({
+        "kpi": list(KPIS),
+        "unit": [KPI_UNITS[k] for k in KPIS],
+        "avg": [episodes[k].mean() for k in KPIS],
+        "std": [episodes[k].std(ddof=ddof) for k in KPIS],
+    })
+
+
+def format_summary(summary: pd.DataFrame) -> str:
+    """The summary as the paper prints it: avg (std) per KPI."""
+    width = max(len(k) for k in KPIS)
+    lines = [f"{'KPI':<{width}}  {'avg (std)':>20}  unit"]
+    for row in summary.itertuples():
+        lines.append(f"{row.kpi:<{width}}  {f'{row.avg:.2f} ({row.std:.2f})':>20}  {row.unit}")
+    return "\n".join(lines)
+
+
+class ResultWriter:
+    """Writes vehicles.csv, episodes.csv and summary.csv into a folder after every episode, atomically,
+    so an interrupted evaluation keeps every finished episode."""
+
+    def __init__(self, out_dir: str | Path, meta: dict[str, object]):
+        self.out_dir = Path(out_dir)
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        self.meta = meta
+        self.vehicles: list[dict] = []
+        self.episodes: list[dict] = []
+
+    def add_episode(self, episode: int, seed: int, records: list[VehicleRecord], horizon: int) -> dict:
+        """Append one episode's records, rewrite the three tables, return its KPI row."""
+        rows = [{"episode": episode, **asdict(r)} for r in records]
+        self.vehicles.extend(rows)
+        frame = pd.DataFrame(rows, columns=list(VEHICLE_COLUMNS))
+        kpis = episode_kpis(frame, horizon)
+        self.episodes.append({"episode": episode, "seed": seed, **self.meta, "vehicles": len(rows),
+                              "steps": horizon, **kpis})
+        self.write()
+        return kpis
+
+    def write(self) -> None:
+        vehicles = pd.DataFrame(self.vehicles, columns=list(VEHICLE_COLUMNS))
+        episodes = pd.DataFrame(self.episodes)
+        atomic_write_text(self.out_dir / "vehicles.csv", vehicles.to_csv(index=False))
+        atomic_write_text(self.out_dir / "episodes.csv", episodes.to_csv(index=False))
+        atomic_write_text(self.out_dir / "summary.csv", self.summary().to_csv(index=False))
+
+    def summary(self) -> pd.DataFrame:
+        return summarise(pd.DataFrame(self.episodes))

@@ -1,0 +1,201 @@
+"""The bridge to SUMO: the only module that imports libsumo or traci.
+
+Both backends expose the same TraCI API; libsumo runs SUMO inside this process (one simulation per
+process, SUMO-FACTS §7), traci talks to a `sumo` or `sumo-gui` process over a socket (25-39x slower, but it
+can drive the GUI). Vehicles under our control are moved every step with `vehicle.moveToXY`.
+
+SUMO options are chosen for co-simulation (SUMO-FACTS §3, §5): no teleports (a moved vehicle that stands
+still would otherwise be teleported after 300 s), collisions only warned about, counted on real contact
+and checked inside junctions too. SUMO's collision reports are only a second opinion: our own box check
+(`geometry.collision`) decides.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+
+import libsumo
+import traci
+import traci.constants as tc
+
+MOVE_KEEP_ROUTE = 2
+"""moveToXY keepRoute mode: keep the exact x, y (modes 0 and 1 snap onto the lane centre, SUMO-FACTS §3)."""
+MOVE_MATCH_THRESHOLD = 5.0
+"""moveToXY map-matching radius [m]: 3 us per call instead of 21-30 us at 100 m, and the route is kept."""
+_POSE_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION)
+
+CO_SIMULATION_OPTIONS = (
+    "--time-to-teleport", "-1",
+    "--collision.action", "warn",
+    "--collision.check-junctions", "true",
+    "--collision.mingap-factor", "0",
+    "--no-step-log", "true",
+    "--no-warnings", "true",
+    "--duration-log.disable", "true",
+)
+
+
+class BridgeError(RuntimeError):
+    """SUMO could not be started or refused a command; the message says why."""
+
+
+def sumo_binary(name: str) -> str:
+    """Path of a SUMO tool (`sumo`, `sumo-gui`, `netconvert`, ...), from PATH or the eclipse-sumo wheel."""
+    found = shutil.which(name)
+    if found:
+        return found
+    try:
+        import sumo  # the eclipse-sumo wheel
+    except ImportError:
+        raise BridgeError(f"{name}: not found (install the eclipse-sumo package)") from None
+    path = Path(sumo.SUMO_HOME) / "bin" / name
+    if not path.exists():
+        raise BridgeError(f"{name}: not found in {path.parent}")
+    return str(path)
+
+
+class SumoBridge:
+    """One SUMO simulation, through libsumo (default) or TraCI.
+
+    Args:
+        backend: `libsumo` or `traci`.
+        gui: start sumo-gui (TraCI only; needs a display).
+    """
+
+    def __init__(self, backend: str = "libsumo", gui: bool = False):
+        if backend not in ("libsumo", "traci"):
+            raise BridgeError(f"unknown backend {backend!r} (use libsumo or traci)")
+        if gui:
+            if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
+                raise BridgeError("--gui needs a display, and DISPLAY is not set")
+            backend = "traci"
+        self.backend = backend
+        self.gui = gui
+        self.api = libsumo if backend == "libsumo" else traci
+        self._running = False
+        self._options: list[str] = []
+        self.departed: tuple[str, ...] = ()
+        """Vehicles SUMO inserted during the last step."""
+        self.arrived: tuple[str, ...] = ()
+        """Vehicles that left the simulation during the last step (or were removed since)."""
+
+    # -- life cycle -------------------------------------------------------------------------------------
+    def start(self, net_file: str | Path, route_files: Sequence[str | Path], seed: int,
+              step_length: float = 0.1) -> None:
+        """Start SUMO on a network, or reload the running one (much cheaper than a restart)."""
+        options = ["--net-file", str(net_file), "--route-files", ",".join(str(f) for f in route_files),
+                   "--step-length", repr(float(step_length)), "--seed", str(int(seed)),
+                   *CO_SIMULATION_OPTIONS]
+        if self.gui:
+            options += ["--start", "--quit-on-end"]
+        try:
+            if self._running:
+                self.api.load(options)
+            else:
+                binary = sumo_binary("sumo-gui" if self.gui else "sumo")
+                self.api.start([binary, *options])
+                self._running = True
+        except (libsumo.TraCIException, traci.exceptions.TraCIException,
+                traci.exceptions.FatalTraCIError) as error:
+            self._running = False
+            raise BridgeError(f"SUMO refused to start on {net_file}: {error}") from None
+        self._options = options
+        self.departed, self.arrived = (), ()
+
+    def close(self) -> None:
+        """Stop SUMO (safe to call twice)."""
+        if self._running:
+            try:
+                self.api.close()
+            finally:
+                self._running = False
+
+    def __enter__(self) -> "SumoBridge":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # -- time -------------------------------------------------------------------------------------------
+    def step(self) -> None:
+        """Advance one step; `departed` and `arrived` then list what changed in it."""
+        self.api.simulationStep()
+        self.departed = tuple(self.api.simulation.getDepartedIDList())
+        self.arrived = tuple(self.api.simulation.getArrivedIDList())
+
+    @property
+    def time(self) -> float:
+        """Simulation time [s]."""
+        return self.api.simulation.getTime()
+
+    # -- vehicles ---------------------------------------------------------------------------------------
+    def add_vehicle(self, vehicle_id: str, route_id: str, type_id: str, lane: int | str, pos: float | str,
+                    speed: float | str) -> None:
+        """Queue a vehicle for insertion; SUMO inserts it when there is room (it shows in `departed`)."""
+        self.api.vehicle.add(vehicle_id, route_id, typeID=type_id, departLane=str(lane),
+                             departPos=str(pos), departSpeed=str(speed))
+
+    def remove_vehicle(self, vehicle_id: str) -> None:
+        """Take a vehicle out now (unsubscribing first: libsumo would fail on the next step otherwise)."""
+        self.api.vehicle.unsubscribe(vehicle_id)
+        self.api.vehicle.remove(vehicle_id, tc.REMOVE_ARRIVED)
+
+    def move_to_xy(self, vehicle_ids: Sequence[str], edge_ids: Sequence[str], lane_indices: np.ndarray,
+                   front_xy: np.ndarray, angle_deg: np.ndarray) -> None:
+        """Place vehicles for the next step: front bumper at `front_xy` [m], heading `angle_deg`
+        [deg, 0 = north, clockwise]; the edge and lane are map-matching hints."""
+        move = self.api.vehicle.moveToXY
+        for vid, edge, lane, (x, y), angle in zip(vehicle_ids, edge_ids, lane_indices.tolist(),
+                                                  front_xy.tolist(), angle_deg.tolist()):
+            move(vid, edge, lane, x, y, angle, MOVE_KEEP_ROUTE, MOVE_MATCH_THRESHOLD)
+
+    def subscribe_pose(self, vehicle_id: str) -> tuple[float, float]:
+        """Report the vehicle's pose every step from now on; returns its (length, width) [m]."""
+        self.api.vehicle.subscribe(vehicle_id, _POSE_VARS)
+        return self.api.vehicle.getLength(vehicle_id), self.api.vehicle.getWidth(vehicle_id)
+
+    def poses(self) -> dict[str, tuple[float, float, float, float, float]]:
+        """Subscribed vehicles -> (front x [m], front y [m], angle [deg, north clockwise], speed [m/s],
+        acceleration [m/s^2])."""
+        results = self.api.vehicle.getAllSubscriptionResults()
+        return {vid: (*r[tc.VAR_POSITION], r[tc.VAR_ANGLE], r[tc.VAR_SPEED], r[tc.VAR_ACCELERATION])
+                for vid, r in results.items()}
+
+    def pose(self, vehicle_id: str) -> tuple[float, float, float, float]:
+        """(front x [m], front y [m], angle [deg, north clockwise], speed [m/s]) of one vehicle."""
+        x, y = self.api.vehicle.getPosition(vehicle_id)
+        return x, y, self.api.vehicle.getAngle(vehicle_id), self.api.vehicle.getSpeed(vehicle_id)
+
+    def set_lane_changing(self, vehicle_id: str, allowed: bool) -> None:
+        """Allow SUMO's lane-change model for a SUMO-driven vehicle, or forbid every lane change."""
+        self.api.vehicle.setLaneChangeMode(vehicle_id, 0b011001010101 if allowed else 0)
+
+    def vehicle_ids(self) -> tuple[str, ...]:
+        """Vehicles in the network now."""
+        return tuple(self.api.vehicle.getIDList())
+
+    def pending_ids(self) -> tuple[str, ...]:
+        """Vehicles waiting for insertion."""
+        return tuple(self.api.simulation.getPendingVehicles())
+
+    def lane_of(self, vehicle_id: str) -> str:
+        """Lane SUMO has the vehicle on ('' when it is off the network)."""
+        return self.api.vehicle.getLaneID(vehicle_id)
+
+    def route_of(self, vehicle_id: str) -> tuple[str, ...]:
+        """Edges of the vehicle's current SUMO route."""
+        return tuple(self.api.vehicle.getRoute(vehicle_id))
+
+    def collisions(self) -> list[tuple[str, str]]:
+        """(collider, victim) pairs SUMO reported in the last step (a second opinion only)."""
+        return [(c.collider, c.victim) for c in self.api.simulation.getCollisions()]
+
+    def remaining_vehicles(self) -> int:
+        """Vehicles running or still to be inserted (SUMO's getMinExpectedNumber)."""
+        return self.api.simulation.getMinExpectedNumber()
+

@@ -1,0 +1,251 @@
+"""A SUMO network as the controller sees it: entry->exit routes, reference paths, drivable area.
+
+Reads `.net.xml` files with sumolib (no running simulation needed). Bundled networks are found by name.
+"""
+
+from __future__ import annotations
+
+import os
+import xml.etree.ElementTree as ElementTree
+from dataclasses import dataclass
+from functools import cached_property
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+import shapely
+import sumolib
+
+from ..geometry.frenet import PathSet
+
+BUNDLED_NETWORKS = ("roundabout", "intersection")
+DEFAULT_AGENTS = {"roundabout": 40, "intersection": 30}
+"""Paper defaults for the AVs kept active on each bundled network."""
+FALLBACK_AGENTS = 30
+"""AVs kept active on a user's network when --agents is not given."""
+
+
+class NetworkError(ValueError):
+    """A network file is missing, malformed or unusable; the message names the file and the problem."""
+
+
+def data_dir(kind: str) -> Path:
+    """Folder of the bundled `networks` or `routes`: the repository's when running from a checkout,
+    else the installed package data."""
+    checkout = Path(__file__).resolve().parents[2] / kind
+    if checkout.is_dir():
+        return checkout
+    return Path(str(resources.files(f"mach3_sumo.data.{kind}")))
+
+
+def resolve_net(net: str | os.PathLike) -> Path:
+    """Map `roundabout`, `roundabout.net.xml` or a path to an existing network file."""
+    text = str(net)
+    name = text[: -len(".net.xml")] if text.endswith(".net.xml") else text
+    bundled = data_dir("networks") / f"{name}.net.xml"
+    if name in BUNDLED_NETWORKS and not Path(text).exists():
+        return bundled
+    path = Path(text).expanduser()
+    if not path.exists():
+        raise NetworkError(f"{text}: no such network file (bundled networks: {', '.join(BUNDLED_NETWORKS)})")
+    if path.is_dir():
+        raise NetworkError(f"{text}: is a directory, not a SUMO .net.xml file")
+    return path
+
+
+@dataclass(frozen=True)
+class Route:
+    """One entry->exit route and the continuous lane sequence its reference path follows."""
+
+    id: str
+    """SUMO route id, `r_<entry>_<exit>`."""
+    edges: tuple[str, ...]
+    """Normal edges from entry to exit (the SUMO route)."""
+    lanes: tuple[str, ...]
+    """Lane ids the reference path runs on, internal junction lanes included."""
+    lane_start: tuple[float, ...]
+    """Arc length at which each of `lanes` begins on the reference path [m]."""
+    entry_lane: int
+    """Index of the reference lane on the entry edge (where AVs on this route are inserted)."""
+    turn: str
+    """Movement at the junction(s): SUMO connection directions joined, e.g. `s`, `l`, `r`, `rssr`."""
+
+    @property
+    def entry(self) -> str:
+        return self.edges[0]
+
+    @property
+    def exit(self) -> str:
+        return self.edges[-1]
+
+
+class Network:
+    """Routes, reference paths and drivable area of one SUMO network.
+
+    Args:
+        path: a `.net.xml` file.
+    Raises:
+        NetworkError: when the file is not a SUMO network or has no usable entry->exit route.
+    """
+
+    def __init__(self, path: str | os.PathLike):
+        self.path = Path(path)
+        self.name = self.path.name[: -len(".net.xml")] if self.path.name.endswith(".net.xml") else self.path.stem
+        self.net = _read_net(self.path)
+        self.routes: list[Route] = []
+        polylines = []
+        for entry, exit_ in _entry_exit_pairs(self.net):
+            found = _route_lanes(self.net, entry, exit_)
+            if found is None:
+                continue
+            edges, lanes, turn = found
+            shapes = [np.asarray(self.net.getLane(lane).getShape(), dtype=np.float64) for lane in lanes]
+            lane_start = np.concatenate([[0.0], np.cumsum([_poly_length(s) for s in shapes])[:-1]])
+            polyline = np.concatenate([shapes[0]] + [s[1:] if np.allclose(s[0], prev[-1]) else s
+                                                     for prev, s in zip(shapes, shapes[1:])])
+            self.routes.append(Route(
+                id=f"r_{entry.getID()}_{exit_.getID()}",
+                edges=tuple(e.getID() for e in edges),
+                lanes=tuple(lanes),
+                lane_start=tuple(float(x) for x in lane_start),
+                entry_lane=self.net.getLane(lanes[0]).getIndex(),
+                turn=turn,
+            ))
+            polylines.append(polyline)
+        if not self.routes:
+            raise NetworkError(f"{self.path}: no connected entry->exit route for passenger cars "
+                               "(needs fringe edges in and out, and connections between them)")
+        self.paths = PathSet(polylines)
+        self.route_index = {route.id: i for i, route in enumerate(self.routes)}
+        # Per route: lane boundaries on the path and the edge id / lane index to hint moveToXY with.
+        n_lanes = max(len(r.lanes) for r in self.routes)
+        self.lane_start = np.full((len(self.routes), n_lanes), np.inf)
+        self.hint_edge = np.empty((len(self.routes), n_lanes), dtype=object)
+        self.hint_lane = np.zeros((len(self.routes), n_lanes), dtype=np.int64)
+        for i, route in enumerate(self.routes):
+            self.lane_start[i, : len(route.lanes)] = route.lane_start
+            for k, lane_id in enumerate(route.lanes):
+                lane = self.net.getLane(lane_id)
+                self.hint_edge[i, k] = lane.getEdge().getID()
+                self.hint_lane[i, k] = lane.getIndex()
+        self.lane_start[:, 0] = -np.inf
+
+    @property
+    def default_agents(self) -> int:
+        """The paper's number of active AVs for this network."""
+        return DEFAULT_AGENTS.get(self.name, FALLBACK_AGENTS)
+
+    def lane_on_path(self, route: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """Index into `routes[route].lanes` of the lane that holds arc length s [m] on each path."""
+        return np.sum(self.lane_start[route] <= np.asarray(s)[:, None], axis=1) - 1
+
+    @cached_property
+    def drivable(self) -> shapely.Geometry:
+        """Union of every lane (normal and internal) and junction polygon, prepared for fast queries."""
+        parts = []
+        for edge in self.net.getEdges(withInternal=True):
+            for lane in edge.getLanes():
+                if not lane.allows("passenger"):
+                    continue
+                shape = lane.getShape()
+                if len(shape) >= 2:
+                    parts.append(shapely.buffer(shapely.LineString(shape), lane.getWidth() / 2, cap_style="flat"))
+        for node in self.net.getNodes():
+            shape = node.getShape()
+            if len(shape) >= 3:
+                parts.append(shapely.make_valid(shapely.Polygon(shape)))
+        area = shapely.union_all(parts)
+        if area.is_empty:
+            raise NetworkError(f"{self.path}: nothing drivable (no lanes for passenger cars)")
+        shapely.prepare(area)
+        return area
+
+    def on_road(self, xy: np.ndarray, tolerance: float = 0.0) -> np.ndarray:
+        """True for each (…, 2) point [m] that lies on the drivable area grown by `tolerance` [m]."""
+        area = self.drivable if tolerance == 0 else self._grown(tolerance)
+        xy = np.asarray(xy, dtype=np.float64)
+        return shapely.contains_xy(area, xy[..., 0], xy[..., 1])
+
+    def _grown(self, tolerance: float) -> shapely.Geometry:
+        cache = self.__dict__.setdefault("_grown_cache", {})
+        if tolerance not in cache:
+            area = shapely.buffer(self.drivable, tolerance)
+            shapely.prepare(area)
+            cache[tolerance] = area
+        return cache[tolerance]
+
+
+def _read_net(path: Path) -> sumolib.net.Net:
+    if not path.exists():
+        raise NetworkError(f"{path}: no such network file")
+    try:
+        root = ElementTree.parse(path).getroot()
+    except ElementTree.ParseError as error:
+        raise NetworkError(f"{path}: not valid XML ({error})") from None
+    if root.tag != "net":
+        raise NetworkError(f"{path}: not a SUMO network (root element <{root.tag}>, expected <net>)")
+    try:
+        return sumolib.net.readNet(str(path), withInternal=True)
+    except Exception as error:  # sumolib raises assorted errors on broken content
+        raise NetworkError(f"{path}: unreadable SUMO network ({type(error).__name__}: {error})") from None
+
+
+def _poly_length(shape: np.ndarray) -> float:
+    return float(np.sum(np.linalg.norm(np.diff(shape, axis=0), axis=1)))
+
+
+def _connections(edge, to_edge=None) -> list:
+    """Connections out of `edge` (optionally only those to `to_edge`), turnarounds excluded."""
+    outgoing = edge.getOutgoing()
+    targets = [to_edge] if to_edge is not None else list(outgoing)
+    return [c for t in targets for c in outgoing.get(t, []) if c.getDirection() != "t"]
+
+
+def _drives_passenger(edge) -> bool:
+    return edge.getFunction() != "internal" and any(lane.allows("passenger") for lane in edge.getLanes())
+
+
+def _entry_exit_pairs(net) -> list[tuple]:
+    """Fringe entries (no way in but a U-turn) x fringe exits (no way on), not back to the same node."""
+    edges = [e for e in net.getEdges(withInternal=False) if _drives_passenger(e)]
+    has_in = {c.getTo() for e in edges for c in _connections(e)}
+    entries = [e for e in edges if e not in has_in and _connections(e)]
+    exits = [e for e in edges if not _connections(e) and e in has_in]
+    return [(a, b) for a in entries for b in exits if b.getToNode() is not a.getFromNode()]
+
+
+def _route_lanes(net, entry, exit_):
+    """Shortest edge path entry->exit and, along it, the lane sequence with the rightmost lanes that is
+    connected end to end (internal lanes included). None when no such path exists."""
+    edges, _cost = net.getShortestPath(entry, exit_, vClass="passenger")
+    if not edges:
+        return None
+    # Lanes reachable backwards from the exit, per edge: best[edge_k][lane] = (cost, connection to next).
+    best: list[dict] = [dict() for _ in edges]
+    best[-1] = {lane: (lane.getIndex(), None) for lane in edges[-1].getLanes() if lane.allows("passenger")}
+    for k in range(len(edges) - 2, -1, -1):
+        for conn in _connections(edges[k], edges[k + 1]):
+            to_lane = conn.getToLane()
+            if to_lane not in best[k + 1] or not conn.getFromLane().allows("passenger"):
+                continue
+            cost = conn.getFromLane().getIndex() + best[k + 1][to_lane][0]
+            from_lane = conn.getFromLane()
+            if from_lane not in best[k] or cost < best[k][from_lane][0]:
+                best[k][from_lane] = (cost, conn)
+        if not best[k]:
+            return None
+    lane = min(best[0], key=lambda la: best[0][la][0])
+    lanes, turn = [], []
+    for k in range(len(edges)):
+        lanes.append(lane.getID())
+        conn = best[k][lane][1]
+        if conn is None:
+            break
+        turn.append(conn.getDirection())
+        via = conn.getViaLaneID()
+        while via:  # a connection can cross several internal lanes
+            lanes.append(via)
+            outs = net.getLane(via).getOutgoing()
+            via = outs[0].getViaLaneID() if outs else ""
+        lane = conn.getToLane()
+    return edges, lanes, "".join(turn)
