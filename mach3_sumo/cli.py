@@ -1,0 +1,160 @@
+"""`mach3-sumo`: evaluate policies on SUMO networks, build the bundled networks, benchmark.
+
+Bad input ends with one line on stderr naming the problem and exit code 2, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+from pathlib import Path
+
+from .config import ConfigError, SimConfig, load_sim_config
+from .sim.bridge import BridgeError
+from .sim.network import BUNDLED_NETWORKS, NetworkError
+
+EXIT_USAGE = 2
+DEFAULT_POLICY = "sumo"
+"""Best policy available without a trained checkpoint (by SR on both bundled networks)."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with a one-line error (no usage dump)."""
+
+    def error(self, message: str):
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+
+
+def _positive_int(text: str) -> int:
+    value = _int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, not {value}")
+    return value
+
+
+def _int(text: str) -> int:
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+
+
+def _rate(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not value >= 0 or value == float("inf"):
+        raise argparse.ArgumentTypeError(f"must be a finite number >= 0 veh/h, not {text}")
+    return value
+
+
+def _add_scenario_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--net", help="bundled network (roundabout, intersection) or a .net.xml path "
+                                      "[default: roundabout]")
+    parser.add_argument("--agents", type=_positive_int, help="AVs kept active at once "
+                                                            "[default: roundabout 40, intersection 30]")
+    parser.add_argument("--horizon", type=_positive_int, help="episode length in 0.1 s steps [default: 1000]")
+    parser.add_argument("--background", type=_rate, metavar="VEH_PER_HOUR",
+                        help="SUMO-driven background traffic per entry [default: 0]")
+    parser.add_argument("--backend", choices=("libsumo", "traci"), help="SUMO API [default: libsumo]")
+    parser.add_argument("--gui", action="store_true", default=None, help="show sumo-gui (TraCI; needs a display)")
+    parser.add_argument("--config", type=Path, help="TOML file with a [sim] table (options given here win)")
+
+
+def _sim_config(args: argparse.Namespace) -> SimConfig:
+    overrides = {k: getattr(args, k) for k in ("net", "agents", "horizon", "background", "backend", "gui")}
+    if args.config is not None:
+        return load_sim_config(args.config, **overrides)
+    return dataclasses.replace(SimConfig(), **{k: v for k, v in overrides.items() if v is not None})
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from .policy.scripted import POLICIES
+
+    parser = _Parser(prog="mach3-sumo", description=__doc__.splitlines()[0])
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    evaluate = commands.add_parser("evaluate", help="run episodes and write the ten KPIs to CSV")
+    _add_scenario_options(evaluate)
+    evaluate.add_argument("--policy", default=DEFAULT_POLICY,
+                          help=f"one of {', '.join(POLICIES)} [default: {DEFAULT_POLICY}]")
+    evaluate.add_argument("--episodes", type=_positive_int, default=5, help="episodes to run [default: 5]")
+    evaluate.add_argument("--seed", type=_int, default=0, help="seed of the first episode; episode k uses "
+                                                              "seed + k [default: 0]")
+    evaluate.add_argument("--out", type=Path, default=Path("results"),
+                          help="folder for vehicles.csv, episodes.csv, summary.csv [default: results]")
+    evaluate.add_argument("--quiet", action="store_true", help="no progress bar")
+
+    net = commands.add_parser("net", help="bundled networks")
+    net_commands = net.add_subparsers(dest="net_command", required=True, parser_class=_Parser)
+    build = net_commands.add_parser("build", help="rebuild the bundled networks and AV routes with netconvert")
+    build.add_argument("--out", type=Path, help="write NAME.net.xml and NAME.rou.xml here instead of the "
+                                                "bundled networks/ and routes/ folders")
+    info = net_commands.add_parser("info", help="list a network's entry->exit routes")
+    info.add_argument("--net", default="roundabout", help="bundled network or .net.xml path")
+
+    bench = commands.add_parser("bench", help="measure speed against baselines run alongside")
+    bench.add_argument("--part", choices=("cosim",), default="cosim", help="what to measure [default: cosim]")
+    bench.add_argument("--net", default="roundabout", help="network [default: roundabout]")
+    bench.add_argument("--agents", type=_positive_int, default=40, help="AVs [default: 40]")
+    bench.add_argument("--steps", type=_positive_int, default=1000, help="steps per repetition [default: 1000]")
+    bench.add_argument("--repeats", type=_positive_int, default=3, help="repetitions [default: 3]")
+    return parser
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    from .evaluate import evaluate
+    from .kpi import format_summary
+    from .policy.scripted import POLICIES
+
+    if args.policy not in POLICIES:
+        raise ConfigError(f"--policy: unknown policy {args.policy!r} (choose from {', '.join(POLICIES)})")
+    config = _sim_config(args)
+    summary = evaluate(config, POLICIES[args.policy](), args.episodes, args.seed, args.out,
+                       progress=not args.quiet)
+    print(format_summary(summary))
+    print(f"wrote {args.out / 'vehicles.csv'}, {args.out / 'episodes.csv'}, {args.out / 'summary.csv'}")
+    return 0
+
+
+def cmd_net(args: argparse.Namespace) -> int:
+    if args.net_command == "build":
+        from .sim.netbuild import build_all
+
+        for path in build_all(args.out, args.out):
+            print(f"wrote {path}")
+        return 0
+    from .sim.network import Network, resolve_net
+
+    network = Network(resolve_net(args.net))
+    print(f"{network.path}: {len(network.routes)} routes, default {network.default_agents} AVs")
+    for i, route in enumerate(network.routes):
+        print(f"  {route.id:<24} turn {route.turn:<6} entry lane {route.entry_lane}  "
+              f"{network.paths.length[i]:7.1f} m")
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    from .bench import bench_cosim
+
+    bench_cosim(args.net, args.agents, args.steps, args.repeats)
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    handlers = {"evaluate": cmd_evaluate, "net": cmd_net, "bench": cmd_bench}
+    try:
+        return handlers[args.command](args)
+    except (ConfigError, NetworkError, BridgeError, OSError) as error:
+        print(f"mach3-sumo: error: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("mach3-sumo: interrupted (finished episodes are kept)", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())
