@@ -34,9 +34,11 @@ class CoSimulation:
         sumo_driven: let SUMO's car-following and lane-change models drive the AVs (the `sumo` policy)
             instead of our vehicle model; the checks and records are the same.
         network: an already loaded Network (else read from `config.net`).
+        bridge: the SUMO bridge to use (else one for `config.backend` and `config.gui`).
     """
 
-    def __init__(self, config: SimConfig, sumo_driven: bool = False, network: Network | None = None):
+    def __init__(self, config: SimConfig, sumo_driven: bool = False, network: Network | None = None,
+                 bridge: SumoBridge | None = None):
         self.config = config.validate()
         self.network = network or Network(resolve_net(config.net))
         self.sumo_driven = sumo_driven
@@ -45,7 +47,12 @@ class CoSimulation:
         self.demand = Demand(self.network, config.spawn_start, config.spawn_gap)
         self._workdir = tempfile.TemporaryDirectory(prefix="mach3-sumo-")
         self.route_files = route_files(self.network, self.vehicle, config.background, Path(self._workdir.name))
-        self.bridge = SumoBridge(config.backend, config.gui)
+        self.bridge = bridge or SumoBridge(config.backend, config.gui)
+        # moveToXY hint per (route, rear-axle segment): the lane under the front bumper at the segment's start.
+        paths = self.network.paths
+        rows = np.repeat(np.arange(len(paths)), paths.seg_start.shape[1])
+        self._front_lane = self.network.lane_on_path(
+            rows, paths.seg_start.ravel() + self.vehicle.rear_to_front).reshape(paths.seg_start.shape)
         n = self.n_agents
         self.active = np.zeros(n, dtype=bool)
         self.vehicle_id = np.full(n, "", dtype=object)
@@ -133,7 +140,7 @@ class CoSimulation:
         self.x[idx], self.y[idx], self.heading[idx], self.speed[idx] = new.x, new.y, new.heading, new.speed
         self._record_controls(idx, new.steer, new.accel, prev_steer, prev_accel)
         route = self.route[idx]
-        lane = self.network.lane_on_path(route, self.s[idx] + self.vehicle.rear_to_front)
+        lane = self._front_lane[route, self.segment[idx]]
         self.bridge.move_to_xy(self.vehicle_id[idx], self.network.hint_edge[route, lane],
                                self.network.hint_lane[route, lane], self.front_bumpers(idx),
                                to_sumo_angle(new.heading))

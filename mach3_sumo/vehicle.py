@@ -40,13 +40,14 @@ class BicycleStep(NamedTuple):
 def bicycle_step(x: np.ndarray, y: np.ndarray, heading: np.ndarray, speed: np.ndarray, steer: np.ndarray,
                  accel: np.ndarray, dt: float, vehicle: VehicleConfig) -> BicycleStep:
     """Advance the kinematic bicycle by `dt` [s] with inputs clipped to the vehicle's limits."""
-    steer = np.clip(steer, -vehicle.max_steer, vehicle.max_steer)
-    accel = np.clip(accel, -vehicle.max_decel, vehicle.max_accel)
-    speed_end = np.clip(speed + accel * dt, 0.0, vehicle.max_speed)
+    # np.minimum/np.maximum rather than np.clip: a tenth of the call overhead at these sizes.
+    steer = np.minimum(np.maximum(steer, -vehicle.max_steer), vehicle.max_steer)
+    accel = np.minimum(np.maximum(accel, -vehicle.max_decel), vehicle.max_accel)
+    speed_end = np.minimum(np.maximum(speed + accel * dt, 0.0), vehicle.max_speed)
     # Time spent accelerating before the speed saturates, then distance: trapezoid + constant part.
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ramp = np.where(accel != 0.0, (speed_end - speed) / accel, dt)
-    ramp = np.clip(ramp, 0.0, dt)
+    moving = accel != 0.0
+    ramp = np.where(moving, (speed_end - speed) / np.where(moving, accel, 1.0), dt)
+    ramp = np.minimum(np.maximum(ramp, 0.0), dt)
     distance = 0.5 * (speed + speed_end) * ramp + speed_end * (dt - ramp)
     turn = distance * np.tan(steer) / vehicle.wheelbase
     chord = distance * np.sinc(turn / (2 * np.pi))  # 2 sin(turn/2) / curvature, exact for any turn
@@ -72,4 +73,7 @@ def from_sumo_angle(angle_deg: np.ndarray) -> np.ndarray:
 
 def offset_along(x: np.ndarray, y: np.ndarray, heading: np.ndarray, distance: float) -> np.ndarray:
     """Points `distance` [m] ahead of (x, y) along `heading`, as an (N, 2) array."""
-    return np.stack([x + distance * np.cos(heading), y + distance * np.sin(heading)], axis=-1)
+    out = np.empty((len(x), 2))
+    out[:, 0] = x + distance * np.cos(heading)
+    out[:, 1] = y + distance * np.sin(heading)
+    return out

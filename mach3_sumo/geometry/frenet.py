@@ -56,6 +56,13 @@ class PathSet:
         self.normal = np.stack([-tangent[..., 1], tangent[..., 0]], axis=-1)
         self.seg_start = np.concatenate([np.zeros((count, 1)), np.cumsum(self.seg_len, axis=1)], axis=1)
         self.length = self.seg_start[np.arange(count), self.n_segments]
+        # Flat copies per segment for the hot projection (one gather per quantity).
+        self._start_x = self.points[:, :-1, 0].ravel().copy()
+        self._start_y = self.points[:, :-1, 1].ravel().copy()
+        self._tan_x = self.tangent[..., 0].ravel().copy()
+        self._tan_y = self.tangent[..., 1].ravel().copy()
+        self._len_flat = self.seg_len.ravel().copy()
+        self._seg_start_flat = self.seg_start[:, :-1].ravel().copy()
 
     def __len__(self) -> int:
         return len(self.n_segments)
@@ -65,47 +72,41 @@ class PathSet:
         return self.points[path, : self.n_segments[path] + 1]
 
     def to_frenet(self, path: np.ndarray, xy: np.ndarray, hint: np.ndarray | None = None,
-                  window: int = 24) -> FrenetPoint:
+                  window: int = 8) -> FrenetPoint:
         """Project points onto their paths.
 
         Args:
             path: (N,) path index per point.
             xy: (N, 2) Cartesian points [m].
             hint: (N,) segment index from the previous call; the search then covers `window` segments
-                starting two before it (vehicles move well under a segment's worth per step). None
-                searches every segment.
+                starting two before it (vehicles move less than a segment per step: the bundled paths'
+                shortest segment is 1.16 m, a step at v_max 0.83 m). None searches every segment.
             window: segments searched around the hint.
         Returns:
             FrenetPoint of (N,) arrays.
         """
         path = np.asarray(path)
         xy = np.asarray(xy, dtype=np.float64)
-        n_seg = self.n_segments[path]
+        last = (self.n_segments[path] - 1)[:, None]
         if hint is None:
             candidates = np.broadcast_to(np.arange(self.seg_len.shape[1]), (len(path), self.seg_len.shape[1]))
         else:
-            candidates = np.asarray(hint)[:, None] - 2 + np.arange(window)[None, :]
-        candidates = np.clip(candidates, 0, (n_seg - 1)[:, None])
-        rows = path[:, None]
-        start = self.points[rows, candidates]  # (N, W, 2)
-        tangent = self.tangent[rows, candidates]
-        seg_len = self.seg_len[rows, candidates]
-        rel = xy[:, None, :] - start
-        along = np.einsum("nwk,nwk->nw", rel, tangent)
+            candidates = np.asarray(hint)[:, None] + np.arange(-2, window - 2)[None, :]
+        candidates = np.minimum(np.maximum(candidates, 0), last)
+        flat = path[:, None] * self.seg_len.shape[1] + candidates  # index into the flattened segments
+        rel_x = xy[:, 0:1] - self._start_x[flat]
+        rel_y = xy[:, 1:2] - self._start_y[flat]
+        tx, ty = self._tan_x[flat], self._tan_y[flat]
+        along = rel_x * tx + rel_y * ty
         # Clamp to the segment, except before the first and past the last one (extrapolation).
-        low = np.where(candidates == 0, -np.inf, 0.0)
-        high = np.where(candidates == (n_seg - 1)[:, None], np.inf, seg_len)
-        along_c = np.clip(along, low, high)
-        foot = start + along_c[..., None] * tangent
-        dist2 = np.sum((xy[:, None, :] - foot) ** 2, axis=2)
-        best = np.argmin(dist2, axis=1)
-        pick = np.arange(len(path))
-        seg = candidates[pick, best]
-        tan = tangent[pick, best]
-        rel_b = rel[pick, best]
-        s = self.seg_start[path, seg] + along_c[pick, best]
-        d = tan[:, 0] * rel_b[:, 1] - tan[:, 1] * rel_b[:, 0]
-        return FrenetPoint(s, d, seg)
+        along_c = np.where(candidates == 0, along, np.maximum(along, 0.0))
+        along_c = np.where(candidates == last, along_c, np.minimum(along_c, self._len_flat[flat]))
+        dist2 = (rel_x - along_c * tx) ** 2 + (rel_y - along_c * ty) ** 2
+        pick = (np.arange(len(path)), np.argmin(dist2, axis=1))
+        seg_flat = flat[pick]
+        s = self._seg_start_flat[seg_flat] + along_c[pick]
+        d = self._tan_x[seg_flat] * rel_y[pick] - self._tan_y[seg_flat] * rel_x[pick]
+        return FrenetPoint(s, d, candidates[pick])
 
     def segment_at(self, path: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Index of the segment that holds arc length s on each path (clamped to the ends)."""
