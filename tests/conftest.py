@@ -1,0 +1,42 @@
+"""Shared fixtures: the bundled networks and small networks built with SUMO's own tools."""
+
+from __future__ import annotations
+
+import subprocess
+
+import pytest
+
+from mach3_sumo.sim.bridge import sumo_binary
+from mach3_sumo.sim.network import Network, resolve_net
+
+
+@pytest.fixture(scope="session", params=["roundabout", "intersection"])
+def network(request) -> Network:
+    return Network(resolve_net(request.param))
+
+
+@pytest.fixture(scope="session")
+def roundabout() -> Network:
+    return Network(resolve_net("roundabout"))
+
+
+@pytest.fixture(scope="session")
+def grid_net(tmp_path_factory) -> str:
+    """A user's network: a 2x2 grid with fringe arms, made by netgenerate."""
+    path = tmp_path_factory.mktemp("grid") / "grid.net.xml"
+    subprocess.run([sumo_binary("netgenerate"), "--grid", "--grid.number", "2", "--grid.length", "120",
+                    "--grid.attach-length", "100", "--default.lanenumber", "2", "--no-turnarounds", "true",
+                    "-o", str(path)], check=True, capture_output=True)
+    return str(path)
+
+
+@pytest.fixture(scope="session")
+def dead_end_net(tmp_path_factory) -> str:
+    """A valid SUMO network with one edge and nowhere to go: no entry->exit route."""
+    folder = tmp_path_factory.mktemp("dead")
+    (folder / "n.nod.xml").write_text('<nodes><node id="a" x="0" y="0"/><node id="b" x="100" y="0"/></nodes>')
+    (folder / "n.edg.xml").write_text('<edges><edge id="ab" from="a" to="b" numLanes="1"/></edges>')
+    path = folder / "dead.net.xml"
+    subprocess.run([sumo_binary("netconvert"), "-n", "n.nod.xml", "-e", "n.edg.xml", "-o", path.name],
+                   cwd=folder, check=True, capture_output=True)
+    return str(path)

@@ -1,0 +1,70 @@
+"""Oriented-box overlap: touching, rotated, separated; batched pairs against a brute force."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import shapely
+
+from mach3_sumo.geometry.collision import box_corners, boxes_overlap, overlapping_pairs
+
+L, W = 2.25, 0.925  # half length, half width of an AV [m]
+
+
+def overlap(ca, ha, cb, hb) -> bool:
+    return bool(boxes_overlap(np.array([ca], float), np.array([ha]), L, W, np.array([cb], float),
+                              np.array([hb]), L, W)[0])
+
+
+def test_nose_to_tail_touching_is_not_a_collision_but_any_overlap_is():
+    assert not overlap((0, 0), 0.0, (4.5, 0), 0.0)  # exactly touching
+    assert overlap((0, 0), 0.0, (4.49, 0), 0.0)
+    assert not overlap((0, 0), 0.0, (4.51, 0), 0.0)
+
+
+def test_side_by_side_in_adjacent_lanes_do_not_collide():
+    assert not overlap((0, 0), 0.0, (0, 3.5), 0.0)  # lane centres 3.5 m apart: 1.65 m gap
+    assert overlap((0, 0), 0.0, (0, 1.8), 0.0)
+
+
+def test_rotated_corner_cases():
+    # B turned 90 deg in front of A: A's front at x = 2.25, B's side face at x = cx - 0.925.
+    assert not overlap((0, 0), 0.0, (2.25 + 0.925 + 0.01, 0), np.pi / 2)
+    assert overlap((0, 0), 0.0, (2.25 + 0.925 - 0.01, 0), np.pi / 2)
+    # B turned 45 deg with its rear-left corner, at c + (-(L + W), W - L) / sqrt(2), on A's axis.
+    reach, lift = (L + W) / np.sqrt(2), (L - W) / np.sqrt(2)
+    assert not overlap((0, 0), 0.0, (2.25 + reach + 0.01, lift), np.pi / 4)
+    assert overlap((0, 0), 0.0, (2.25 + reach - 0.01, lift), np.pi / 4)
+
+
+def test_diagonal_near_miss_that_bounding_circles_would_call_a_hit():
+    # Circumscribed circles (radius 2.43 m) of these boxes overlap, the boxes do not.
+    assert not overlap((0, 0), 0.0, (4.0, 2.0), 0.0)
+
+
+def test_agrees_with_shapely_on_random_boxes():
+    rng = np.random.default_rng(0)
+    n = 3000
+    ca, cb = rng.uniform(-4, 4, (n, 2)), rng.uniform(-4, 4, (n, 2))
+    ha, hb = rng.uniform(-np.pi, np.pi, n), rng.uniform(-np.pi, np.pi, n)
+    ours = boxes_overlap(ca, ha, L, W, cb, hb, L, W)
+    polys_a = shapely.polygons(box_corners(ca, ha, L, W))
+    polys_b = shapely.polygons(box_corners(cb, hb, L, W))
+    reference = shapely.area(shapely.intersection(polys_a, polys_b)) > 1e-12
+    assert np.mean(ours == reference) == 1.0
+
+
+@pytest.mark.parametrize("count", [0, 1, 2, 30, 300])
+def test_pairs_match_a_brute_force_over_all_pairs(count):
+    rng = np.random.default_rng(count)
+    centre = rng.uniform(-30, 30, (count, 2))
+    heading = rng.uniform(-np.pi, np.pi, count)
+    half_length = rng.uniform(1.5, 3.0, count)
+    half_width = rng.uniform(0.8, 1.2, count)
+    found = {tuple(sorted(p)) for p in overlapping_pairs(centre, heading, half_length, half_width).tolist()}
+    i, j = np.triu_indices(count, 1)
+    hit = boxes_overlap(centre[i], heading[i], half_length[i], half_width[i],
+                        centre[j], heading[j], half_length[j], half_width[j])
+    assert found == {(a, b) for a, b in zip(i[hit].tolist(), j[hit].tolist())}
+    if count == 300:
+        assert len(found) > 10  # the test exercises real overlaps

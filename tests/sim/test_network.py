@@ -1,0 +1,119 @@
+"""Bundled networks: geometry, routes, reproducible build; user networks; unusable ones."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+
+from mach3_sumo.config import VehicleConfig
+from mach3_sumo.sim.netbuild import build_network
+from mach3_sumo.sim.network import BUNDLED_NETWORKS, Network, NetworkError, data_dir, resolve_net
+from mach3_sumo.sim.traffic import av_routes_xml
+
+
+def test_two_lanes_of_3_5_m_on_every_edge(network):
+    for edge in network.net.getEdges(withInternal=False):
+        assert edge.getLaneNumber() == 2, edge.getID()
+        assert [lane.getWidth() for lane in edge.getLanes()] == [3.5, 3.5], edge.getID()
+
+
+def test_every_entry_reaches_every_other_exit_and_no_u_turns(network):
+    assert len(network.routes) == 12  # 4 entries x 3 exits
+    for route in network.routes:
+        assert route.entry[0] != route.exit[0], route.id  # arms are named by compass point
+        assert "t" not in route.turn
+    assert {r.entry for r in network.routes} == {f"{c}_in" for c in "NESW"}
+
+
+def test_reference_lanes_are_connected_end_to_end(network):
+    for route in network.routes:
+        lanes = [network.net.getLane(lane_id) for lane_id in route.lanes]
+        for a, b in zip(lanes, lanes[1:]):
+            successors = {c.getViaLaneID() or c.getToLane().getID() for c in a.getOutgoing()}
+            assert b.getID() in successors, (route.id, a.getID(), b.getID())
+            assert np.allclose(a.getShape()[-1], b.getShape()[0], atol=1e-6)
+        # the path's length is the sum of its lanes' polyline lengths
+        index = network.route_index[route.id]
+        assert network.paths.length[index] == pytest.approx(
+            sum(np.sum(np.linalg.norm(np.diff(np.array(la.getShape()), axis=0), axis=1)) for la in lanes))
+
+
+def test_routes_take_at_least_30_s_at_v_max(network):
+    assert np.min(network.paths.length) / VehicleConfig().max_speed >= 30.0
+
+
+def test_roundabout_ring_leaves_room_for_a_lane_change(roundabout):
+    ring = [e for e in roundabout.net.getEdges(withInternal=False) if e.getID().startswith("ring_")]
+    assert len(ring) == 4
+    # 8.3 m/s over a 3 s lane change is 25 m; every ring lane keeps more than that between junctions.
+    for edge in ring:
+        for lane in edge.getLanes():
+            assert np.sum(np.linalg.norm(np.diff(np.array(lane.getShape()), axis=0), axis=1)) > 30.0
+    assert len(roundabout.net.getRoundabouts()) == 1
+
+
+def test_intersection_is_unsignalised(network):
+    assert not network.net.getTrafficLights()
+
+
+def test_network_coordinates_are_not_shifted(network):
+    assert list(network.net.getLocationOffset()) == [0.0, 0.0]
+    (x0, y0), (x1, y1) = network.net.getBBoxXY()
+    assert x0 == pytest.approx(-x1) and y0 == pytest.approx(-y1)  # symmetric about the source origin
+
+
+@pytest.mark.parametrize("name", BUNDLED_NETWORKS)
+def test_rebuild_gives_identical_files(name, tmp_path):
+    net_path, route_path = build_network(name, tmp_path, tmp_path)
+    assert net_path.read_bytes() == (data_dir("networks") / f"{name}.net.xml").read_bytes()
+    assert route_path.read_bytes() == (data_dir("routes") / f"{name}.rou.xml").read_bytes()
+
+
+def test_shipped_routes_match_the_network(network):
+    assert (data_dir("routes") / f"{network.name}.rou.xml").read_text() == av_routes_xml(network, VehicleConfig())
+
+
+def test_bundled_names_resolve_from_any_directory(tmp_path):
+    cwd = os.getcwd()
+    try:
+        os.chdir(tmp_path)
+        assert resolve_net("roundabout") == resolve_net("roundabout.net.xml")
+        assert resolve_net("intersection").exists()
+    finally:
+        os.chdir(cwd)
+
+
+def test_user_network_routes_are_derived_from_its_fringe(grid_net):
+    network = Network(grid_net)
+    assert len(network.routes) > 0
+    entries = {r.entry for r in network.routes}
+    for edge_id in entries:
+        edge = network.net.getEdge(edge_id)
+        assert not [c for conns in edge.getIncoming().values() for c in conns if c.getDirection() != "t"]
+    assert network.default_agents == 30
+
+
+def test_missing_file_is_an_error(tmp_path):
+    with pytest.raises(NetworkError, match="no such network file"):
+        resolve_net(str(tmp_path / "missing.net.xml"))
+
+
+def test_not_xml_is_an_error(tmp_path):
+    path = tmp_path / "junk.net.xml"
+    path.write_text("this is not xml")
+    with pytest.raises(NetworkError, match="not valid XML"):
+        Network(path)
+
+
+def test_xml_that_is_not_a_network_is_an_error(tmp_path):
+    path = tmp_path / "routes.net.xml"
+    path.write_text("<routes/>")
+    with pytest.raises(NetworkError, match="not a SUMO network"):
+        Network(path)
+
+
+def test_network_without_route_is_an_error(dead_end_net):
+    with pytest.raises(NetworkError, match="no connected entry->exit route"):
+        Network(dead_end_net)
