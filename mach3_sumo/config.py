@@ -115,9 +115,24 @@ def _from_dict(cls, values: dict[str, Any], where: str):
         if key not in known:
             raise ConfigError(f"{where}: unknown key {key!r}")
         if key == "vehicle":
+            if not isinstance(value, dict):
+                raise ConfigError(f"{where}: 'vehicle' must be a table")
             value = _from_dict(VehicleConfig, value, f"{where}[vehicle]")
+        elif not _type_ok(value, known[key].type):
+            raise ConfigError(f"{where}: {key} = {value!r} is not of type {known[key].type}")
         kwargs[key] = value
     return cls(**kwargs)
+
+
+def _type_ok(value: Any, annotation: str) -> bool:
+    """Check a TOML value against a field annotation written as a string (postponed annotations)."""
+    if isinstance(value, bool):
+        return "bool" in annotation
+    accepted = {"int": (int,), "float": (int, float), "str": (str,)}
+    kinds = [k for k in accepted if k in annotation.replace("None", "").split(" | ")]
+    if value is None:
+        return "None" in annotation
+    return any(isinstance(value, accepted[k]) for k in kinds)
 
 
 def load_sim_config(path: str | Path, **overrides: Any) -> SimConfig:

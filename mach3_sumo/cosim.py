@@ -48,11 +48,6 @@ class CoSimulation:
         self._workdir = tempfile.TemporaryDirectory(prefix="mach3-sumo-")
         self.route_files = route_files(self.network, self.vehicle, config.background, Path(self._workdir.name))
         self.bridge = bridge or SumoBridge(config.backend, config.gui)
-        # moveToXY hint per (route, rear-axle segment): the lane under the front bumper at the segment's start.
-        paths = self.network.paths
-        rows = np.repeat(np.arange(len(paths)), paths.seg_start.shape[1])
-        self._front_lane = self.network.lane_on_path(
-            rows, paths.seg_start.ravel() + self.vehicle.rear_to_front).reshape(paths.seg_start.shape)
         n = self.n_agents
         self.active = np.zeros(n, dtype=bool)
         self.vehicle_id = np.full(n, "", dtype=object)
@@ -140,7 +135,9 @@ class CoSimulation:
         self.x[idx], self.y[idx], self.heading[idx], self.speed[idx] = new.x, new.y, new.heading, new.speed
         self._record_controls(idx, new.steer, new.accel, prev_steer, prev_accel)
         route = self.route[idx]
-        lane = self._front_lane[route, self.segment[idx]]
+        # The lane under the front bumper hints moveToXY's map matching (a hint that names the right lane
+        # outweighs distance and angle there, so the AV keeps its route inside junctions).
+        lane = self.network.lane_on_path(route, self.s[idx] + self.vehicle.rear_to_front)
         self.bridge.move_to_xy(self.vehicle_id[idx], self.network.hint_edge[route, lane],
                                self.network.hint_lane[route, lane], self.front_bumpers(idx),
                                to_sumo_angle(new.heading))

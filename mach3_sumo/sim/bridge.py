@@ -23,10 +23,15 @@ import libsumo
 import traci
 import traci.constants as tc
 
-MOVE_KEEP_ROUTE = 2
-"""moveToXY keepRoute mode: keep the exact x, y (modes 0 and 1 snap onto the lane centre, SUMO-FACTS §3)."""
-MOVE_MATCH_THRESHOLD = 5.0
-"""moveToXY map-matching radius [m]: 3 us per call instead of 21-30 us at 100 m, and the route is kept."""
+MOVE_KEEP_ROUTE = 1
+"""moveToXY keepRoute mode 1: map the AV onto the lanes of its own route only. Mode 2 keeps the exact x, y
+but matches any lane nearby: where a junction's internal lanes overlap (a roundabout entry and the ring
+lane it merges into) it put an AV on the other movement and replaced its SUMO route (by the ring alone),
+and background cars then misjudge it (SUMO-FACTS §4). Mode 1 keeps the route; the price is that SUMO
+sees the AV on the centre of the lane it is on (no sublane model), while our own checks use the exact
+pose."""
+MOVE_MATCH_THRESHOLD = 100.0
+"""moveToXY map-matching radius [m]; with keepRoute 1 only the route's lanes are searched (4 us a call)."""
 _POSE_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION)
 
 CO_SIMULATION_OPTIONS = (
@@ -78,7 +83,7 @@ class SumoBridge:
         self.gui = gui
         self.api = libsumo if backend == "libsumo" else traci
         self._running = False
-        self._options: list[str] = []
+        self._subscribed: set[str] = set()
         self.departed: tuple[str, ...] = ()
         """Vehicles SUMO inserted during the last step."""
         self.arrived: tuple[str, ...] = ()
@@ -104,8 +109,8 @@ class SumoBridge:
                 traci.exceptions.FatalTraCIError) as error:
             self._running = False
             raise BridgeError(f"SUMO refused to start on {net_file}: {error}") from None
-        self._options = options
         self.departed, self.arrived = (), ()
+        self._subscribed.clear()
 
     def close(self) -> None:
         """Stop SUMO (safe to call twice)."""
@@ -127,6 +132,7 @@ class SumoBridge:
         self.api.simulationStep()
         self.departed = tuple(self.api.simulation.getDepartedIDList())
         self.arrived = tuple(self.api.simulation.getArrivedIDList())
+        self._subscribed.difference_update(self.arrived)
 
     @property
     def time(self) -> float:
@@ -142,7 +148,9 @@ class SumoBridge:
 
     def remove_vehicle(self, vehicle_id: str) -> None:
         """Take a vehicle out now (unsubscribing first: libsumo would fail on the next step otherwise)."""
-        self.api.vehicle.unsubscribe(vehicle_id)
+        if vehicle_id in self._subscribed:
+            self.api.vehicle.unsubscribe(vehicle_id)
+            self._subscribed.discard(vehicle_id)
         self.api.vehicle.remove(vehicle_id, tc.REMOVE_ARRIVED)
 
     def move_to_xy(self, vehicle_ids: Sequence[str], edge_ids: Sequence[str], lane_indices: np.ndarray,
@@ -157,6 +165,7 @@ class SumoBridge:
     def subscribe_pose(self, vehicle_id: str) -> tuple[float, float]:
         """Report the vehicle's pose every step from now on; returns its (length, width) [m]."""
         self.api.vehicle.subscribe(vehicle_id, _POSE_VARS)
+        self._subscribed.add(vehicle_id)
         return self.api.vehicle.getLength(vehicle_id), self.api.vehicle.getWidth(vehicle_id)
 
     def poses(self) -> dict[str, tuple[float, float, float, float, float]]:

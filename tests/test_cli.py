@@ -1,0 +1,151 @@
+"""The command line as a user runs it: CSV tables, determinism, one-line errors with exit code 2."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from mach3_sumo.kpi import KPIS, VEHICLE_COLUMNS, episode_kpis
+
+
+def cli(*args: str, cwd: Path | None = None, env: dict | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "mach3_sumo.cli", *args], capture_output=True, text=True,
+                          cwd=cwd, env=env)
+
+
+def evaluate(out: Path, *args: str) -> subprocess.CompletedProcess:
+    result = cli("evaluate", "--episodes", "2", "--horizon", "400", "--quiet", "--out", str(out), *args)
+    assert result.returncode == 0, result.stderr
+    return result
+
+
+@pytest.mark.parametrize("net,policy", [("roundabout", "sumo"), ("intersection", "track")])
+def test_evaluate_writes_three_consistent_tables(tmp_path, net, policy):
+    result = evaluate(tmp_path, "--net", net, "--policy", policy)
+    vehicles = pd.read_csv(tmp_path / "vehicles.csv")
+    episodes = pd.read_csv(tmp_path / "episodes.csv")
+    summary = pd.read_csv(tmp_path / "summary.csv")
+    assert list(vehicles.columns) == list(VEHICLE_COLUMNS)
+    assert list(summary["kpi"]) == list(KPIS)
+    assert list(summary.columns) == ["kpi", "unit", "avg", "std"]
+    assert len(episodes) == 2 and set(KPIS) <= set(episodes.columns)
+    assert (episodes["policy"] == policy).all() and (episodes["network"] == net).all()
+    for row in episodes.itertuples():
+        mine = vehicles[vehicles["episode"] == row.episode]
+        assert len(mine) == row.vehicles
+        recomputed = episode_kpis(mine, 400)
+        for kpi in KPIS:
+            assert recomputed[kpi] == pytest.approx(episodes.loc[row.Index, kpi], nan_ok=True)
+        assert sum(episodes.loc[row.Index, k] for k in ("SR", "OR", "WR", "TR", "CR")) == pytest.approx(100.0)
+    for kpi in KPIS:
+        assert summary.set_index("kpi").loc[kpi, "avg"] == pytest.approx(episodes[kpi].mean(), nan_ok=True)
+    assert "SR" in result.stdout and "avg (std)" in result.stdout
+
+
+def test_same_seed_gives_identical_csvs_and_another_seed_does_not(tmp_path):
+    evaluate(tmp_path / "a", "--net", "intersection", "--policy", "track", "--seed", "3")
+    evaluate(tmp_path / "b", "--net", "intersection", "--policy", "track", "--seed", "3")
+    evaluate(tmp_path / "c", "--net", "intersection", "--policy", "track", "--seed", "4")
+    for name in ("vehicles.csv", "episodes.csv", "summary.csv"):
+        assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes()
+    assert (tmp_path / "a" / "vehicles.csv").read_bytes() != (tmp_path / "c" / "vehicles.csv").read_bytes()
+
+
+def test_user_network_from_another_directory(tmp_path, grid_net):
+    result = cli("evaluate", "--net", grid_net, "--policy", "track", "--episodes", "1", "--horizon", "300",
+                 "--quiet", "--out", "out", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert len(pd.read_csv(tmp_path / "out" / "vehicles.csv")) > 0
+
+
+def test_background_traffic_through_the_cli(tmp_path):
+    evaluate(tmp_path, "--net", "intersection", "--policy", "sumo", "--background", "600", "--agents", "5")
+    assert (pd.read_csv(tmp_path / "episodes.csv")["background"] == 600).all()
+
+
+def assert_one_line_error(result: subprocess.CompletedProcess, *fragments: str) -> None:
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1, result.stderr
+    assert "Traceback" not in result.stderr
+    for fragment in fragments:
+        assert fragment in lines[0]
+
+
+def test_missing_network_file(tmp_path):
+    assert_one_line_error(cli("evaluate", "--net", str(tmp_path / "nope.net.xml")), "nope.net.xml",
+                          "no such network file")
+
+
+def test_network_that_is_not_xml(tmp_path):
+    path = tmp_path / "junk.net.xml"
+    path.write_text("junk")
+    assert_one_line_error(cli("evaluate", "--net", str(path)), "junk.net.xml", "not valid XML")
+
+
+def test_network_without_usable_route(dead_end_net):
+    assert_one_line_error(cli("evaluate", "--net", dead_end_net), "dead.net.xml", "no connected entry->exit route")
+
+
+@pytest.mark.parametrize("args,fragment", [
+    (("--policy", "fly"), "--policy"),
+    (("--agents", "0"), "--agents"),
+    (("--agents", "many"), "--agents"),
+    (("--horizon", "-5"), "--horizon"),
+    (("--background", "-1"), "--background"),
+    (("--backend", "carla"), "--backend"),
+    (("--config", "/nonexistent.toml"), "nonexistent.toml"),
+])
+def test_bad_option_values(args, fragment):
+    assert_one_line_error(cli("evaluate", *args), fragment)
+
+
+def test_gui_without_a_display_is_a_clear_error():
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    assert_one_line_error(cli("evaluate", "--gui", "--episodes", "1", env=env), "--gui", "display")
+
+
+def test_toml_config_fills_the_scenario(tmp_path):
+    config = tmp_path / "scenario.toml"
+    config.write_text('[sim]\nnet = "intersection"\nagents = 4\nhorizon = 120\n')
+    result = cli("evaluate", "--config", str(config), "--policy", "track", "--episodes", "1", "--quiet",
+                 "--out", str(tmp_path / "out"))
+    assert result.returncode == 0, result.stderr
+    episodes = pd.read_csv(tmp_path / "out" / "episodes.csv")
+    assert episodes.loc[0, "network"] == "intersection" and episodes.loc[0, "agents"] == 4
+    bad = tmp_path / "bad.toml"
+    bad.write_text('[sim]\nlanes = 3\n')
+    assert_one_line_error(cli("evaluate", "--config", str(bad)), "bad.toml", "lanes")
+
+
+def test_net_info_lists_routes():
+    result = cli("net", "info", "--net", "intersection")
+    assert result.returncode == 0
+    assert result.stdout.count("r_") == 12
+
+
+def test_interrupted_evaluation_keeps_finished_episodes(tmp_path):
+    """Kill the run during episode 2: the tables of episode 1 are complete and readable."""
+    process = subprocess.Popen([sys.executable, "-m", "mach3_sumo.cli", "evaluate", "--episodes", "50",
+                                "--quiet", "--out", str(tmp_path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        for _ in range(600):
+            if (tmp_path / "episodes.csv").exists():
+                break
+            try:
+                process.wait(timeout=0.1)
+            except subprocess.TimeoutExpired:
+                pass
+    finally:
+        process.kill()
+        process.wait()
+    episodes = pd.read_csv(tmp_path / "episodes.csv")
+    assert len(episodes) >= 1
+    assert not np.isnan(episodes.loc[0, "SR"])
+    assert not list(tmp_path.glob(".*.tmp"))

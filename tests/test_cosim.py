@@ -1,0 +1,107 @@
+"""Episodes on real SUMO: outcomes, SUMO routes of moved AVs, background traffic, determinism."""
+
+from __future__ import annotations
+
+import collections
+
+import numpy as np
+import pytest
+
+from mach3_sumo.config import SimConfig
+from mach3_sumo.cosim import CoSimulation
+from mach3_sumo.evaluate import run_episode
+from mach3_sumo.kpi import OUTCOMES
+from mach3_sumo.policy.scripted import SumoPolicy, TrackPolicy
+
+
+def episode(net, policy, horizon=500, seed=0, **kwargs):
+    sim = CoSimulation(SimConfig(net=net, horizon=horizon, **kwargs), sumo_driven=policy.sumo_driven)
+    try:
+        return run_episode(sim, policy, seed), sim
+    finally:
+        sim.close()
+
+
+@pytest.mark.parametrize("net", ["roundabout", "intersection"])
+@pytest.mark.parametrize("policy", [SumoPolicy(), TrackPolicy()], ids=["sumo", "track"])
+def test_every_av_that_entered_ends_with_exactly_one_outcome(net, policy):
+    records, sim = episode(net, policy)
+    ids = [r.vehicle_id for r in records]
+    assert len(ids) == len(set(ids))
+    assert {r.outcome for r in records} <= set(OUTCOMES)
+    # Every AV handed out a slot got an outcome: reset placements and re-insertions alike.
+    assert len(records) >= sim.n_agents
+    assert all(0 <= r.entry_step <= r.end_step <= 500 and r.steps == r.end_step - r.entry_step for r in records)
+    counts = collections.Counter(r.outcome for r in records)
+    assert counts["success"] > 0
+    if policy.name == "track":
+        assert counts["collision"] > 0  # it ignores everyone: conflict points
+        assert counts["offroad"] == 0  # but it stays on its path
+    else:
+        assert counts["collision"] == 0  # SUMO's drivers keep their gaps
+    # AVs still driving at the horizon time out then, and none is left without an outcome
+    assert any(r.outcome == "timeout" and r.end_step == 500 for r in records)
+    assert not sim.active.any()
+
+
+def test_moved_avs_keep_their_sumo_route_and_lane():
+    """The SUMO route of a moveToXY AV stays the route it drives, so background cars yield correctly."""
+    sim = CoSimulation(SimConfig(net="intersection", horizon=300, agents=10))
+    policy = TrackPolicy()
+    sim.reset(3)
+    checked = 0
+    try:
+        while not sim.done:
+            sim.step(*policy.act(sim))
+            for k in np.flatnonzero(sim.active):
+                vid = sim.vehicle_id[k]
+                route = sim.network.routes[sim.route[k]]
+                assert sim.bridge.route_of(vid) == route.edges
+                assert sim.bridge.lane_of(vid) in route.lanes
+                checked += 1
+    finally:
+        sim.close()
+    assert checked > 1000
+
+
+def test_background_traffic_is_present_and_moving():
+    sim = CoSimulation(SimConfig(net="roundabout", horizon=400, agents=8, background=900.0), sumo_driven=True)
+    sim.reset(0)
+    seen, moved = set(), 0.0
+    try:
+        previous = {}
+        while not sim.done:
+            sim.step()
+            for vid, row in zip(sim.background, sim.background_pose):
+                seen.add(vid)
+                if vid in previous:
+                    moved += np.hypot(*(row[:2] - previous[vid]))
+            previous = {vid: row[:2].copy() for vid, row in zip(sim.background, sim.background_pose)}
+    finally:
+        sim.close()
+    assert len(seen) > 20  # 900 veh/h x 4 entries over 40 s: about 40 cars
+    assert moved > 1000.0  # [m]
+
+
+def test_no_background_by_default():
+    records, sim = episode("roundabout", SumoPolicy(), horizon=100)
+    assert not sim.background
+
+
+def test_track_avs_collide_with_background_cars_too():
+    records, sim = episode("intersection", TrackPolicy(), horizon=600, background=1200.0, agents=6)
+    assert any(r.outcome == "collision" for r in records)
+
+
+def test_same_seed_same_records_other_seed_other_records():
+    first, _ = episode("intersection", TrackPolicy(), horizon=300, seed=5)
+    second, _ = episode("intersection", TrackPolicy(), horizon=300, seed=5)
+    third, _ = episode("intersection", TrackPolicy(), horizon=300, seed=6)
+    assert first == second
+    assert first != third
+
+
+def test_traci_backend_behaves_as_libsumo():
+    libsumo_records, _ = episode("roundabout", TrackPolicy(), horizon=200, agents=12)
+    traci_records, _ = episode("roundabout", TrackPolicy(), horizon=200, agents=12, backend="traci")
+    assert traci_records == libsumo_records
