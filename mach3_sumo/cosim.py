@@ -25,6 +25,10 @@ from .sim.network import Network, resolve_net
 from .sim.traffic import AV_TYPE, Demand, route_files
 from .vehicle import bicycle_step, from_sumo_angle, offset_along, to_sumo_angle, wrap_angle
 
+PARK_XY = (1e6, 1e6)
+"""Where inactive slots wait, far outside any network [m]."""
+_CHECK_OUTCOMES = {1: "collision", 2: "offroad", 3: "success", 4: "timeout"}
+
 
 class CoSimulation:
     """N AVs on one SUMO network.
@@ -65,6 +69,11 @@ class CoSimulation:
         """Background vehicle id -> (half length, half width) [m]."""
         self.background_pose = np.zeros((0, 4))
         """Background vehicles' box centre x, y [m], heading [rad] and speed [m/s], one row each."""
+        self._half_length = np.full(n, 0.5 * self.vehicle.length)
+        self._half_width = np.full(n, 0.5 * self.vehicle.width)
+        self._success_s = self.network.paths.length - config.success_distance
+        """Arc length at which an AV on each route succeeds [m]."""
+        self._park(np.arange(n))
         self.step_count = 0
         self.sumo_collision_reports = 0
         """Collisions SUMO itself reported with an AV involved this episode (a second opinion)."""
@@ -79,6 +88,7 @@ class CoSimulation:
         self._rng = np.random.default_rng(seed)
         self.bridge.start(self.network.path, self.route_files, seed, self.config.step_length)
         self.active[:] = False
+        self._park(np.arange(self.n_agents))
         self.vehicle_id[:] = ""
         self.background.clear()
         self.background_pose = np.zeros((0, 4))
@@ -98,13 +108,13 @@ class CoSimulation:
 
     def step(self, steer: np.ndarray | None = None, accel: np.ndarray | None = None) -> list[VehicleRecord]:
         """One primitive step with per-slot steering [rad] and acceleration [m/s^2] (ignored for
-        SUMO-driven AVs); returns the records of the AVs that finished in it."""
-        idx = np.flatnonzero(self.active)
-        if not self.sumo_driven and len(idx):
-            self._drive(idx, steer[idx], accel[idx])
+        SUMO-driven AVs and for inactive slots); returns the records of the AVs that finished in it."""
+        moved = self.active.copy()
+        if not self.sumo_driven and moved.any():
+            self._drive(moved, steer, accel)
         self.bridge.step()
         self.step_count += 1
-        self._sync_with_sumo(moved=idx)
+        self._sync_with_sumo(moved)
         self._check()
         finished, self._finished = self._finished, []
         if self.done:
@@ -117,39 +127,47 @@ class CoSimulation:
         self._workdir.cleanup()
 
     # -- geometry helpers ----------------------------------------------------------------------------------
-    def box_centres(self, idx: np.ndarray) -> np.ndarray:
-        """(len(idx), 2) body-box centres of AV slots [m]."""
-        return offset_along(self.x[idx], self.y[idx], self.heading[idx], self.vehicle.rear_to_centre)
+    def box_centres(self) -> np.ndarray:
+        """(N, 2) body-box centres of every slot [m]."""
+        return offset_along(self.x, self.y, self.heading, self.vehicle.rear_to_centre)
 
-    def front_bumpers(self, idx: np.ndarray) -> np.ndarray:
-        """(len(idx), 2) front-bumper positions (SUMO's reference point) [m]."""
-        return offset_along(self.x[idx], self.y[idx], self.heading[idx], self.vehicle.rear_to_front)
+    def front_bumpers(self) -> np.ndarray:
+        """(N, 2) front-bumper positions (SUMO's reference point) of every slot [m]."""
+        return offset_along(self.x, self.y, self.heading, self.vehicle.rear_to_front)
 
     # -- internals -----------------------------------------------------------------------------------------
-    def _drive(self, idx: np.ndarray, steer: np.ndarray, accel: np.ndarray) -> None:
+    # Every slot is computed every step (arrays of N, no gathers); an inactive slot is parked far outside
+    # the network, 20 m from the next one, so it never collides, and its results are masked out.
+    def _park(self, k: int | np.ndarray) -> None:
+        self.x[k] = PARK_XY[0] + 20.0 * np.asarray(k)
+        self.y[k] = PARK_XY[1]
+        self.speed[k] = 0.0
+
+    def _drive(self, active: np.ndarray, steer: np.ndarray, accel: np.ndarray) -> None:
         """Our vehicle model moves the AVs; SUMO is told where they are."""
-        dt = self.config.step_length
-        prev_steer, prev_accel = self.steer[idx], self.accel[idx]
-        new = bicycle_step(self.x[idx], self.y[idx], self.heading[idx], self.speed[idx], steer, accel, dt,
-                           self.vehicle)
-        self.x[idx], self.y[idx], self.heading[idx], self.speed[idx] = new.x, new.y, new.heading, new.speed
-        self._record_controls(idx, new.steer, new.accel, prev_steer, prev_accel)
+        prev_steer, prev_accel = self.steer, self.accel
+        new = bicycle_step(self.x, self.y, self.heading, self.speed, steer, np.where(active, accel, 0.0),
+                           self.config.step_length, self.vehicle)
+        self.x, self.y, self.heading, self.speed = new.x, new.y, new.heading, new.speed  # parked: speed 0
+        self._record_controls(active, new.steer, new.accel, prev_steer, prev_accel)
+        idx = np.flatnonzero(active)
         route = self.route[idx]
-        # The lane under the front bumper hints moveToXY's map matching (a hint that names the right lane
-        # outweighs distance and angle there, so the AV keeps its route inside junctions).
+        # The lane under the front bumper hints moveToXY's map matching onto the route.
         lane = self.network.lane_on_path(route, self.s[idx] + self.vehicle.rear_to_front)
         self.bridge.move_to_xy(self.vehicle_id[idx], self.network.hint_edge[route, lane],
-                               self.network.hint_lane[route, lane], self.front_bumpers(idx),
-                               to_sumo_angle(new.heading))
+                               self.network.hint_lane[route, lane], self.front_bumpers()[idx],
+                               to_sumo_angle(new.heading[idx]))
 
-    def _record_controls(self, idx, steer, accel, prev_steer, prev_accel) -> None:
+    def _record_controls(self, active, steer, accel, prev_steer, prev_accel) -> None:
+        """Store the applied controls of the active slots and add them to the comfort KPI sums."""
         dt = self.config.step_length
-        self.steer[idx], self.accel[idx] = steer, accel
-        self.steps[idx] += 1
-        has_prev = self.steps[idx] >= 2
-        self._sum_accel[idx] += np.abs(accel)
-        self._sum_steer_rate[idx] += np.where(has_prev, np.abs(steer - prev_steer) / dt, 0.0)
-        self._sum_jerk[idx] += np.where(has_prev, np.abs(accel - prev_accel) / dt, 0.0)
+        self.steer = np.where(active, steer, self.steer)
+        self.accel = np.where(active, accel, self.accel)
+        self.steps += active
+        has_prev = active & (self.steps >= 2)
+        self._sum_accel += np.where(active, np.abs(accel), 0.0)
+        self._sum_steer_rate += np.where(has_prev, np.abs(steer - prev_steer) / dt, 0.0)
+        self._sum_jerk += np.where(has_prev, np.abs(accel - prev_accel) / dt, 0.0)
 
     def _sync_with_sumo(self, moved: np.ndarray | None = None) -> None:
         """Take over newly inserted AVs, track background traffic, read SUMO-driven poses."""
@@ -172,28 +190,32 @@ class CoSimulation:
             heading = from_sumo_angle(rows[:, 2])
             centre = offset_along(rows[:, 0], rows[:, 1], heading, -half_length)
             self.background_pose = np.column_stack([centre, heading, rows[:, 3]])
-        else:
+        elif len(self.background_pose):
             self.background_pose = np.zeros((0, 4))
-        if self.sumo_driven and moved is not None and len(moved):
-            self._read_sumo_driven(moved[self.active[moved]], poses)
-        idx = np.flatnonzero(self.active)
-        frenet = self.network.paths.to_frenet(self.route[idx], np.column_stack([self.x[idx], self.y[idx]]),
-                                              self.segment[idx])
-        self.s[idx], self.d[idx], self.segment[idx] = frenet
+        if self.sumo_driven and moved is not None:
+            self._read_sumo_driven(np.flatnonzero(moved & self.active), poses)
+        xy = np.empty((len(self.x), 2))
+        xy[:, 0], xy[:, 1] = self.x, self.y
+        self.s, self.d, self.segment = self.network.paths.to_frenet(self.route, xy, self.segment)
 
     def _read_sumo_driven(self, idx: np.ndarray, poses: dict) -> None:
         """Pose, speed and acceleration from SUMO; steering estimated from the yaw change."""
-        dt = self.config.step_length
+        if not len(idx):
+            return
         rows = np.array([poses[vid] for vid in self.vehicle_id[idx]])
         heading = from_sumo_angle(rows[:, 2])
         rear = offset_along(rows[:, 0], rows[:, 1], heading, -self.vehicle.rear_to_front)
         distance = np.hypot(rear[:, 0] - self.x[idx], rear[:, 1] - self.y[idx])
         yaw = wrap_angle(heading - self.heading[idx])
-        steer = np.where(distance > 1e-3, np.arctan2(self.vehicle.wheelbase * yaw, np.maximum(distance, 1e-3)),
-                         self.steer[idx])
-        prev_steer, prev_accel = self.steer[idx], self.accel[idx]
+        steer = np.full(len(self.x), 0.0)
+        accel = np.full(len(self.x), 0.0)
+        steer[idx] = np.where(distance > 1e-3, np.arctan2(self.vehicle.wheelbase * yaw, np.maximum(distance, 1e-3)),
+                              self.steer[idx])
+        accel[idx] = rows[:, 4]
         self.x[idx], self.y[idx], self.heading[idx], self.speed[idx] = rear[:, 0], rear[:, 1], heading, rows[:, 3]
-        self._record_controls(idx, steer, rows[:, 4], prev_steer, prev_accel)
+        mask = np.zeros(len(self.x), dtype=bool)
+        mask[idx] = True
+        self._record_controls(mask, steer, accel, self.steer, self.accel)
 
     def _enter(self, k: int) -> None:
         """SUMO inserted the AV of slot k: start tracking it from SUMO's pose."""
@@ -213,46 +235,42 @@ class CoSimulation:
             self.bridge.subscribe_pose(vid)
 
     def _check(self) -> None:
-        """Our own checks on the active AVs; each finishing AV gets exactly one outcome."""
-        idx = np.flatnonzero(self.active)
-        if not len(idx):
+        """Our own checks on the active AVs; each finishing AV gets exactly one outcome, the first that
+        applies of collision, off-road, success, timeout."""
+        active = self.active
+        if not active.any():
             return
         v = self.vehicle
-        centre = self.box_centres(idx)
-        heading = self.heading[idx]
-        half_length = np.full(len(idx), 0.5 * v.length)
-        half_width = np.full(len(idx), 0.5 * v.width)
+        n = len(active)
+        centre = self.box_centres()
         if len(self.background):
             half = np.array(list(self.background.values()))
-            centre_all = np.concatenate([centre, self.background_pose[:, :2]])
-            heading_all = np.concatenate([heading, self.background_pose[:, 2]])
-            half_length = np.concatenate([half_length, half[:, 0]])
-            half_width = np.concatenate([half_width, half[:, 1]])
+            pairs = overlapping_pairs(np.concatenate([centre, self.background_pose[:, :2]]),
+                                      np.concatenate([self.heading, self.background_pose[:, 2]]),
+                                      np.concatenate([self._half_length, half[:, 0]]),
+                                      np.concatenate([self._half_width, half[:, 1]]))
         else:
-            centre_all, heading_all = centre, heading
-        pairs = overlapping_pairs(centre_all, heading_all, half_length, half_width)
-        collided = np.zeros(len(idx), dtype=bool)
-        for column in (0, 1):
-            hits = pairs[:, column]
-            collided[hits[hits < len(idx)]] = True
-        corners = box_corners(centre, heading, 0.5 * v.length, 0.5 * v.width)
-        offroad = ~np.all(self.network.on_road(corners, self.config.offroad_tolerance), axis=1)
-        route = self.route[idx]
-        success = self.s[idx] >= self.network.paths.length[route] - self.config.success_distance
-        timeout = self.steps[idx] >= self.config.vehicle_time_limit
+            pairs = overlapping_pairs(centre, self.heading, self._half_length, self._half_width)
+        collided = np.zeros(n + len(self.background), dtype=bool)
+        collided[pairs.ravel()] = True  # parked slots are never in a pair
+        corners = box_corners(centre, self.heading, 0.5 * v.length, 0.5 * v.width)
+        offroad = ~self.network.on_road(corners, self.config.offroad_tolerance).all(axis=1)
+        success = self.s >= self._success_s[self.route]
+        timeout = self.steps >= self.config.vehicle_time_limit
         reports = self.bridge.collisions()
         if reports:
-            ids = set(self.vehicle_id[idx])
-            self.sumo_collision_reports += sum(a in ids or b in ids for a, b in reports)
-        for outcome, hit in (("collision", collided), ("offroad", offroad), ("success", success),
-                             ("timeout", timeout)):
-            for k in idx[hit & self.active[idx]]:
-                self._finish(int(k), outcome)
+            self.sumo_collision_reports += sum(a in self._slot_of or b in self._slot_of for a, b in reports)
+        # 1 collision, 2 off-road, 3 success, 4 timeout, 0 still driving
+        code = np.where(collided[:n], 1, np.where(offroad, 2, np.where(success, 3, np.where(timeout, 4, 0))))
+        code *= active
+        for k in np.flatnonzero(code):
+            self._finish(int(k), _CHECK_OUTCOMES[code[k]])
 
     def _finish(self, k: int, outcome: str, in_sumo: bool = True) -> None:
         """Close slot k with `outcome`, take the AV out of SUMO and queue a replacement."""
         self._finished.append(self._record(k, outcome))
         self.active[k] = False
+        self._park(k)
         vid = self.vehicle_id[k]
         if in_sumo:
             self.bridge.remove_vehicle(vid)
@@ -264,6 +282,7 @@ class CoSimulation:
     def _end_all(self, outcome: str) -> list[VehicleRecord]:
         records = [self._record(int(k), outcome) for k in np.flatnonzero(self.active)]
         self.active[:] = False
+        self._park(np.arange(len(self.active)))
         return records
 
     def _record(self, k: int, outcome: str) -> VehicleRecord:

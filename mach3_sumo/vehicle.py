@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+import numba
 import numpy as np
 
 from .config import VehicleConfig
@@ -40,20 +41,34 @@ class BicycleStep(NamedTuple):
 def bicycle_step(x: np.ndarray, y: np.ndarray, heading: np.ndarray, speed: np.ndarray, steer: np.ndarray,
                  accel: np.ndarray, dt: float, vehicle: VehicleConfig) -> BicycleStep:
     """Advance the kinematic bicycle by `dt` [s] with inputs clipped to the vehicle's limits."""
-    # np.minimum/np.maximum rather than np.clip: a tenth of the call overhead at these sizes.
-    steer = np.minimum(np.maximum(steer, -vehicle.max_steer), vehicle.max_steer)
-    accel = np.minimum(np.maximum(accel, -vehicle.max_decel), vehicle.max_accel)
-    speed_end = np.minimum(np.maximum(speed + accel * dt, 0.0), vehicle.max_speed)
-    # Time spent accelerating before the speed saturates, then distance: trapezoid + constant part.
-    moving = accel != 0.0
-    ramp = np.where(moving, (speed_end - speed) / np.where(moving, accel, 1.0), dt)
-    ramp = np.minimum(np.maximum(ramp, 0.0), dt)
-    distance = 0.5 * (speed + speed_end) * ramp + speed_end * (dt - ramp)
-    turn = distance * np.tan(steer) / vehicle.wheelbase
-    chord = distance * np.sinc(turn / (2 * np.pi))  # 2 sin(turn/2) / curvature, exact for any turn
-    mid = heading + 0.5 * turn
-    return BicycleStep(x + chord * np.cos(mid), y + chord * np.sin(mid), wrap_angle(heading + turn),
-                       speed_end, steer, (speed_end - speed) / dt)
+    arrays = [np.ascontiguousarray(a, dtype=np.float64) for a in (x, y, heading, speed, steer, accel)]
+    return BicycleStep(*_bicycle(*arrays, dt, vehicle.wheelbase, vehicle.max_speed, vehicle.max_accel,
+                                 vehicle.max_decel, vehicle.max_steer))
+
+
+@numba.njit(cache=True)
+def _bicycle(x, y, heading, speed, steer, accel, dt, wheelbase, max_speed, max_accel, max_decel, max_steer):
+    n = len(x)
+    out = np.empty((6, n))
+    for i in range(n):
+        delta = min(max(steer[i], -max_steer), max_steer)
+        a = min(max(accel[i], -max_decel), max_accel)
+        v_end = min(max(speed[i] + a * dt, 0.0), max_speed)
+        # Accelerating for (v_end - v) / a, then at v_end for the rest of the step:
+        # distance = v_end dt - (v_end - v)^2 / (2 a)  (no change of speed when a = 0).
+        change = v_end - speed[i]
+        distance = v_end * dt - (change * change / (2.0 * a) if a != 0.0 else 0.0)
+        turn = distance * np.tan(delta) / wheelbase
+        half = 0.5 * turn
+        chord = distance * (np.sin(half) / half if half != 0.0 else 1.0)  # 2 sin(turn/2) / curvature
+        mid = heading[i] + half
+        out[0, i] = x[i] + chord * np.cos(mid)
+        out[1, i] = y[i] + chord * np.sin(mid)
+        out[2, i] = (heading[i] + turn + np.pi) % (2.0 * np.pi) - np.pi
+        out[3, i] = v_end
+        out[4, i] = delta
+        out[5, i] = change / dt
+    return out[0], out[1], out[2], out[3], out[4], out[5]
 
 
 def wrap_angle(angle: np.ndarray) -> np.ndarray:

@@ -3,11 +3,13 @@
 Boxes are (centre [m], heading [rad], half length [m], half width [m]). Two boxes collide when they
 overlap with positive depth (separating-axis test on the four box axes); boxes that only touch do not.
 Candidate pairs come from a sort-and-sweep over the centres (within two circumscribed radii), so the
-cost grows with the number of nearby pairs, not with every pair.
+cost grows with the number of nearby pairs, not with every pair. The loops are compiled with numba:
+at tens of vehicles numpy's per-call overhead, not arithmetic, would dominate.
 """
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 
@@ -28,7 +30,7 @@ def box_corners(centre: np.ndarray, heading: np.ndarray, half_length: np.ndarray
 
 def boxes_overlap(centre_a, heading_a, half_length_a, half_width_a,
                   centre_b, heading_b, half_length_b, half_width_b) -> np.ndarray:
-    """Element-wise: do box a[k] and box b[k] overlap? (P,) bool.
+    """Element-wise: do box a[k] and box b[k] overlap? (P,) bool. Scalars broadcast.
 
     Separating-axis test on the four box axes. With T the centre offset, u/v a box's along/side unit
     vectors and c = |cos(heading_b - heading_a)|, s = |sin(...)|, the boxes are apart when any of
@@ -36,42 +38,69 @@ def boxes_overlap(centre_a, heading_a, half_length_a, half_width_a,
         |T.u_b| >= l_b + l_a c + w_a s      |T.v_b| >= w_b + l_a s + w_a c
     holds (l, w the half length and half width).
     """
-    offset = np.asarray(centre_b, dtype=np.float64) - centre_a
-    tx, ty = offset[..., 0], offset[..., 1]
-    ca, sa, cb, sb = np.cos(heading_a), np.sin(heading_a), np.cos(heading_b), np.sin(heading_b)
-    c = np.abs(ca * cb + sa * sb)
-    s = np.abs(sa * cb - ca * sb)
-    la, wa, lb, wb = half_length_a, half_width_a, half_length_b, half_width_b
-    return ((np.abs(tx * ca + ty * sa) < la + lb * c + wb * s)
-            & (np.abs(ty * ca - tx * sa) < wa + lb * s + wb * c)
-            & (np.abs(tx * cb + ty * sb) < lb + la * c + wa * s)
-            & (np.abs(ty * cb - tx * sb) < wb + la * s + wa * c))
+    centre_a, centre_b = np.asarray(centre_a, dtype=np.float64), np.asarray(centre_b, dtype=np.float64)
+    parts = np.broadcast_arrays(centre_a[..., 0], centre_a[..., 1], heading_a, half_length_a, half_width_a,
+                                centre_b[..., 0], centre_b[..., 1], heading_b, half_length_b, half_width_b)
+    flat = [np.array(p, dtype=np.float64).ravel() for p in parts]  # copies: broadcast views are read-only
+    return _overlap_many(*flat).reshape(parts[0].shape)
 
 
 def overlapping_pairs(centre: np.ndarray, heading: np.ndarray, half_length: np.ndarray,
                       half_width: np.ndarray) -> np.ndarray:
-    """(K, 2) index pairs i != j of overlapping boxes among N boxes (each pair once).
+    """(K, 2) index pairs (i, j) of overlapping boxes among N boxes, each pair once.
 
-    Broad phase by sort and sweep along x: after sorting the centres, box i is paired only with the boxes
-    whose x lies within two circumscribed radii after it, then pairs too far apart in y are dropped;
-    O(N log N + candidates), all in array operations.
+    Broad phase by sort and sweep along x: after sorting the centres, box i is tested only against the
+    boxes whose x lies within two circumscribed radii after it and whose y is as close; O(N log N +
+    candidates).
     """
-    n = len(centre)
+    centre = np.asarray(centre, dtype=np.float64)
+    return _sweep(np.ascontiguousarray(centre[:, 0]), np.ascontiguousarray(centre[:, 1]),
+                  np.ascontiguousarray(heading, dtype=np.float64),
+                  np.ascontiguousarray(half_length, dtype=np.float64),
+                  np.ascontiguousarray(half_width, dtype=np.float64))
+
+
+@numba.njit(cache=True)
+def _overlap(ax, ay, ha, la, wa, bx, by, hb, lb, wb) -> bool:
+    tx, ty = bx - ax, by - ay
+    ca, sa, cb, sb = np.cos(ha), np.sin(ha), np.cos(hb), np.sin(hb)
+    c = abs(ca * cb + sa * sb)
+    s = abs(sa * cb - ca * sb)
+    return (abs(tx * ca + ty * sa) < la + lb * c + wb * s
+            and abs(ty * ca - tx * sa) < wa + lb * s + wb * c
+            and abs(tx * cb + ty * sb) < lb + la * c + wa * s
+            and abs(ty * cb - tx * sb) < wb + la * s + wa * c)
+
+
+@numba.njit(cache=True)
+def _overlap_many(ax, ay, ha, la, wa, bx, by, hb, lb, wb):
+    out = np.empty(len(ax), dtype=np.bool_)
+    for k in range(len(ax)):
+        out[k] = _overlap(ax[k], ay[k], ha[k], la[k], wa[k], bx[k], by[k], hb[k], lb[k], wb[k])
+    return out
+
+
+@numba.njit(cache=True)
+def _sweep(x, y, heading, half_length, half_width):
+    n = len(x)
+    pairs = np.empty((0, 2), dtype=np.int64)
     if n < 2:
-        return np.empty((0, 2), dtype=np.int64)
-    radius = 2.0 * float(np.max(np.hypot(half_length, half_width)))
-    order = np.argsort(centre[:, 0])
-    x_sorted = centre[order, 0]
-    stop = np.searchsorted(x_sorted, x_sorted + radius, side="right")
-    counts = stop - np.arange(1, n + 1)
-    first = np.repeat(np.arange(n), counts)
-    # second = first + 1 + (rank within first's run)
-    second = first + 1 + np.arange(len(first)) - np.repeat(np.cumsum(counts) - counts, counts)
-    i, j = order[first], order[second]
-    near = np.abs(centre[i, 1] - centre[j, 1]) <= radius
-    i, j = i[near], j[near]
-    if not len(i):
-        return np.empty((0, 2), dtype=np.int64)
-    hit = boxes_overlap(centre[i], heading[i], half_length[i], half_width[i],
-                        centre[j], heading[j], half_length[j], half_width[j])
-    return np.stack([i[hit], j[hit]], axis=1)
+        return pairs
+    radius = 0.0
+    for i in range(n):
+        radius = max(radius, 2.0 * np.hypot(half_length[i], half_width[i]))
+    order = np.argsort(x)
+    found = []
+    for a in range(n):
+        i = order[a]
+        for b in range(a + 1, n):
+            j = order[b]
+            if x[j] - x[i] > radius:
+                break
+            if abs(y[j] - y[i]) <= radius and _overlap(x[i], y[i], heading[i], half_length[i], half_width[i],
+                                                       x[j], y[j], heading[j], half_length[j], half_width[j]):
+                found.append((i, j))
+    pairs = np.empty((len(found), 2), dtype=np.int64)
+    for k in range(len(found)):
+        pairs[k, 0], pairs[k, 1] = found[k]
+    return pairs

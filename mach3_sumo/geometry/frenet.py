@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from typing import NamedTuple, Sequence
 
+import numba
 import numpy as np
 
 
@@ -56,13 +57,15 @@ class PathSet:
         self.normal = np.stack([-tangent[..., 1], tangent[..., 0]], axis=-1)
         self.seg_start = np.concatenate([np.zeros((count, 1)), np.cumsum(self.seg_len, axis=1)], axis=1)
         self.length = self.seg_start[np.arange(count), self.n_segments]
-        # Flat copies per segment for the hot projection (one gather per quantity).
-        self._start_x = self.points[:, :-1, 0].ravel().copy()
-        self._start_y = self.points[:, :-1, 1].ravel().copy()
-        self._tan_x = self.tangent[..., 0].ravel().copy()
-        self._tan_y = self.tangent[..., 1].ravel().copy()
-        self._len_flat = self.seg_len.ravel().copy()
-        self._seg_start_flat = self.seg_start[:, :-1].ravel().copy()
+        # One row per (path, segment) for the hot projection: start x, y, tangent x, y, arc length at the
+        # start, and the clamp bounds of the foot point (open-ended before the first / past the last segment).
+        n_seg_max = self.seg_len.shape[1]
+        index = np.arange(n_seg_max)[None, :]
+        low = np.where(index == 0, -np.inf, 0.0)
+        high = np.where(index >= (self.n_segments - 1)[:, None], np.inf, self.seg_len)
+        self._table = np.stack([self.points[:, :-1, 0], self.points[:, :-1, 1], self.tangent[..., 0],
+                                self.tangent[..., 1], self.seg_start[:, :-1], np.broadcast_to(low, high.shape),
+                                high], axis=-1).reshape(count * n_seg_max, 7)
 
     def __len__(self) -> int:
         return len(self.n_segments)
@@ -85,28 +88,16 @@ class PathSet:
         Returns:
             FrenetPoint of (N,) arrays.
         """
-        path = np.asarray(path)
+        path = np.ascontiguousarray(path, dtype=np.int64)
         xy = np.asarray(xy, dtype=np.float64)
-        last = (self.n_segments[path] - 1)[:, None]
+        n_seg_max = self.seg_len.shape[1]
         if hint is None:
-            candidates = np.broadcast_to(np.arange(self.seg_len.shape[1]), (len(path), self.seg_len.shape[1]))
+            first, window = np.zeros(len(path), dtype=np.int64), n_seg_max
         else:
-            candidates = np.asarray(hint)[:, None] + np.arange(-2, window - 2)[None, :]
-        candidates = np.minimum(np.maximum(candidates, 0), last)
-        flat = path[:, None] * self.seg_len.shape[1] + candidates  # index into the flattened segments
-        rel_x = xy[:, 0:1] - self._start_x[flat]
-        rel_y = xy[:, 1:2] - self._start_y[flat]
-        tx, ty = self._tan_x[flat], self._tan_y[flat]
-        along = rel_x * tx + rel_y * ty
-        # Clamp to the segment, except before the first and past the last one (extrapolation).
-        along_c = np.where(candidates == 0, along, np.maximum(along, 0.0))
-        along_c = np.where(candidates == last, along_c, np.minimum(along_c, self._len_flat[flat]))
-        dist2 = (rel_x - along_c * tx) ** 2 + (rel_y - along_c * ty) ** 2
-        pick = (np.arange(len(path)), np.argmin(dist2, axis=1))
-        seg_flat = flat[pick]
-        s = self._seg_start_flat[seg_flat] + along_c[pick]
-        d = self._tan_x[seg_flat] * rel_y[pick] - self._tan_y[seg_flat] * rel_x[pick]
-        return FrenetPoint(s, d, candidates[pick])
+            first = np.asarray(hint, dtype=np.int64) - 2
+        s, d, segment = _project(self._table, n_seg_max, self.n_segments, path,
+                                 np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]), first, window)
+        return FrenetPoint(s, d, segment)
 
     def segment_at(self, path: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Index of the segment that holds arc length s on each path (clamped to the ends)."""
@@ -134,3 +125,34 @@ def _drop_duplicates(points: np.ndarray, eps: float = 1e-6) -> np.ndarray:
     keep = np.ones(len(points), dtype=bool)
     keep[1:] = np.linalg.norm(np.diff(points, axis=0), axis=1) > eps
     return points[keep]
+
+
+@numba.njit(cache=True)
+def _project(table, n_seg_max, n_segments, path, x, y, first, window):
+    """Nearest foot point over segments first .. first + window - 1 (clamped) of each point's path.
+
+    table rows: start x, start y, tangent x, tangent y, arc length at the start, lowest and highest foot
+    position along the segment. The first minimum wins, as numpy's argmin would pick it.
+    """
+    n = len(path)
+    s_out = np.empty(n)
+    d_out = np.empty(n)
+    seg_out = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        last = n_segments[path[i]] - 1
+        best = np.inf
+        for w in range(window):
+            c = min(max(first[i] + w, 0), last)
+            row = table[path[i] * n_seg_max + c]
+            rel_x = x[i] - row[0]
+            rel_y = y[i] - row[1]
+            along = min(max(rel_x * row[2] + rel_y * row[3], row[5]), row[6])
+            gap_x = rel_x - along * row[2]
+            gap_y = rel_y - along * row[3]
+            dist2 = gap_x * gap_x + gap_y * gap_y
+            if dist2 < best:
+                best = dist2
+                s_out[i] = row[4] + along
+                d_out[i] = row[2] * rel_y - row[3] * rel_x
+                seg_out[i] = c
+    return s_out, d_out, seg_out
