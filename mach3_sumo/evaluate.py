@@ -41,7 +41,8 @@ def evaluate(config: SimConfig, policy, episodes: int, seed: int, out_dir: str |
     try:
         for episode in range(episodes):
             records = run_episode(sim, policy, seed + episode, bar)
-            kpis = writer.add_episode(episode, seed + episode, records, config.horizon)
+            kpis = writer.add_episode(episode, seed + episode, records, config.horizon,
+                                      {"sumo_collision_reports": sim.sumo_collision_reports})
             bar.set_postfix(episode=episode, SR=f"{kpis['SR']:.1f}%", CR=f"{kpis['CR']:.1f}%")
     finally:
         bar.close()

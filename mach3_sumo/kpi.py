@@ -106,14 +106,15 @@ class ResultWriter:
         self.vehicles: list[dict] = []
         self.episodes: list[dict] = []
 
-    def add_episode(self, episode: int, seed: int, records: list[VehicleRecord], horizon: int) -> dict:
-        """Append one episode's records, rewrite the three tables, return its KPI row."""
+    def add_episode(self, episode: int, seed: int, records: list[VehicleRecord], horizon: int,
+                    extra: dict[str, object] | None = None) -> dict:
+        """Append one episode's records (and `extra` columns), rewrite the three tables, return its KPIs."""
         rows = [{"episode": episode, **asdict(r)} for r in records]
         self.vehicles.extend(rows)
         frame = pd.DataFrame(rows, columns=list(VEHICLE_COLUMNS))
         kpis = episode_kpis(frame, horizon)
         self.episodes.append({"episode": episode, "seed": seed, **self.meta, "vehicles": len(rows),
-                              "steps": horizon, **kpis})
+                              "steps": horizon, **kpis, **(extra or {})})
         self.write()
         return kpis
 
