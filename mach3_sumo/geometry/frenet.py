@@ -6,7 +6,9 @@ the path [m] and d the signed lateral offset [m], positive to the left. Beyond b
 last segment are extended, so s < 0 before the start and s > length past the end.
 
 Every path of a `PathSet` is padded to the same number of points, so a batch of vehicles on different
-paths is converted with array operations alone (leading agent axis, no Python loop per vehicle).
+paths is converted with array operations alone (leading agent axis; the per-vehicle search loops are
+compiled with numba). `smooth_polyline` turns lane polylines, whose vertices make the heading jump, into
+a dense polyline with continuous curvature, which the planner and the tracker need.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from typing import NamedTuple, Sequence
 
 import numba
 import numpy as np
+from scipy.interpolate import splev, splprep
 
 
 class FrenetPoint(NamedTuple):
@@ -33,9 +36,17 @@ class PathSet:
 
     Args:
         polylines: one (M_i, 2) array of points [m] per path; consecutive duplicates are dropped.
+        curvature: optional (M_i,) signed curvature at each point [1/m] (left turns positive), e.g. from
+            `smooth_polyline`; zero (a polyline's segments are straight) when not given.
     """
 
-    def __init__(self, polylines: Sequence[np.ndarray]):
+    def __init__(self, polylines: Sequence[np.ndarray], curvature: Sequence[np.ndarray] | None = None):
+        if curvature is not None:
+            polylines = [np.asarray(p, dtype=np.float64) for p in polylines]
+            if any(len(np.atleast_1d(k)) != len(p) for k, p in zip(curvature, polylines)):
+                raise ValueError("curvature needs one value per point")
+            if any(np.any(np.linalg.norm(np.diff(p, axis=0), axis=1) <= 1e-6) for p in polylines):
+                raise ValueError("points with curvature must be distinct")
         cleaned = [_drop_duplicates(np.asarray(p, dtype=np.float64)) for p in polylines]
         if any(len(p) < 2 for p in cleaned):
             raise ValueError("every path needs at least two distinct points")
@@ -57,6 +68,12 @@ class PathSet:
         self.normal = np.stack([-tangent[..., 1], tangent[..., 0]], axis=-1)
         self.seg_start = np.concatenate([np.zeros((count, 1)), np.cumsum(self.seg_len, axis=1)], axis=1)
         self.length = self.seg_start[np.arange(count), self.n_segments]
+        self.curvature = np.zeros((count, n_points))
+        """Curvature at each point [1/m] (padding repeats the last)."""
+        if curvature is not None:
+            for i, k in enumerate(curvature):
+                self.curvature[i, : len(k)] = k
+                self.curvature[i, len(k) :] = k[-1]
         # One row per (path, segment) for the hot projection: start x, y, tangent x, y, arc length at the
         # start, and the clamp bounds of the foot point (open-ended before the first / past the last segment).
         n_seg_max = self.seg_len.shape[1]
@@ -75,15 +92,15 @@ class PathSet:
         return self.points[path, : self.n_segments[path] + 1]
 
     def to_frenet(self, path: np.ndarray, xy: np.ndarray, hint: np.ndarray | None = None,
-                  window: int = 8) -> FrenetPoint:
+                  window: int = 16) -> FrenetPoint:
         """Project points onto their paths.
 
         Args:
             path: (N,) path index per point.
             xy: (N, 2) Cartesian points [m].
             hint: (N,) segment index from the previous call; the search then covers `window` segments
-                starting two before it (vehicles move less than a segment per step: the bundled paths'
-                shortest segment is 1.16 m, a step at v_max 0.83 m). None searches every segment.
+                starting two before it (a step at v_max is 0.83 m, under four of the 0.25 m segments of
+                a smoothed path). None searches every segment.
             window: segments searched around the hint.
         Returns:
             FrenetPoint of (N,) arrays.
@@ -101,11 +118,16 @@ class PathSet:
 
     def segment_at(self, path: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Index of the segment that holds arc length s on each path (clamped to the ends)."""
+        return _segment_at(self.seg_start, self.n_segments, np.ascontiguousarray(path, dtype=np.int64),
+                           np.ascontiguousarray(s, dtype=np.float64))
+
+    def curvature_at(self, path: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """Curvature of the path at arc length s [1/m], linear between points, held beyond the ends."""
         path = np.asarray(path)
-        s = np.asarray(s, dtype=np.float64)
-        inner = self.seg_start[path, 1:-1]  # boundaries between segments
-        seg = np.sum(inner <= s[:, None], axis=1)
-        return np.minimum(seg, self.n_segments[path] - 1)
+        seg = self.segment_at(path, s)
+        start = self.seg_start[path, seg]
+        frac = np.clip((np.asarray(s) - start) / np.maximum(self.seg_len[path, seg], 1e-12), 0.0, 1.0)
+        return (1 - frac) * self.curvature[path, seg] + frac * self.curvature[path, seg + 1]
 
     def to_cartesian(self, path: np.ndarray, s: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Frenet (s, d) [m] -> Cartesian points (N, 2) [m] and path heading (N,) [rad, from +x, CCW]."""
@@ -156,3 +178,47 @@ def _project(table, n_seg_max, n_segments, path, x, y, first, window):
                 d_out[i] = row[2] * rel_y - row[3] * rel_x
                 seg_out[i] = c
     return s_out, d_out, seg_out
+
+
+@numba.njit(cache=True)
+def _segment_at(seg_start, n_segments, path, s):
+    out = np.empty(len(path), dtype=np.int64)
+    for i in range(len(path)):
+        row = seg_start[path[i]]
+        # last segment whose start is <= s, by bisection over the real segments
+        lo, hi = 0, n_segments[path[i]] - 1
+        while lo < hi:
+            mid = (lo + hi + 1) // 2
+            if row[mid] <= s[i]:
+                lo = mid
+            else:
+                hi = mid - 1
+        out[i] = lo
+    return out
+
+
+def smooth_polyline(points: np.ndarray, spacing: float = 0.25, rms: float = 0.01,
+                    knot_spacing: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
+    """A dense, curvature-continuous version of a polyline.
+
+    The polyline is resampled every `knot_spacing` m, fitted with a quintic smoothing spline whose
+    residual is `rms` m per sample, and sampled every `spacing` m. On the bundled networks the result
+    stays within 8 cm of the lane polylines (the tightest turn has a 4.2 m radius).
+
+    Returns:
+        (M, 2) points [m] and (M,) signed curvature [1/m], left turns positive.
+    """
+    points = _drop_duplicates(np.asarray(points, dtype=np.float64))
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+    knots = np.linspace(0.0, arc[-1], max(int(np.ceil(arc[-1] / knot_spacing)), 1) + 1)
+    resampled = np.column_stack([np.interp(knots, arc, points[:, 0]), np.interp(knots, arc, points[:, 1])])
+    degree = min(5, len(knots) - 1)
+    if degree < 3:
+        return resampled, np.zeros(len(resampled))
+    tck, _ = splprep([resampled[:, 0], resampled[:, 1]], u=knots, s=len(knots) * rms**2, k=degree)
+    u = np.linspace(0.0, arc[-1], max(int(np.ceil(arc[-1] / spacing)), 1) + 1)
+    x, y = splev(u, tck)
+    dx, dy = splev(u, tck, der=1)
+    ddx, ddy = splev(u, tck, der=2)
+    curvature = (dx * ddy - dy * ddx) / np.maximum(dx * dx + dy * dy, 1e-12) ** 1.5
+    return np.column_stack([x, y]), curvature

@@ -16,7 +16,7 @@ import numpy as np
 import shapely
 import sumolib
 
-from ..geometry.frenet import PathSet
+from ..geometry.frenet import PathSet, smooth_polyline
 
 BUNDLED_NETWORKS = ("roundabout", "intersection")
 DEFAULT_AGENTS = {"roundabout": 40, "intersection": 30}
@@ -115,7 +115,9 @@ class Network:
         if not self.routes:
             raise NetworkError(f"{self.path}: no connected entry->exit route for passenger cars "
                                "(needs fringe edges in and out, and connections between them)")
-        self.paths = PathSet(polylines)
+        smoothed = [smooth_polyline(p) for p in polylines]
+        self.paths = PathSet([p for p, _ in smoothed], [k for _, k in smoothed])
+        """Reference paths, one per route: the lane centrelines, smoothed to continuous curvature."""
         self.route_index = {route.id: i for i, route in enumerate(self.routes)}
         # Per route: lane boundaries on the path and the edge id / lane index to hint moveToXY with.
         n_lanes = max(len(r.lanes) for r in self.routes)

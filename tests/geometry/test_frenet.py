@@ -74,3 +74,21 @@ def test_paths_of_different_lengths_are_padded_consistently():
 def test_rejects_degenerate_paths():
     with pytest.raises(ValueError):
         PathSet([np.array([[1.0, 1.0], [1.0, 1.0]])])
+
+
+def test_smoothing_keeps_a_polyline_circle_and_recovers_its_curvature():
+    from mach3_sumo.geometry.frenet import smooth_polyline
+
+    radius = 12.0
+    points, curvature = smooth_polyline(circle(radius, 25))  # 24 chords of 7.5 deg
+    assert np.all(np.abs(np.hypot(points[:, 0], points[:, 1]) - radius) < 0.08)
+    inner = slice(len(curvature) // 10, -len(curvature) // 10)  # away from the free ends
+    np.testing.assert_allclose(curvature[inner], 1 / radius, rtol=0.05)
+    paths = PathSet([points], [curvature])
+    assert paths.curvature_at(np.array([0]), np.array([paths.length[0] / 2]))[0] == pytest.approx(1 / radius, rel=0.05)
+
+
+def test_segment_at_finds_the_segment_holding_s():
+    paths = PathSet([np.array([[0.0, 0.0], [1.0, 0.0], [3.0, 0.0], [6.0, 0.0]])])
+    np.testing.assert_array_equal(paths.segment_at(np.zeros(6, int), np.array([-1.0, 0.0, 0.99, 1.0, 2.9, 9.0])),
+                                  [0, 0, 0, 1, 1, 2])

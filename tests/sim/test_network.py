@@ -34,10 +34,11 @@ def test_reference_lanes_are_connected_end_to_end(network):
             successors = {c.getViaLaneID() or c.getToLane().getID() for c in a.getOutgoing()}
             assert b.getID() in successors, (route.id, a.getID(), b.getID())
             assert np.allclose(a.getShape()[-1], b.getShape()[0], atol=1e-6)
-        # the path's length is the sum of its lanes' polyline lengths
+        # the (smoothed) path is as long as its lanes' polylines, less a little corner cutting
         index = network.route_index[route.id]
-        assert network.paths.length[index] == pytest.approx(
-            sum(np.sum(np.linalg.norm(np.diff(np.array(la.getShape()), axis=0), axis=1)) for la in lanes))
+        polyline_length = sum(np.sum(np.linalg.norm(np.diff(np.array(la.getShape()), axis=0), axis=1))
+                              for la in lanes)
+        assert polyline_length - 0.2 < network.paths.length[index] <= polyline_length + 1e-9
 
 
 def test_routes_take_at_least_30_s_at_v_max(network):

@@ -34,7 +34,8 @@ def test_sumo_cars_front_bumper_follows_the_reference_path(network, tmp_path):
                 if inside:
                     worst[vid] = max(worst.get(vid, 0.0), abs(frenet.d[0]))
     assert len(worst) == len(network.routes)
-    assert max(worst.values()) < 0.01  # [m]
+    # The smoothed path cuts the lane polylines' corners by a few centimetres (SUMO drives the polylines).
+    assert max(worst.values()) < 0.10  # [m]
 
 
 @pytest.mark.parametrize("inside", [True, False])
