@@ -58,6 +58,43 @@ class VehicleConfig:
 
 
 @dataclass(frozen=True)
+class PlannerConfig:
+    """The MLL Frenet lattice (paper §3.2, §4.1)."""
+
+    horizon_steps: int = 30
+    """Trajectory length H [primitive steps]; H + 1 samples including the start."""
+    n_terminal_times: int = 17
+    """N^t terminal times, evenly spaced in [t_min, t_max]."""
+    t_min: float = 0.4
+    """Shortest terminal time [s] (4 steps)."""
+    t_max: float = 3.0
+    """Longest terminal time [s] (30 steps)."""
+    n_terminal_positions: int = 17
+    """N^nu terminal longitudinal positions, evenly spaced in
+    [min(v_f, v_b) t_min, max(v_f, v_b) t_max] ahead of the start [m]."""
+    lane_width: float = 3.5
+    """w: lateral distance between lane centres [m]."""
+
+
+@dataclass(frozen=True)
+class TrackerConfig:
+    """The LLL time-varying LQR (paper §3.3, §4.1); see control/lqr.py for the cost."""
+
+    position_weight: float = 5.0
+    """Q entries of x and y [1/m^2]."""
+    other_weight: float = 7.0
+    """Q entries of the seven other outputs (heading, velocities, accelerations)."""
+    input_weight: float = 0.01
+    """R entries of steering [1/rad^2] and acceleration [s^4/m^2]."""
+    horizon_steps: int = 4
+    """N^P: prediction and control horizon [primitive steps]."""
+    iterations: int = 3
+    """Re-linearisations about the latest rollout (iLQR passes); stops early once converged."""
+    tolerance: float = 1e-4
+    """Convergence: largest change of a control between passes [rad or m/s^2]."""
+
+
+@dataclass(frozen=True)
 class SimConfig:
     """One co-simulation scenario: network, demand, horizon and checks."""
 

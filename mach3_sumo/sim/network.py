@@ -141,6 +141,31 @@ class Network:
         """Index into `routes[route].lanes` of the lane that holds arc length s [m] on each path."""
         return np.sum(self.lane_start[route] <= np.asarray(s)[:, None], axis=1) - 1
 
+    CORRIDOR_SPACING = 0.5
+    """Spacing of the corridor samples along each path [m]."""
+
+    @cached_property
+    def corridor(self) -> tuple[np.ndarray, np.ndarray]:
+        """Lateral range of the lanes beside each reference path: (lo, hi), each (paths, samples) [m],
+        at s = k * CORRIDOR_SPACING. At each s the path runs on one lane of an edge (a normal edge, or
+        inside a junction an internal edge whose lanes are parallel connections); the corridor spans that
+        edge's lanes, so lanes that do not exist beside the path, and the oncoming lanes, are outside."""
+        n_samples = int(np.ceil(np.max(self.paths.length) / self.CORRIDOR_SPACING)) + 1
+        s = np.arange(n_samples) * self.CORRIDOR_SPACING
+        lo = np.zeros((len(self.routes), n_samples))
+        hi = np.zeros((len(self.routes), n_samples))
+        for i, route in enumerate(self.routes):
+            bounds = []
+            for lane_id in route.lanes:
+                lane = self.net.getLane(lane_id)
+                widths = [la.getWidth() for la in lane.getEdge().getLanes()]
+                k = lane.getIndex()  # SUMO counts lanes from the right
+                bounds.append((-(widths[k] / 2 + sum(widths[:k])), widths[k] / 2 + sum(widths[k + 1 :])))
+            bounds = np.array(bounds)
+            lane = self.lane_on_path(np.full(n_samples, i), s)
+            lo[i], hi[i] = bounds[lane, 0], bounds[lane, 1]
+        return lo, hi
+
     @cached_property
     def drivable(self) -> shapely.Geometry:
         """Union of every lane (normal and internal) and junction polygon, prepared for fast queries."""

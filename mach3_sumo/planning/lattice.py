@@ -1,0 +1,338 @@
+"""MLL: a Frenet lattice planner in the manner of FRENETIX (paper §2.2, §3.2), batched over AVs.
+
+For each AV due a decision, with Frenet start state (s0, v0, a0, d0, dd0, ddd0) of its rear axle on its
+reference path and a waypoint (target lateral offset d_f, target speed v_f):
+
+  * lattice: N^t terminal times T in [t_min, t_max] x N^nu terminal positions Delta s in
+    [min(v_f, v0) t_min, max(v_f, v0) t_max] ahead of s0;
+  * longitudinal quintic s(t): s(0) = s0, s'(0) = v0, s''(0) = a0, s(T) = s0 + Delta s, s'(T) = v_f,
+    s''(T) = 0; lateral quintic d(t): d(0) = d0, d'(0) = dd0, d''(0) = ddd0, d(T) = d_f, d'(T) = 0,
+    d''(T) = 0; sampled every step over H steps and held after T (speed v_f, offset d_f);
+  * cost J = sum_t (s'(t) - v_f)^2 + sum_t (d(t) - d_f)^2 over the H + 1 samples (Frenet frame only);
+  * feasibility: 0 <= s' <= v_max, -decel_max <= s'' <= accel_max, |curvature| <= tan(delta_max) / L
+    (checked above 0.5 m/s, where the heading is defined), and the footprint inside the corridor of lanes
+    beside the path (`Network.corridor`), so a target lane that does not exist admits no trajectory. The
+    footprint is the body box at the rear axle's offset d, turned by the heading relative to the path.
+
+The cost needs no Cartesian conversion, so candidates are ranked by cost first and checked for
+feasibility in that order, stopping at the first feasible one: the argmin over the feasible set, usually
+after one or two checks. No feasible candidate means the waypoint has no valid trajectory (outcome WR).
+
+The per-AV loops are compiled with numba (no Python loop per AV or per candidate).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numba
+import numpy as np
+
+from ..config import PlannerConfig, VehicleConfig
+from ..geometry.frenet import PathSet
+
+# Columns of a planned trajectory, (N, H + 1, TRAJECTORY_FIELDS).
+X, Y, HEADING, SPEED, ACCEL, CURVATURE, S, D, S_DOT, D_DOT = range(10)
+TRAJECTORY_FIELDS = 10
+LOW_SPEED = 0.5
+"""Below this speed [m/s] the curvature limit is not checked (the path's heading is undefined at rest)."""
+
+
+class Plan(NamedTuple):
+    """Planned trajectories of a batch of AVs."""
+
+    valid: np.ndarray
+    """(N,) a feasible trajectory was found."""
+    trajectory: np.ndarray
+    """(N, H + 1, TRAJECTORY_FIELDS): x, y [m], heading [rad], speed [m/s], acceleration [m/s^2],
+    curvature [1/m], s, d [m], s', d' [m/s] of the rear axle at t = 0, dt, ..., H dt (NaN where invalid)."""
+    cost: np.ndarray
+    """(N,) J of the chosen candidate (inf where invalid)."""
+    candidate: np.ndarray
+    """(N,) index of the chosen candidate, terminal-time major (-1 where invalid)."""
+
+
+class FrenetState(NamedTuple):
+    """Frenet state of a batch of AVs' rear axles, each (N,)."""
+
+    s: np.ndarray
+    s_dot: np.ndarray
+    s_ddot: np.ndarray
+    d: np.ndarray
+    d_dot: np.ndarray
+    d_ddot: np.ndarray
+
+
+def frenet_state(paths: PathSet, path: np.ndarray, s: np.ndarray, d: np.ndarray, heading: np.ndarray,
+                 speed: np.ndarray, accel: np.ndarray) -> FrenetState:
+    """Frenet velocities from the Cartesian state: with dtheta the heading relative to the path,
+    s' = v cos(dtheta) / (1 - kappa d), d' = v sin(dtheta); accelerations a cos(dtheta), a sin(dtheta)
+    (the curvature terms of the accelerations are neglected)."""
+    _, path_heading = paths.to_cartesian(path, s, np.zeros_like(s))
+    relative = heading - path_heading
+    kappa = paths.curvature_at(path, s)
+    cos, sin = np.cos(relative), np.sin(relative)
+    return FrenetState(s, speed * cos / np.maximum(1.0 - kappa * d, 0.1), accel * cos, d, speed * sin, accel * sin)
+
+
+class LatticePlanner:
+    """Batched Frenet lattice planner on a network's reference paths.
+
+    Args:
+        paths: the reference paths (with curvature).
+        corridor: (lo, hi) lateral lane bounds per path, sampled every `corridor_spacing` m.
+        corridor_spacing: [m].
+        config, vehicle, step_length: lattice, limits and sampling step [s].
+    """
+
+    def __init__(self, paths: PathSet, corridor: tuple[np.ndarray, np.ndarray], corridor_spacing: float,
+                 config: PlannerConfig = PlannerConfig(), vehicle: VehicleConfig = VehicleConfig(),
+                 step_length: float = 0.1):
+        self.paths = paths
+        self.config = config
+        self.vehicle = vehicle
+        self.step_length = step_length
+        self.corridor_lo = np.ascontiguousarray(corridor[0])
+        self.corridor_hi = np.ascontiguousarray(corridor[1])
+        self.corridor_spacing = corridor_spacing
+        self.times = np.linspace(config.t_min, config.t_max, config.n_terminal_times)
+        self._limits = np.array([vehicle.max_speed, vehicle.max_accel, vehicle.max_decel,
+                                 np.tan(vehicle.max_steer) / vehicle.wheelbase, 0.5 * vehicle.width,
+                                 vehicle.rear_to_front, step_length, vehicle.rear_overhang])
+
+    @property
+    def n_candidates(self) -> int:
+        return self.config.n_terminal_times * self.config.n_terminal_positions
+
+    def plan(self, path: np.ndarray, state: FrenetState, d_target: np.ndarray, v_target: np.ndarray) -> Plan:
+        """Plan for each AV; see the module docstring."""
+        valid, traj, cost, candidate = _plan_batch(
+            *self._geometry(), self.corridor_lo, self.corridor_hi, self.corridor_spacing,
+            np.ascontiguousarray(path, dtype=np.int64), *(_f64(a) for a in state), _f64(d_target), _f64(v_target),
+            self.times, self.config.n_terminal_positions, self.config.horizon_steps, self._limits)
+        return Plan(valid, traj, cost, candidate)
+
+    def evaluate_all(self, path: np.ndarray, state: FrenetState, d_target: np.ndarray,
+                     v_target: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Cost and feasibility of every candidate of every AV, (N, candidates) each: the exhaustive
+        version of what `plan` does lazily (for tests and benchmarks)."""
+        costs, feasible = _evaluate_all(
+            *self._geometry(), self.corridor_lo, self.corridor_hi, self.corridor_spacing,
+            np.ascontiguousarray(path, dtype=np.int64), *(_f64(a) for a in state), _f64(d_target), _f64(v_target),
+            self.times, self.config.n_terminal_positions, self.config.horizon_steps, self._limits)
+        return costs, feasible
+
+    def _geometry(self):
+        p = self.paths
+        return p.points, p.tangent, p.seg_start, p.n_segments, p.curvature, p.seg_len
+
+
+def _f64(a) -> np.ndarray:
+    return np.ascontiguousarray(a, dtype=np.float64)
+
+
+# -- compiled kernels ------------------------------------------------------------------------------------
+@numba.njit(cache=True)
+def _quintic(p0, v0, a0, p1, v1, a1, T):
+    """Coefficients c0..c5 of the quintic with the given position, velocity, acceleration at 0 and T."""
+    T2 = T * T
+    T3 = T2 * T
+    T4 = T3 * T
+    T5 = T4 * T
+    h = p1 - p0 - v0 * T - 0.5 * a0 * T2
+    hv = v1 - v0 - a0 * T
+    ha = a1 - a0
+    c3 = (10.0 * h - 4.0 * hv * T + 0.5 * ha * T2) / T3
+    c4 = (-15.0 * h + 7.0 * hv * T - ha * T2) / T4
+    c5 = (6.0 * h - 3.0 * hv * T + 0.5 * ha * T2) / T5
+    return p0, v0, 0.5 * a0, c3, c4, c5
+
+
+@numba.njit(cache=True)
+def _eval(c, t):
+    """Position, velocity, acceleration of quintic coefficients c at time t."""
+    p = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))))
+    v = c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * (4.0 * c[4] + t * 5.0 * c[5])))
+    a = 2.0 * c[2] + t * (6.0 * c[3] + t * (12.0 * c[4] + t * 20.0 * c[5]))
+    return p, v, a
+
+
+@numba.njit(cache=True)
+def _sample(lon, lat, T, t, s_end, v_f, d_f):
+    """Frenet sample at t of a candidate, held after its terminal time T."""
+    if t <= T:
+        s, sd, sdd = _eval(lon, t)
+        d, dd, ddd = _eval(lat, t)
+    else:
+        s, sd, sdd = s_end + v_f * (t - T), v_f, 0.0
+        d, dd, ddd = d_f, 0.0, 0.0
+    return s, sd, sdd, d, dd, ddd
+
+
+@numba.njit(cache=True)
+def _segment(seg_start, n_seg, s):
+    lo, hi = 0, n_seg - 1
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        if seg_start[mid] <= s:
+            lo = mid
+        else:
+            hi = mid - 1
+    return lo
+
+
+@numba.njit(cache=True)
+def _path_curvature(seg_start, seg_len, curvature, n_seg, s):
+    j = _segment(seg_start, n_seg, s)
+    frac = min(max((s - seg_start[j]) / max(seg_len[j], 1e-12), 0.0), 1.0)
+    return (1.0 - frac) * curvature[j] + frac * curvature[j + 1], j
+
+
+@numba.njit(cache=True)
+def _corridor(lo_row, hi_row, spacing, s):
+    """Conservative corridor at s: the narrower of the two neighbouring samples."""
+    k = int(np.floor(s / spacing))
+    k0 = min(max(k, 0), len(lo_row) - 1)
+    k1 = min(max(k + 1, 0), len(lo_row) - 1)
+    return max(lo_row[k0], lo_row[k1]), min(hi_row[k0], hi_row[k1])
+
+
+@numba.njit(cache=True)
+def _feasible(lon, lat, T, s0, s_end, v_f, d_f, H, limits, seg_start, seg_len, curvature, n_seg,
+              lo_row, hi_row, spacing):
+    v_max, a_max, decel_max, kappa_max, half_width, reach, dt, rear_overhang = (
+        limits[0], limits[1], limits[2], limits[3], limits[4], limits[5], limits[6], limits[7])
+    eps = 1e-6
+    for n in range(H + 1):
+        s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, n * dt, s_end, v_f, d_f)
+        if sd < -eps or sd > v_max + eps or sdd < -decel_max - eps or sdd > a_max + eps:
+            return False
+        kappa_ref, _ = _path_curvature(seg_start, seg_len, curvature, n_seg, s0 + s)
+        speed2 = sd * sd + dd * dd
+        if speed2 > LOW_SPEED * LOW_SPEED:
+            # curvature of the (s, d) curve plus the path's own, to first order in kappa_ref d
+            kappa = (sd * ddd - dd * sdd) / speed2 ** 1.5 + kappa_ref / max(1.0 - kappa_ref * d, 0.1)
+            if abs(kappa) > kappa_max:
+                return False
+            relative = np.arctan2(dd, sd)
+        else:
+            relative = 0.0
+        # lateral reach of the body: rear axle at d, body from -rear_overhang to +reach along the heading
+        sin, cos = np.sin(relative), np.cos(relative)
+        left = max(reach * sin, -rear_overhang * sin) + half_width * cos
+        right = max(-reach * sin, rear_overhang * sin) + half_width * cos
+        lo, hi = _corridor(lo_row, hi_row, spacing, s0 + s)
+        if d - right < lo - eps or d + left > hi + eps:
+            return False
+    return True
+
+
+@numba.njit(cache=True)
+def _candidates(s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, dt):
+    """Coefficients (lon, lat), terminal times and costs of every candidate, terminal-time major."""
+    n_t = len(times)
+    count = n_t * n_pos
+    lon = np.empty((count, 6))
+    lat = np.empty((n_t, 6))
+    T_of = np.empty(count)
+    s_end = np.empty(count)
+    cost = np.empty(count)
+    lo = min(v_f, v0) * times[0]
+    hi = max(v_f, v0) * times[-1]
+    for j in range(n_t):
+        T = times[j]
+        lat[j] = _quintic(d0, dd0, ddd0, d_f, 0.0, 0.0, T)
+        lat_cost = 0.0
+        for n in range(H + 1):
+            t = n * dt
+            if t <= T:
+                d, _, _ = _eval(lat[j], t)
+                lat_cost += (d - d_f) ** 2
+        for k in range(n_pos):
+            ds = lo + (hi - lo) * k / max(n_pos - 1, 1)
+            c = j * n_pos + k
+            lon[c] = _quintic(0.0, v0, a0, ds, v_f, 0.0, T)
+            T_of[c] = T
+            s_end[c] = ds
+            lon_cost = 0.0
+            for n in range(H + 1):
+                t = n * dt
+                if t <= T:
+                    _, sd, _ = _eval(lon[c], t)
+                    lon_cost += (sd - v_f) ** 2
+            cost[c] = lon_cost + lat_cost
+    return lon, lat, T_of, s_end, cost
+
+
+@numba.njit(cache=True)
+def _plan_batch(points, tangent, seg_start, n_segments, curvature, seg_len, corridor_lo, corridor_hi, spacing,
+                path, s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, limits):
+    n = len(path)
+    dt = limits[6]
+    n_t = len(times)
+    valid = np.zeros(n, dtype=np.bool_)
+    traj = np.full((n, H + 1, 10), np.nan)
+    best_cost = np.full(n, np.inf)
+    best = np.full(n, -1, dtype=np.int64)
+    for i in range(n):
+        p = path[i]
+        lon, lat, T_of, s_end, cost = _candidates(s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i],
+                                                  times, n_pos, H, dt)
+        order = np.argsort(cost, kind="mergesort")  # stable: ties go to the lower index, as argmin
+        for c in order:
+            j = c // n_pos
+            if _feasible(lon[c], lat[j], T_of[c], s0[i], s_end[c], v_f[i], d_f[i], H, limits, seg_start[p],
+                         seg_len[p], curvature[p], n_segments[p], corridor_lo[p], corridor_hi[p], spacing):
+                valid[i] = True
+                best[i] = c
+                best_cost[i] = cost[c]
+                _fill(traj[i], lon[c], lat[j], T_of[c], s0[i], s_end[c], v_f[i], d_f[i], H, dt, points[p],
+                      tangent[p], seg_start[p], seg_len[p], curvature[p], n_segments[p])
+                break
+    return valid, traj, best_cost, best
+
+
+@numba.njit(cache=True)
+def _evaluate_all(points, tangent, seg_start, n_segments, curvature, seg_len, corridor_lo, corridor_hi, spacing,
+                  path, s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, limits):
+    n = len(path)
+    dt = limits[6]
+    count = len(times) * n_pos
+    costs = np.empty((n, count))
+    feasible = np.zeros((n, count), dtype=np.bool_)
+    for i in range(n):
+        p = path[i]
+        lon, lat, T_of, s_end, cost = _candidates(s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i],
+                                                  times, n_pos, H, dt)
+        costs[i] = cost
+        for c in range(count):
+            feasible[i, c] = _feasible(lon[c], lat[c // n_pos], T_of[c], s0[i], s_end[c], v_f[i], d_f[i], H,
+                                       limits, seg_start[p], seg_len[p], curvature[p], n_segments[p],
+                                       corridor_lo[p], corridor_hi[p], spacing)
+    return costs, feasible
+
+
+@numba.njit(cache=True)
+def _fill(out, lon, lat, T, s0, s_end, v_f, d_f, H, dt, points, tangent, seg_start, seg_len, curvature, n_seg):
+    """Cartesian trajectory of one candidate: rear-axle position, heading, speed, acceleration, curvature."""
+    relative = 0.0
+    for n in range(H + 1):
+        s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, n * dt, s_end, v_f, d_f)
+        kappa_ref, j = _path_curvature(seg_start, seg_len, curvature, n_seg, s0 + s)
+        along = s0 + s - seg_start[j]
+        tx, ty = tangent[j, 0], tangent[j, 1]
+        scale = max(1.0 - kappa_ref * d, 0.1)
+        speed2 = sd * sd + dd * dd
+        if speed2 > 1e-4:
+            relative = np.arctan2(dd, sd * scale)
+        out[n, 0] = points[j, 0] + along * tx - d * ty
+        out[n, 1] = points[j, 1] + along * ty + d * tx
+        out[n, 2] = (np.arctan2(ty, tx) + relative + np.pi) % (2.0 * np.pi) - np.pi
+        out[n, 3] = np.sqrt((sd * scale) ** 2 + dd * dd)
+        out[n, 4] = sdd * np.cos(relative) + ddd * np.sin(relative)
+        out[n, 5] = ((sd * ddd - dd * sdd) / speed2 ** 1.5 if speed2 > LOW_SPEED * LOW_SPEED else 0.0) \
+            + kappa_ref / scale
+        out[n, 6] = s0 + s
+        out[n, 7] = d
+        out[n, 8] = sd
+        out[n, 9] = dd
