@@ -107,12 +107,12 @@ def build_parser() -> argparse.ArgumentParser:
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from .evaluate import evaluate
     from .kpi import format_summary
-    from .policy.scripted import POLICIES
+    from .policy.scripted import POLICIES, make_policy
 
     if args.policy not in POLICIES:
         raise ConfigError(f"--policy: unknown policy {args.policy!r} (choose from {', '.join(POLICIES)})")
     config = _sim_config(args)
-    summary = evaluate(config, POLICIES[args.policy](), args.episodes, args.seed, args.out,
+    summary = evaluate(config, make_policy(args.policy), args.episodes, args.seed, args.out,
                        progress=not args.quiet)
     print(format_summary(summary))
     print(f"wrote {args.out / 'vehicles.csv'}, {args.out / 'episodes.csv'}, {args.out / 'summary.csv'}")

@@ -121,6 +121,13 @@ class CoSimulation:
             finished += self._end_all("timeout")
         return finished
 
+    def terminate(self, slots: np.ndarray, outcome: str) -> None:
+        """End active AVs now with `outcome` (the planner found no valid trajectory, say); their records
+        come back from the next `step()`."""
+        for k in np.asarray(slots).tolist():
+            if self.active[k]:
+                self._finish(int(k), outcome)
+
     def close(self) -> None:
         """Stop SUMO and drop the run's temporary files."""
         self.bridge.close()

@@ -9,7 +9,8 @@ reference path and a waypoint (target lateral offset d_f, target speed v_f):
     s''(T) = 0; lateral quintic d(t): d(0) = d0, d'(0) = dd0, d''(0) = ddd0, d(T) = d_f, d'(T) = 0,
     d''(T) = 0; sampled every step over H steps and held after T (speed v_f, offset d_f);
   * cost J = sum_t (s'(t) - v_f)^2 + sum_t (d(t) - d_f)^2 over the H + 1 samples (Frenet frame only);
-  * feasibility: 0 <= s' <= v_max, -decel_max <= s'' <= accel_max, |curvature| <= tan(delta_max) / L
+  * feasibility, after the start sample: s' >= 0, speed <= v_max, -decel_max <= s'' <= accel_max,
+    |curvature| <= tan(delta_max) / L
     (checked above 0.5 m/s, where the heading is defined), and the footprint inside the corridor of lanes
     beside the path (`Network.corridor`), so a target lane that does not exist admits no trajectory. The
     footprint is the body box at the rear axle's offset d, turned by the heading relative to the path.
@@ -67,11 +68,14 @@ def frenet_state(paths: PathSet, path: np.ndarray, s: np.ndarray, d: np.ndarray,
                  speed: np.ndarray, accel: np.ndarray) -> FrenetState:
     """Frenet velocities from the Cartesian state: with dtheta the heading relative to the path,
     s' = v cos(dtheta) / (1 - kappa d), d' = v sin(dtheta); accelerations a cos(dtheta), a sin(dtheta)
-    (the curvature terms of the accelerations are neglected)."""
+    (the curvature terms of the accelerations are neglected). Below LOW_SPEED a braking AV counts as
+    stopping (no deceleration left): the model clamps speed at 0, and a start that keeps braking at
+    standstill would leave every candidate reversing."""
     _, path_heading = paths.to_cartesian(path, s, np.zeros_like(s))
     relative = heading - path_heading
     kappa = paths.curvature_at(path, s)
     cos, sin = np.cos(relative), np.sin(relative)
+    accel = np.where(speed < LOW_SPEED, np.maximum(accel, 0.0), accel)
     return FrenetState(s, speed * cos / np.maximum(1.0 - kappa * d, 0.1), accel * cos, d, speed * sin, accel * sin)
 
 
@@ -203,11 +207,13 @@ def _feasible(lon, lat, T, s0, s_end, v_f, d_f, H, limits, seg_start, seg_len, c
     v_max, a_max, decel_max, kappa_max, half_width, reach, dt, rear_overhang = (
         limits[0], limits[1], limits[2], limits[3], limits[4], limits[5], limits[6], limits[7])
     eps = 1e-6
-    for n in range(H + 1):
+    for n in range(1, H + 1):  # the start sample is the AV's current state
         s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, n * dt, s_end, v_f, d_f)
-        if sd < -eps or sd > v_max + eps or sdd < -decel_max - eps or sdd > a_max + eps:
-            return False
         kappa_ref, _ = _path_curvature(seg_start, seg_len, curvature, n_seg, s0 + s)
+        scale = max(1.0 - kappa_ref * d, 0.1)
+        speed = np.sqrt((sd * scale) ** 2 + dd * dd)  # Cartesian speed of the rear axle
+        if sd < -eps or speed > v_max + 1e-3 or sdd < -decel_max - eps or sdd > a_max + eps:
+            return False
         speed2 = sd * sd + dd * dd
         if speed2 > LOW_SPEED * LOW_SPEED:
             # curvature of the (s, d) curve plus the path's own, to first order in kappa_ref d

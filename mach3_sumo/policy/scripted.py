@@ -50,5 +50,126 @@ class TrackPolicy:
         return steer, accel
 
 
-POLICIES = {"sumo": SumoPolicy, "track": TrackPolicy}
-"""Policy name -> class, for the CLI."""
+
+
+SPEED_STEP = 3.0
+"""Largest speed change [m/s] a scripted HLL asks of one plan: a quintic speed change over the longest
+terminal time (3 s) peaks at 1.875 dv / T of acceleration, so +3 m/s needs 1.9 m/s^2 and leaves room for a
+start that is still braking; asking
+for v_max from standstill would have no feasible trajectory (WR)."""
+
+
+def keep_lane(sim: CoSimulation, slots: np.ndarray, speeds: list[np.ndarray]) -> np.ndarray:
+    """(M, K, 2) keep-lane macro-actions for K target speeds [m/s] in order of preference."""
+    u_nu = np.clip(np.stack(speeds, axis=1) / sim.vehicle.max_speed, 0.0, 1.0)
+    return np.stack([np.full_like(u_nu, 0.5), u_nu], axis=-1)
+
+
+class CruiseHLL:
+    """Keep the lane and drive at v_max: u = (0.5, 1), ramping up from low speeds (at most SPEED_STEP
+    faster per plan); should that have no valid trajectory, hold the speed."""
+
+    name = "cruise"
+
+    def macro_actions(self, sim: CoSimulation, slots: np.ndarray) -> np.ndarray:
+        speed = sim.speed[slots]
+        return keep_lane(sim, slots, [speed + SPEED_STEP, speed])
+
+
+class YieldHLL:
+    """Keep the lane; slow down for a vehicle ahead, and give way at junctions by a first-come order.
+
+    * Queue: stop (u_nu = 0) for a vehicle ahead in the lane closer than length + `gap` + `headway` v.
+    * Junctions: every vehicle gets a key, its time to the entry of the next junction on its route
+      (distance / max(speed, 1 m/s); 0 once inside). Two vehicles conflict when, moving straight on at
+      max(speed, `probe_speed`), they would come within `clearance` m of each other within `horizon` s.
+      The ego gives way to every conflicting vehicle with a smaller key (ties: lower slot first). One
+      order for all, so the first vehicle always goes and the rule cannot deadlock; background cars,
+      whose route we do not know, count as inside the junction.
+    * Otherwise head for v_max as the cruise rule does; where a wish has no valid trajectory, settle for
+      a gentler speed change.
+    """
+
+    name = "yield"
+
+    def __init__(self, gap: float = 6.0, headway: float = 1.2, horizon: float = 3.0, clearance: float = 4.0,
+                 probe_speed: float = 4.0):
+        self.gap = gap
+        """Distance kept to a vehicle ahead beyond one length at standstill [m]."""
+        self.headway = headway
+        """Time gap kept to a vehicle ahead [s]."""
+        self.horizon = horizon
+        """Look-ahead of the conflict prediction [s]."""
+        self.clearance = clearance
+        """Centre distance below which two predicted positions conflict [m]."""
+        self.probe_speed = probe_speed
+        """Least speed assumed in the prediction, so that standing vehicles see their conflicts [m/s]."""
+        self._junctions: dict[int, np.ndarray] = {}
+
+    def _junction_keys(self, sim: CoSimulation, slots: np.ndarray) -> np.ndarray:
+        """Time [s] to the entry of the next junction on each AV's route (0 inside, inf past the last)."""
+        if not self._junctions or self._network is not sim.network:
+            self._network = sim.network
+            self._junctions = {}
+            for i, route in enumerate(sim.network.routes):
+                starts = np.array(route.lane_start + (np.inf,))
+                inside = np.array([lane.startswith(":") for lane in route.lanes])
+                self._junctions[i] = np.column_stack([starts[:-1][inside], starts[1:][inside]])
+        keys = np.full(len(slots), np.inf)
+        front = sim.s[slots] + sim.vehicle.rear_to_front
+        for n, k in enumerate(slots.tolist()):
+            stretches = self._junctions[int(sim.route[k])]
+            ahead = stretches[stretches[:, 1] > front[n]]
+            if len(ahead):
+                keys[n] = max(ahead[0, 0] - front[n], 0.0) / max(sim.speed[k], 1.0)
+        return keys
+
+    def macro_actions(self, sim: CoSimulation, slots: np.ndarray) -> np.ndarray:
+        active = np.flatnonzero(sim.active)
+        centres = sim.box_centres()
+        ego = centres[slots]
+        centre = np.concatenate([centres[active], sim.background_pose[:, :2]])
+        heading = np.concatenate([sim.heading[active], sim.background_pose[:, 2]])
+        speed = np.concatenate([sim.speed[active], sim.background_pose[:, 3]])
+        rank = np.concatenate([active, np.full(len(sim.background_pose), -1)])
+        key = np.concatenate([self._junction_keys(sim, active), np.zeros(len(sim.background_pose))])
+        ego_key = key[np.searchsorted(active, slots)]
+        same = slots[:, None] == rank[None]
+        # queue behind a vehicle ahead in the lane
+        rel = centre[None] - ego[:, None]
+        cos, sin = np.cos(sim.heading[slots])[:, None], np.sin(sim.heading[slots])[:, None]
+        ahead = rel[..., 0] * cos + rel[..., 1] * sin
+        beside = -rel[..., 0] * sin + rel[..., 1] * cos
+        limit = sim.vehicle.length + self.gap + self.headway * sim.speed[slots, None]
+        blocked = np.any(~same & (ahead > 0) & (ahead < limit) & (np.abs(beside) < 2.0), axis=1)
+        # junction conflicts, first come first served
+        probe = np.maximum(speed, self.probe_speed)
+        velocity = probe[:, None] * np.stack([np.cos(heading), np.sin(heading)], -1)
+        ego_velocity = velocity[np.searchsorted(active, slots)]
+        times = np.linspace(0.0, self.horizon, 16)[None, None, :, None]
+        ego_path = ego[:, None, None] + times * ego_velocity[:, None, None]
+        other_path = centre[None, :, None] + times * velocity[None, :, None]
+        conflict = ~same & (np.min(np.linalg.norm(ego_path - other_path, axis=-1), axis=2) < self.clearance)
+        before = (key[None] < ego_key[:, None]) | ((key[None] == ego_key[:, None]) & (rank[None] < slots[:, None]))
+        give_way = np.any(conflict & before & np.isfinite(ego_key)[:, None], axis=1)
+        speed_now = sim.speed[slots]
+        go = keep_lane(sim, slots, [speed_now + SPEED_STEP, speed_now, speed_now - SPEED_STEP, 0.0 * speed_now])
+        stop = keep_lane(sim, slots, [0.0 * speed_now, speed_now - SPEED_STEP, speed_now, speed_now])
+        return np.where((blocked | give_way)[:, None, None], stop, go)
+
+
+HLLS = {"cruise": CruiseHLL, "yield": YieldHLL}
+"""Scripted high-level policies driving the planner and tracker."""
+
+
+def make_policy(name: str):
+    """A co-simulation policy by name: `sumo`, `track`, or a scripted HLL on the planner and tracker."""
+    if name in HLLS:
+        from ..stack import HierarchicalDriver
+
+        return HierarchicalDriver(HLLS[name]())
+    return {"sumo": SumoPolicy, "track": TrackPolicy}[name]()
+
+
+POLICIES = ("cruise", "yield", "sumo", "track")
+"""Policy names the CLI accepts."""
