@@ -1,0 +1,89 @@
+"""LLL: Riccati gains against python-control's dlqr; closed-loop tracking of planned trajectories."""
+
+from __future__ import annotations
+
+import control
+import numpy as np
+import pytest
+
+from mach3_sumo.config import TrackerConfig, VehicleConfig
+from mach3_sumo.control.lqr import LqrTracker, linearise, riccati_gains
+from mach3_sumo.planning.lattice import LatticePlanner, frenet_state
+from mach3_sumo.vehicle import bicycle_step
+
+CAR = VehicleConfig()
+
+
+def test_time_invariant_gains_converge_to_dlqr():
+    """Straight line at 8 m/s: the linearised model is time-invariant and the finite-horizon Riccati
+    recursion must converge to the infinite-horizon solution, u = -K z with cross weight N = C'QD."""
+    tracker = LqrTracker()
+    A, B, C, D = linearise(np.array([0.0, 0.0, 0.3, 8.0]), np.array([0.0, 0.0]), tracker._params)
+    Q, R = tracker.Q, tracker.R
+    gains = riccati_gains(A, B, C, D, Q, R, horizon=400)
+    def sym(m):  # products like C'QC are symmetric up to rounding; dlqr insists on exactly
+        return 0.5 * (m + m.T)
+
+    K, _, _ = control.dlqr(A, B, sym(C.T @ Q @ C), sym(R + D.T @ Q @ D), C.T @ Q @ D)
+    np.testing.assert_allclose(gains[0], -K, rtol=1e-6, atol=1e-8)
+
+
+def test_short_horizon_gain_is_the_one_step_closed_form():
+    """With one step the gain is -(R' + B'P B)^-1 (B'P A + N'), P = C'QC (terminal), R' = R + D'QD."""
+    tracker = LqrTracker()
+    A, B, C, D = linearise(np.array([1.0, 2.0, -0.5, 5.0]), np.array([0.1, 0.5]), tracker._params)
+    Q, R = tracker.Q, tracker.R
+    P = C.T @ Q @ C
+    expected = -np.linalg.solve(R + D.T @ Q @ D + B.T @ P @ B, B.T @ P @ A + D.T @ Q @ C)
+    np.testing.assert_allclose(riccati_gains(A, B, C, D, Q, R, horizon=1)[0], expected, rtol=1e-9)
+
+
+def closed_loop(network, route_id, s_start, d_target, v_target, speed=8.0, steps=400):
+    """Plan every 4 steps and track every step on our bicycle model; errors to the plan [m]."""
+    planner = LatticePlanner(network.paths, network.corridor, network.CORRIDOR_SPACING)
+    tracker = LqrTracker(TrackerConfig())
+    path = np.array([network.route_index[route_id]])
+    xy, heading = network.paths.to_cartesian(path, np.array([s_start]), np.zeros(1))
+    x, y, th, v, a = xy[0, 0], xy[0, 1], heading[0], speed, 0.0
+    errors, segment, plan, m = [], None, None, 0
+    for k in range(steps):
+        f = network.paths.to_frenet(path, np.array([[x, y]]), segment)
+        segment = f.segment
+        if f.s[0] > network.paths.length[path[0]] - 12:
+            break
+        if k % 4 == 0:
+            state = frenet_state(network.paths, path, f.s, f.d, np.array([th]), np.array([v]), np.array([a]))
+            plan = planner.plan(path, state, np.array([d_target]), np.array([v_target]))
+            assert plan.valid[0]
+            m = 0
+        controls = tracker.track(np.array([[x, y, th, v]]), plan.trajectory[:, m : m + 5])
+        assert abs(controls.steer[0]) <= CAR.max_steer + 1e-12
+        assert -CAR.max_decel - 1e-12 <= controls.accel[0] <= CAR.max_accel + 1e-12
+        assert -1 <= controls.throttle[0] <= 1
+        out = bicycle_step(*(np.array([q]) for q in (x, y, th, v)), controls.steer, controls.accel, 0.1, CAR)
+        x, y, th, v, a = out.x[0], out.y[0], out.heading[0], out.speed[0], out.accel[0]
+        m += 1
+        target = plan.trajectory[0, m]
+        errors.append(np.hypot(x - target[0], y - target[1]))
+    final = network.paths.to_frenet(path, np.array([[x, y]]))
+    return np.array(errors), final
+
+
+@pytest.mark.parametrize("route_id,turn", [("r_E_in_N_out", "right turn"), ("r_E_in_S_out", "left turn")])
+def test_tracking_error_through_a_junction_turn_stays_under_15_cm(route_id, turn):
+    from mach3_sumo.sim.network import Network, resolve_net
+
+    errors, final = closed_loop(Network(resolve_net("intersection")), route_id, 60.0, 0.0, 6.0)
+    assert len(errors) > 200
+    assert errors.max() < 0.15, turn  # [m]
+    assert errors.mean() < 0.02
+    assert abs(final.d[0]) < 0.05
+
+
+def test_tracking_error_during_a_lane_change_stays_under_30_cm():
+    from mach3_sumo.sim.network import Network, resolve_net
+
+    errors, final = closed_loop(Network(resolve_net("intersection")), "r_E_in_W_out", 30.0, 3.5, 8.3, speed=8.3)
+    assert errors.max() < 0.30  # [m], the lattice's fastest lane change is abrupt
+    assert errors.mean() < 0.02
+    assert final.d[0] == pytest.approx(3.5, abs=0.05)

@@ -1,0 +1,88 @@
+"""MLL: the lattice's argmin, boundary conditions, infeasible waypoints, closed forms."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from mach3_sumo.planning.lattice import D, D_DOT, S, S_DOT, SPEED, FrenetState, LatticePlanner
+
+
+@pytest.fixture(scope="module")
+def planner(network):
+    return LatticePlanner(network.paths, network.corridor, network.CORRIDOR_SPACING)
+
+
+def states(n, rng, s=(10.0, 120.0), v=(0.0, 8.3), d=(-0.5, 0.5)):
+    return FrenetState(rng.uniform(*s, n), rng.uniform(*v, n), rng.uniform(-1, 1, n), rng.uniform(*d, n),
+                       rng.uniform(-0.5, 0.5, n), np.zeros(n))
+
+
+def test_chosen_trajectory_is_the_brute_force_argmin_over_the_feasible_lattice(planner, network):
+    rng = np.random.default_rng(0)
+    n = 60
+    path = rng.integers(0, len(network.routes), n)
+    state = states(n, rng)
+    d_target = rng.choice([0.0, 3.5, -3.5], n)
+    v_target = rng.uniform(0.0, 8.3, n)
+    plan = planner.plan(path, state, d_target, v_target)
+    costs, feasible = planner.evaluate_all(path, state, d_target, v_target)
+    assert costs.shape == (n, 17 * 17)
+    for i in range(n):
+        if feasible[i].any():
+            expected = int(np.argmin(np.where(feasible[i], costs[i], np.inf)))
+            assert plan.valid[i] and plan.candidate[i] == expected
+            assert plan.cost[i] == pytest.approx(costs[i, expected])
+        else:
+            assert not plan.valid[i] and plan.candidate[i] == -1
+    assert 0 < plan.valid.sum() < n  # both kinds of case occur
+
+
+def test_boundary_conditions_hold(planner):
+    state = FrenetState(*(np.array([x]) for x in (30.0, 6.0, 0.5, 0.2, 0.3, 0.0)))
+    plan = planner.plan(np.array([2]), state, np.array([3.5]), np.array([8.0]))
+    assert plan.valid[0]
+    traj = plan.trajectory[0]
+    np.testing.assert_allclose(traj[0, [S, S_DOT, D, D_DOT]], [30.0, 6.0, 0.2, 0.3], atol=1e-12)
+    terminal = int(np.ceil(planner.times[plan.candidate[0] // 17] / 0.1 - 1e-9))  # first sample at or after T
+    np.testing.assert_allclose(traj[terminal:, D], 3.5, atol=1e-9)  # reached and held
+    np.testing.assert_allclose(traj[terminal:, D_DOT], 0.0, atol=1e-9)
+    np.testing.assert_allclose(traj[terminal:, S_DOT], 8.0, atol=1e-9)
+    np.testing.assert_allclose(np.diff(traj[terminal:, S]), 0.8, atol=1e-9)  # 8 m/s held after T
+
+
+def test_a_lane_beyond_the_road_edge_has_no_valid_trajectory(planner, network):
+    # every bundled route's entry edge has its reference lane plus one more lane on one side only
+    for i, route in enumerate(network.routes):
+        missing = -3.5 if route.entry_lane == 0 else 3.5
+        plan = planner.plan(np.array([i, i]), FrenetState(*(np.array([x, x]) for x in (20.0, 8.0, 0.0, 0.0, 0.0, 0.0))),
+                            np.array([missing, -missing]), np.array([8.0, 8.0]))
+        assert not plan.valid[0], route.id
+        assert plan.valid[1], route.id  # the lane that exists is reachable
+
+
+def test_an_impossible_speed_change_has_no_valid_trajectory(planner):
+    # 0 -> 8.3 m/s: a quintic speed ramp over at most 3 s peaks at 1.875 * 8.3 / 3 = 5.2 m/s^2 > 3.06
+    still = FrenetState(*(np.array([x]) for x in (20.0, 0.0, 0.0, 0.0, 0.0, 0.0)))
+    assert not planner.plan(np.array([0]), still, np.array([0.0]), np.array([8.3])).valid[0]
+    assert planner.plan(np.array([0]), still, np.array([0.0]), np.array([4.0])).valid[0]
+
+
+def test_straight_road_closed_forms():
+    """A straight reference path: cruising at v_f is the zero-cost candidate; a lane change follows the
+    quintic d(t) = d0 + (d_f - d0)(10 tau^3 - 15 tau^4 + 6 tau^5), tau = t / T."""
+    from mach3_sumo.geometry.frenet import PathSet
+
+    paths = PathSet([np.array([[0.0, 0.0], [500.0, 0.0]])])
+    corridor = (np.full((1, 1001), -5.25), np.full((1, 1001), 5.25))
+    planner = LatticePlanner(paths, corridor, 0.5)
+    start = FrenetState(*(np.array([x]) for x in (10.0, 8.0, 0.0, 0.0, 0.0, 0.0)))
+    cruise = planner.plan(np.array([0]), start, np.array([0.0]), np.array([8.0]))
+    assert cruise.cost[0] == pytest.approx(0.0, abs=1e-12)
+    np.testing.assert_allclose(cruise.trajectory[0, :, SPEED], 8.0)
+    np.testing.assert_allclose(cruise.trajectory[0, :, S], 10.0 + 0.8 * np.arange(31))
+    change = planner.plan(np.array([0]), start, np.array([3.5]), np.array([8.0]))
+    T = planner.times[change.candidate[0] // 17]
+    t = np.arange(31) * 0.1
+    tau = np.minimum(t / T, 1.0)
+    np.testing.assert_allclose(change.trajectory[0, :, D], 3.5 * (10 * tau**3 - 15 * tau**4 + 6 * tau**5), atol=1e-9)

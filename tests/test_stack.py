@@ -1,0 +1,47 @@
+"""The hierarchical stack in SUMO: the planner keeps AVs on the road; yielding collides less."""
+
+from __future__ import annotations
+
+import collections
+
+import numpy as np
+import pytest
+
+from mach3_sumo.config import SimConfig
+from mach3_sumo.cosim import CoSimulation
+from mach3_sumo.evaluate import run_episode
+from mach3_sumo.policy.scripted import make_policy
+from mach3_sumo.stack import waypoint
+
+
+def outcomes(net, policy, horizon=1000, seed=0):
+    driver = make_policy(policy)
+    sim = CoSimulation(SimConfig(net=net, horizon=horizon), sumo_driven=False)
+    try:
+        return collections.Counter(r.outcome for r in run_episode(sim, driver, seed)), driver
+    finally:
+        sim.close()
+
+
+def test_waypoint_follows_the_paper_lane_formula():
+    u = np.array([[0.1, 0.0], [0.5, 0.5], [0.9, 1.0], [0.2, 0.25]])
+    d = np.array([0.2, 3.4, 0.0, 3.6])  # lanes 0, 1, 0, 1 from the reference lane
+    d_f, v_f = waypoint(u, d, 3.5, 8.3)
+    np.testing.assert_allclose(d_f, [-3.5, 3.5, 3.5, 0.0])
+    np.testing.assert_allclose(v_f, [0.0, 4.15, 8.3, 2.075])
+
+
+@pytest.mark.parametrize("net", ["roundabout", "intersection"])
+def test_cruise_stays_on_the_road_and_collides_at_conflict_points(net):
+    counts, _ = outcomes(net, "cruise")
+    assert counts["offroad"] == 0
+    assert counts["no_trajectory"] == 0
+    assert counts["success"] > 0
+    assert counts["collision"] > 0
+
+
+def test_yield_collides_less_than_cruise():
+    cruise, _ = outcomes("roundabout", "cruise")
+    yielding, _ = outcomes("roundabout", "yield")
+    assert yielding["collision"] < cruise["collision"] / 2
+    assert yielding["success"] > 0
