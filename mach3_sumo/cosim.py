@@ -81,6 +81,11 @@ class CoSimulation:
         self._next_id = 0
         self._finished: list[VehicleRecord] = []
         self._slot_of: dict[str, int] = {}
+        self._pending_route: dict[str, int] = {}
+        self._finished_slots: dict[str, int] = {}
+        self.finished_slots: dict[str, int] = {}
+        """Slot of each AV whose record the last `step()` returned; the slot keeps that AV's final pose
+        until the next step."""
 
     # -- episode ------------------------------------------------------------------------------------------
     def reset(self, seed: int) -> None:
@@ -96,6 +101,7 @@ class CoSimulation:
         self.sumo_collision_reports = 0
         self._next_id = 0
         self._slot_of.clear()
+        self._pending_route.clear()
         for placement in self.demand.reset_placements(self.n_agents, self._rng):
             self._queue(placement)
         self.bridge.step()
@@ -110,15 +116,17 @@ class CoSimulation:
         """One primitive step with per-slot steering [rad] and acceleration [m/s^2] (ignored for
         SUMO-driven AVs and for inactive slots); returns the records of the AVs that finished in it."""
         moved = self.active.copy()
+        self._park(np.flatnonzero(~moved))  # AVs that finished last step kept their pose until now
         if not self.sumo_driven and moved.any():
             self._drive(moved, steer, accel)
         self.bridge.step()
         self.step_count += 1
         self._sync_with_sumo(moved)
         self._check()
-        finished, self._finished = self._finished, []
         if self.done:
-            finished += self._end_all("timeout")
+            self._end_all("timeout")
+        finished, self._finished = self._finished, []
+        self.finished_slots, self._finished_slots = self._finished_slots, {}
         return finished
 
     def terminate(self, slots: np.ndarray, outcome: str) -> None:
@@ -145,7 +153,7 @@ class CoSimulation:
     # -- internals -----------------------------------------------------------------------------------------
     # Every slot is computed every step (arrays of N, no gathers); an inactive slot is parked far outside
     # the network, 20 m from the next one, so it never collides, and its results are masked out.
-    def _park(self, k: int | np.ndarray) -> None:
+    def _park(self, k: np.ndarray) -> None:
         self.x[k] = PARK_XY[0] + 20.0 * np.asarray(k)
         self.y[k] = PARK_XY[1]
         self.speed[k] = 0.0
@@ -227,6 +235,7 @@ class CoSimulation:
     def _enter(self, k: int) -> None:
         """SUMO inserted the AV of slot k: start tracking it from SUMO's pose."""
         vid = self.vehicle_id[k]
+        self.route[k] = self._pending_route.pop(vid)
         x, y, angle, speed = self.bridge.pose(vid)
         heading = float(from_sumo_angle(angle))
         rear = offset_along(np.array([x]), np.array([y]), np.array([heading]), -self.vehicle.rear_to_front)[0]
@@ -276,8 +285,8 @@ class CoSimulation:
     def _finish(self, k: int, outcome: str, in_sumo: bool = True) -> None:
         """Close slot k with `outcome`, take the AV out of SUMO and queue a replacement."""
         self._finished.append(self._record(k, outcome))
-        self.active[k] = False
-        self._park(k)
+        self._finished_slots[str(self.vehicle_id[k])] = k
+        self.active[k] = False  # the slot keeps the final pose (for a last observation) until the next step
         vid = self.vehicle_id[k]
         if in_sumo:
             self.bridge.remove_vehicle(vid)
@@ -286,11 +295,11 @@ class CoSimulation:
         if not self.done:
             self._queue(self.demand.reinsertion(self._rng), slot=k)
 
-    def _end_all(self, outcome: str) -> list[VehicleRecord]:
-        records = [self._record(int(k), outcome) for k in np.flatnonzero(self.active)]
+    def _end_all(self, outcome: str) -> None:
+        for k in np.flatnonzero(self.active).tolist():
+            self._finished.append(self._record(k, outcome))
+            self._finished_slots[str(self.vehicle_id[k])] = k
         self.active[:] = False
-        self._park(np.arange(len(self.active)))
-        return records
 
     def _record(self, k: int, outcome: str) -> VehicleRecord:
         steps = int(self.steps[k])
@@ -310,7 +319,7 @@ class CoSimulation:
         vid = f"av{self._next_id}"
         self._next_id += 1
         self.vehicle_id[slot] = vid
-        self.route[slot] = placement.route
+        self._pending_route[vid] = placement.route  # the slot keeps its finished AV's route until insertion
         self._slot_of[vid] = slot
         self.bridge.add_vehicle(vid, self.network.routes[placement.route].id, AV_TYPE, placement.lane,
                                 placement.pos, placement.speed)

@@ -104,25 +104,12 @@ class YieldHLL:
         """Centre distance below which two predicted positions conflict [m]."""
         self.probe_speed = probe_speed
         """Least speed assumed in the prediction, so that standing vehicles see their conflicts [m/s]."""
-        self._junctions: dict[int, np.ndarray] = {}
 
-    def _junction_keys(self, sim: CoSimulation, slots: np.ndarray) -> np.ndarray:
+    @staticmethod
+    def _junction_keys(sim: CoSimulation, slots: np.ndarray) -> np.ndarray:
         """Time [s] to the entry of the next junction on each AV's route (0 inside, inf past the last)."""
-        if not self._junctions or self._network is not sim.network:
-            self._network = sim.network
-            self._junctions = {}
-            for i, route in enumerate(sim.network.routes):
-                starts = np.array(route.lane_start + (np.inf,))
-                inside = np.array([lane.startswith(":") for lane in route.lanes])
-                self._junctions[i] = np.column_stack([starts[:-1][inside], starts[1:][inside]])
-        keys = np.full(len(slots), np.inf)
-        front = sim.s[slots] + sim.vehicle.rear_to_front
-        for n, k in enumerate(slots.tolist()):
-            stretches = self._junctions[int(sim.route[k])]
-            ahead = stretches[stretches[:, 1] > front[n]]
-            if len(ahead):
-                keys[n] = max(ahead[0, 0] - front[n], 0.0) / max(sim.speed[k], 1.0)
-        return keys
+        distance = sim.network.distance_to_junction(sim.route[slots], sim.s[slots] + sim.vehicle.rear_to_front)
+        return distance / np.maximum(sim.speed[slots], 1.0)
 
     def macro_actions(self, sim: CoSimulation, slots: np.ndarray) -> np.ndarray:
         active = np.flatnonzero(sim.active)

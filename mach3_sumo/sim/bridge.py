@@ -45,6 +45,10 @@ CO_SIMULATION_OPTIONS = (
 )
 
 
+_libsumo_owner = None
+"""The bridge holding this process's one libsumo simulation, if any."""
+
+
 class BridgeError(RuntimeError):
     """SUMO could not be started or refused a command; the message says why."""
 
@@ -81,7 +85,8 @@ class SumoBridge:
             backend = "traci"
         self.backend = backend
         self.gui = gui
-        self.api = libsumo if backend == "libsumo" else traci
+        self.api = libsumo  # a traci connection once started with the traci backend
+        self._label = f"mach3-{id(self)}"  # each traci bridge has its own SUMO process and connection
         self._running = False
         self._subscribed: set[str] = set()
         self.departed: tuple[str, ...] = ()
@@ -98,12 +103,21 @@ class SumoBridge:
                    *CO_SIMULATION_OPTIONS]
         if self.gui:
             options += ["--start", "--quit-on-end"]
+        global _libsumo_owner
         try:
             if self._running:
                 self.api.load(options)
+            elif self.backend == "libsumo":
+                if _libsumo_owner is not None:
+                    raise BridgeError("libsumo runs one simulation per process and one is running here: "
+                                      "close it, use backend='traci', or use another process")
+                self.api.start([sumo_binary("sumo"), *options])
+                _libsumo_owner = self
+                self._running = True
             else:
                 binary = sumo_binary("sumo-gui" if self.gui else "sumo")
-                self.api.start([binary, *options])
+                traci.start([binary, *options], label=self._label)
+                self.api = traci.getConnection(self._label)
                 self._running = True
         except (libsumo.TraCIException, traci.exceptions.TraCIException,
                 traci.exceptions.FatalTraCIError) as error:
@@ -114,11 +128,14 @@ class SumoBridge:
 
     def close(self) -> None:
         """Stop SUMO (safe to call twice)."""
+        global _libsumo_owner
         if self._running:
             try:
                 self.api.close()
             finally:
                 self._running = False
+                if _libsumo_owner is self:
+                    _libsumo_owner = None
 
     def __enter__(self) -> "SumoBridge":
         return self

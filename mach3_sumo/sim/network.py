@@ -141,6 +141,28 @@ class Network:
         """Index into `routes[route].lanes` of the lane that holds arc length s [m] on each path."""
         return np.sum(self.lane_start[route] <= np.asarray(s)[:, None], axis=1) - 1
 
+    @cached_property
+    def junction_stretches(self) -> list[np.ndarray]:
+        """Per route, (J, 2) arc lengths [m] at which its path enters and leaves each junction (runs on
+        internal lanes)."""
+        stretches = []
+        for route in self.routes:
+            starts = np.array(route.lane_start + (np.inf,))
+            inside = np.array([lane.startswith(":") for lane in route.lanes])
+            stretches.append(np.column_stack([starts[:-1][inside], starts[1:][inside]]))
+        return stretches
+
+    def distance_to_junction(self, route: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """Distance [m] from arc length s to the entry of the next junction on each route (0 inside one,
+        inf past the last)."""
+        out = np.full(len(route), np.inf)
+        for n, (r, x) in enumerate(zip(np.asarray(route).tolist(), np.asarray(s, dtype=float).tolist())):
+            ahead = self.junction_stretches[r]
+            ahead = ahead[ahead[:, 1] > x]
+            if len(ahead):
+                out[n] = max(ahead[0, 0] - x, 0.0)
+        return out
+
     CORRIDOR_SPACING = 0.5
     """Spacing of the corridor samples along each path [m]."""
 
