@@ -114,10 +114,10 @@ def riccati_gains(A, B, C, D, Q, R, horizon: int) -> np.ndarray:
 
 # -- compiled kernels ------------------------------------------------------------------------------------
 @numba.njit(cache=True, fastmath=True)
-def _step(z, u, params):
-    """The kinematic bicycle of vehicle.py for one state (speed kept in [0, v_max])."""
+def _step_into(z, u, params, out):
+    """The kinematic bicycle of vehicle.py for one state (speed kept in [0, v_max]), into `out`."""
     dt, L, v_max = params[0], params[1], params[5]
-    x, y, theta, v = z[0], z[1], z[2], z[3]
+    theta, v = z[2], z[3]
     a = u[1]
     v_end = min(max(v + a * dt, 0.0), v_max)
     change = v_end - v
@@ -125,33 +125,44 @@ def _step(z, u, params):
     turn = distance * np.tan(u[0]) / L
     half = 0.5 * turn
     chord = distance * (np.sin(half) / half if half != 0.0 else 1.0)
-    out = np.empty(4)
-    out[0] = x + chord * np.cos(theta + half)
-    out[1] = y + chord * np.sin(theta + half)
+    out[0] = z[0] + chord * np.cos(theta + half)
+    out[1] = z[1] + chord * np.sin(theta + half)
     out[2] = theta + turn
     out[3] = v_end
+
+
+@numba.njit(cache=True, fastmath=True)
+def _step(z, u, params):
+    out = np.empty(4)
+    _step_into(z, u, params, out)
     return out
 
 
 @numba.njit(cache=True, fastmath=True)
-def _outputs(z, u, params):
+def _outputs_into(z, u, params, out):
     L = params[1]
     theta, v = z[2], z[3]
     tan = np.tan(u[0])
     omega = v * tan / L
     c, s = np.cos(theta), np.sin(theta)
-    out = np.empty(9)
     out[0], out[1], out[2] = z[0], z[1], theta
     out[3], out[4], out[5] = v * c, v * s, omega
     out[6] = u[1] * c - v * omega * s
     out[7] = u[1] * s + v * omega * c
     out[8] = u[1] * tan / L
+
+
+@numba.njit(cache=True, fastmath=True)
+def _outputs(z, u, params):
+    out = np.empty(9)
+    _outputs_into(z, u, params, out)
     return out
 
 
 @numba.njit(cache=True, fastmath=True)
-def _linearise(z, u, params):
-    """Analytic Jacobians of _step and _outputs (speed saturation ignored: the tracker then asks for
+def _linearise_into(z, u, params, A, B, C, D):
+    """Analytic Jacobians of _step and _outputs into A (4x4), B (4x2), C (9x4), D (9x2); entries that are
+    structurally zero must be zero on entry (speed saturation is ignored: the tracker then asks for
     accelerations that get clipped, rather than thinking it has no authority)."""
     dt, L = params[0], params[1]
     theta, v = z[2], z[3]
@@ -174,83 +185,48 @@ def _linearise(z, u, params):
     h_d = 0.5 * distance * sec2 / L
     c_l = sinc + distance * dsinc * h_l
     c_d = distance * dsinc * h_d
-    A = np.eye(4)
+    dx_l = c_l * cphi - chord * sphi * h_l  # d(x')/d(distance)
+    dy_l = c_l * sphi + chord * cphi * h_l
+    for i in range(4):
+        A[i, i] = 1.0
     A[0, 2] = -chord * sphi
     A[1, 2] = chord * cphi
-    # via distance: d(distance)/dv = dt
-    A[0, 3] = (c_l * cphi - chord * sphi * h_l) * dt
-    A[1, 3] = (c_l * sphi + chord * cphi * h_l) * dt
-    A[2, 3] = 2.0 * h_l * dt
-    B = np.zeros((4, 2))
+    A[0, 3], A[1, 3], A[2, 3] = dx_l * dt, dy_l * dt, 2.0 * h_l * dt  # d(distance)/dv = dt
     B[0, 0] = c_d * cphi - chord * sphi * h_d
     B[1, 0] = c_d * sphi + chord * cphi * h_d
     B[2, 0] = 2.0 * h_d
     l_a = 0.5 * dt * dt  # d(distance)/da
-    B[0, 1] = (c_l * cphi - chord * sphi * h_l) * l_a
-    B[1, 1] = (c_l * sphi + chord * cphi * h_l) * l_a
-    B[2, 1] = 2.0 * h_l * l_a
-    B[3, 1] = dt
+    B[0, 1], B[1, 1], B[2, 1], B[3, 1] = dx_l * l_a, dy_l * l_a, 2.0 * h_l * l_a, dt
+    _output_jacobian_into(z, u, params, C, D)
+
+
+@numba.njit(cache=True, fastmath=True)
+def _output_jacobian_into(z, u, params, C, D):
+    """C = dg/dz and D = dg/du alone (the terminal stage has no dynamics)."""
+    L = params[1]
+    theta, v = z[2], z[3]
+    a = u[1]
+    tan = np.tan(u[0])
+    sec2 = 1.0 + tan * tan
     c, s = np.cos(theta), np.sin(theta)
     k = tan / L
-    C = np.zeros((9, 4))
     C[0, 0] = C[1, 1] = C[2, 2] = 1.0
     C[3, 2], C[3, 3] = -v * s, c
     C[4, 2], C[4, 3] = v * c, s
     C[5, 3] = k
     C[6, 2], C[6, 3] = -a * s - v * v * k * c, -2.0 * v * k * s
     C[7, 2], C[7, 3] = a * c - v * v * k * s, 2.0 * v * k * c
-    D = np.zeros((9, 2))
     D[5, 0] = v * sec2 / L
     D[6, 0], D[6, 1] = -v * v * sec2 / L * s, c
     D[7, 0], D[7, 1] = v * v * sec2 / L * c, s
     D[8, 0], D[8, 1] = a * sec2 / L, k
+
+
+@numba.njit(cache=True, fastmath=True)
+def _linearise(z, u, params):
+    A, B, C, D = np.zeros((4, 4)), np.zeros((4, 2)), np.zeros((9, 4)), np.zeros((9, 2))
+    _linearise_into(z, u, params, A, B, C, D)
     return A, B, C, D
-
-
-@numba.njit(cache=True, fastmath=True)
-def _mul(a, b):
-    """a @ b for small matrices, without a BLAS call (its overhead dwarfs 4 x 4 arithmetic)."""
-    n, m, p = a.shape[0], a.shape[1], b.shape[1]
-    out = np.zeros((n, p))
-    for i in range(n):
-        for k in range(m):
-            aik = a[i, k]
-            for j in range(p):
-                out[i, j] += aik * b[k, j]
-    return out
-
-
-@numba.njit(cache=True, fastmath=True)
-def _tmul(a, b):
-    """a.T @ b for small matrices."""
-    n, m, p = a.shape[1], a.shape[0], b.shape[1]
-    out = np.zeros((n, p))
-    for k in range(m):
-        for i in range(n):
-            aki = a[k, i]
-            for j in range(p):
-                out[i, j] += aki * b[k, j]
-    return out
-
-
-@numba.njit(cache=True, fastmath=True)
-def _tvec(a, x):
-    """a.T @ x."""
-    out = np.zeros(a.shape[1])
-    for k in range(a.shape[0]):
-        for i in range(a.shape[1]):
-            out[i] += a[k, i] * x[k]
-    return out
-
-
-@numba.njit(cache=True, fastmath=True)
-def _vec(a, x):
-    """a @ x."""
-    out = np.zeros(a.shape[0])
-    for i in range(a.shape[0]):
-        for k in range(a.shape[1]):
-            out[i] += a[i, k] * x[k]
-    return out
 
 
 @numba.njit(cache=True, fastmath=True)
@@ -261,37 +237,106 @@ def _backward(A, B, C, D, e, du, q, r):
     terminal: (e_N + C_N dz)' Q (...). Returns K (N, 2, 4) and k (N, 2): dv_n = k_n + K_n dz_n.
     """
     N = A.shape[0]
-    QC = C[N] * q[:, None]
-    Vzz = _tmul(C[N], QC)
-    Vz = _tvec(C[N], q * e[N])
     K = np.empty((N, 2, 4))
     k = np.empty((N, 2))
-    for n in range(N - 1, -1, -1):
-        QC = C[n] * q[:, None]
-        QD = D[n] * q[:, None]
-        Qe = q * e[n]
-        VA = _mul(Vzz, A[n])
-        VB = _mul(Vzz, B[n])
-        Qz = _tvec(C[n], Qe) + _tvec(A[n], Vz)
-        Qu = _tvec(D[n], Qe) + r * du[n] + _tvec(B[n], Vz)
-        Qzz = _tmul(C[n], QC) + _tmul(A[n], VA)
-        Quu = _tmul(D[n], QD) + _tmul(B[n], VB)
-        Quu[0, 0] += r[0]
-        Quu[1, 1] += r[1]
-        Quz = _tmul(D[n], QC) + _tmul(B[n], VA)
-        det = Quu[0, 0] * Quu[1, 1] - Quu[0, 1] * Quu[1, 0]
-        inv = np.empty((2, 2))
-        inv[0, 0], inv[1, 1] = Quu[1, 1] / det, Quu[0, 0] / det
-        inv[0, 1], inv[1, 0] = -Quu[0, 1] / det, -Quu[1, 0] / det
-        Kn = -_mul(inv, Quz)
-        kn = -_vec(inv, Qu)
-        K[n] = Kn
-        k[n] = kn
-        QuuK = _mul(Quu, Kn)
-        Vz = Qz + _tvec(Kn, _vec(Quu, kn)) + _tvec(Kn, Qu) + _tvec(Quz, kn)
-        Vzz = Qzz + _tmul(Kn, QuuK) + _tmul(Kn, Quz) + _tmul(Quz, Kn)
-        Vzz = 0.5 * (Vzz + Vzz.T)
+    _backward_into(A, B, C, D, e, du, q, r, K, k)
     return K, k
+
+
+@numba.njit(cache=True, fastmath=True)
+def _backward_into(A, B, C, D, e, du, q, r, K, k):
+    """_backward writing K and k in place, with fixed-size scratch (no allocation per stage)."""
+    N = A.shape[0]
+    Vzz = np.zeros((4, 4))
+    Vz = np.zeros(4)
+    for i in range(4):
+        for j in range(4):
+            acc = 0.0
+            for m in range(9):
+                acc += C[N, m, i] * q[m] * C[N, m, j]
+            Vzz[i, j] = acc
+        acc = 0.0
+        for m in range(9):
+            acc += C[N, m, i] * q[m] * e[N, m]
+        Vz[i] = acc
+    VA = np.empty((4, 4))
+    VB = np.empty((4, 2))
+    Qz = np.empty(4)
+    Qu = np.empty(2)
+    Qzz = np.empty((4, 4))
+    Quu = np.empty((2, 2))
+    Quz = np.empty((2, 4))
+    Vzz_new = np.empty((4, 4))
+    for n in range(N - 1, -1, -1):
+        An, Bn, Cn, Dn = A[n], B[n], C[n], D[n]
+        for i in range(4):  # VA = Vzz A, VB = Vzz B
+            for j in range(4):
+                acc = 0.0
+                for m in range(4):
+                    acc += Vzz[i, m] * An[m, j]
+                VA[i, j] = acc
+            for j in range(2):
+                acc = 0.0
+                for m in range(4):
+                    acc += Vzz[i, m] * Bn[m, j]
+                VB[i, j] = acc
+        for i in range(4):
+            acc = 0.0
+            for m in range(9):
+                acc += Cn[m, i] * q[m] * e[n, m]
+            for m in range(4):
+                acc += An[m, i] * Vz[m]
+            Qz[i] = acc
+            for j in range(4):
+                acc = 0.0
+                for m in range(9):
+                    acc += Cn[m, i] * q[m] * Cn[m, j]
+                for m in range(4):
+                    acc += An[m, i] * VA[m, j]
+                Qzz[i, j] = acc
+        for i in range(2):
+            acc = r[i] * du[n, i]
+            for m in range(9):
+                acc += Dn[m, i] * q[m] * e[n, m]
+            for m in range(4):
+                acc += Bn[m, i] * Vz[m]
+            Qu[i] = acc
+            for j in range(2):
+                acc = r[i] if i == j else 0.0
+                for m in range(9):
+                    acc += Dn[m, i] * q[m] * Dn[m, j]
+                for m in range(4):
+                    acc += Bn[m, i] * VB[m, j]
+                Quu[i, j] = acc
+            for j in range(4):
+                acc = 0.0
+                for m in range(9):
+                    acc += Dn[m, i] * q[m] * Cn[m, j]
+                for m in range(4):
+                    acc += Bn[m, i] * VA[m, j]
+                Quz[i, j] = acc
+        det = Quu[0, 0] * Quu[1, 1] - Quu[0, 1] * Quu[1, 0]
+        i00, i11, i01, i10 = Quu[1, 1] / det, Quu[0, 0] / det, -Quu[0, 1] / det, -Quu[1, 0] / det
+        for j in range(4):
+            K[n, 0, j] = -(i00 * Quz[0, j] + i01 * Quz[1, j])
+            K[n, 1, j] = -(i10 * Quz[0, j] + i11 * Quz[1, j])
+        k[n, 0] = -(i00 * Qu[0] + i01 * Qu[1])
+        k[n, 1] = -(i10 * Qu[0] + i11 * Qu[1])
+        # V = Q_z + K' Quu k + K' Qu + Quz' k ;  Vzz = Qzz + K' Quu K + K' Quz + Quz' K
+        Kn, kn = K[n], k[n]
+        quu_k0 = Quu[0, 0] * kn[0] + Quu[0, 1] * kn[1]
+        quu_k1 = Quu[1, 0] * kn[0] + Quu[1, 1] * kn[1]
+        for i in range(4):
+            Vz[i] = (Qz[i] + Kn[0, i] * (quu_k0 + Qu[0]) + Kn[1, i] * (quu_k1 + Qu[1])
+                     + Quz[0, i] * kn[0] + Quz[1, i] * kn[1])
+            quu_K0 = Quu[0, 0] * Kn[0, i] + Quu[0, 1] * Kn[1, i]
+            quu_K1 = Quu[1, 0] * Kn[0, i] + Quu[1, 1] * Kn[1, i]
+            for j in range(4):
+                Vzz_new[j, i] = (Qzz[j, i] + Kn[0, j] * (quu_K0 + Quz[0, i]) + Kn[1, j] * (quu_K1 + Quz[1, i])
+                                 + Quz[0, j] * Kn[0, i] + Quz[1, j] * Kn[1, i])
+        for i in range(4):
+            for j in range(4):
+                Vzz[i, j] = 0.5 * (Vzz_new[i, j] + Vzz_new[j, i])
 
 
 @numba.njit(cache=True, fastmath=True)
@@ -312,41 +357,53 @@ def _track_batch(state, y_ref, u_ref, q, r, params, iterations, tolerance):
     steer = np.empty(n_agents)
     accel = np.empty(n_agents)
     used = np.zeros(n_agents, dtype=np.int64)
+    # workspace shared by every agent; the Jacobians' structural zeros stay zero
+    A = np.zeros((N, 4, 4))
+    B = np.zeros((N, 4, 2))
+    C = np.zeros((N + 1, 9, 4))
+    D = np.zeros((N + 1, 9, 2))
+    e = np.empty((N + 1, 9))
+    du = np.empty((N, 2))
+    K = np.empty((N, 2, 4))
+    k = np.empty((N, 2))
+    z = np.empty((N + 1, 4))
+    z_new = np.empty((N + 1, 4))
+    u = np.empty((N, 2))
+    u_new = np.empty((N, 2))
     for i in range(n_agents):
         # initial guess: the nominal inputs, rolled out from the current state
-        u = u_ref[i, :N].copy()
-        z = np.empty((N + 1, 4))
         z[0] = state[i]
         for n in range(N):
+            u[n] = u_ref[i, n]
             _clip_input(u[n], params)
-            z[n + 1] = _step(z[n], u[n], params)
+            _step_into(z[n], u[n], params, z[n + 1])
         for it in range(iterations):
-            A = np.empty((N, 4, 4))
-            B = np.empty((N, 4, 2))
-            C = np.empty((N + 1, 9, 4))
-            D = np.empty((N + 1, 9, 2))
-            e = np.empty((N + 1, 9))
-            du = np.empty((N, 2))
             for n in range(N + 1):
                 un = u[n] if n < N else u_ref[i, N]
-                An, Bn, Cn, Dn = _linearise(z[n], un, params)
                 if n < N:
-                    A[n], B[n] = An, Bn
-                    du[n] = un - u_ref[i, n]
-                C[n], D[n] = Cn, Dn
-                e[n] = _outputs(z[n], un, params) - y_ref[i, n]
+                    _linearise_into(z[n], un, params, A[n], B[n], C[n], D[n])
+                    du[n, 0] = un[0] - u_ref[i, n, 0]
+                    du[n, 1] = un[1] - u_ref[i, n, 1]
+                else:
+                    _output_jacobian_into(z[n], un, params, C[n], D[n])
+                _outputs_into(z[n], un, params, e[n])
+                for m in range(9):
+                    e[n, m] -= y_ref[i, n, m]
                 e[n, 2] = _wrap(e[n, 2])
-            K, k = _backward(A, B, C, D, e, du, q, r)
-            z_new = np.empty((N + 1, 4))
+            _backward_into(A, B, C, D, e, du, q, r, K, k)
             z_new[0] = state[i]
-            u_new = np.empty((N, 2))
             change = 0.0
             for n in range(N):
-                u_new[n] = u[n] + k[n] + _vec(K[n], z_new[n] - z[n])
+                for j in range(2):
+                    acc = u[n, j] + k[n, j]
+                    for m in range(4):
+                        acc += K[n, j, m] * (z_new[n, m] - z[n, m])
+                    u_new[n, j] = acc
                 _clip_input(u_new[n], params)
-                change = max(change, np.max(np.abs(u_new[n] - u[n])))
-                z_new[n + 1] = _step(z_new[n], u_new[n], params)
-            u, z = u_new, z_new
+                change = max(change, abs(u_new[n, 0] - u[n, 0]), abs(u_new[n, 1] - u[n, 1]))
+                _step_into(z_new[n], u_new[n], params, z_new[n + 1])
+            u[:] = u_new
+            z[:] = z_new
             used[i] = it + 1
             if change < tolerance:
                 break
