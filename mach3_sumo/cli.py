@@ -96,7 +96,10 @@ def build_parser() -> argparse.ArgumentParser:
     info.add_argument("--net", default="roundabout", help="bundled network or .net.xml path")
 
     bench = commands.add_parser("bench", help="measure speed against baselines run alongside")
-    bench.add_argument("--part", choices=("cosim",), default="cosim", help="what to measure [default: cosim]")
+    bench.add_argument("--part", choices=("cosim", "stack", "all"), default="all",
+                       help="cosim: co-simulation vs bare SUMO; stack: HLL/MLL/LLL latency and the whole "
+                            "stack; all: both [default: all]")
+    bench.add_argument("--hll", choices=("cruise", "yield"), default="cruise", help="HLL for --part stack")
     bench.add_argument("--net", default="roundabout", help="network [default: roundabout]")
     bench.add_argument("--agents", type=_positive_int, default=40, help="AVs [default: 40]")
     bench.add_argument("--steps", type=_positive_int, default=1000, help="steps per repetition [default: 1000]")
@@ -137,9 +140,12 @@ def cmd_net(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from .bench import bench_cosim
+    from .bench import bench_cosim, bench_stack
 
-    bench_cosim(args.net, args.agents, args.steps, args.repeats)
+    if args.part in ("cosim", "all"):
+        bench_cosim(args.net, args.agents, args.steps, args.repeats)
+    if args.part in ("stack", "all"):
+        bench_stack(args.net, args.agents, args.steps, args.hll)
     return 0
 
 

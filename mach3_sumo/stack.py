@@ -50,7 +50,8 @@ class HierarchicalDriver:
         self.tracker_config = tracker
         self._sim: CoSimulation | None = None
 
-    def _bind(self, sim: CoSimulation) -> None:
+    def bind(self, sim: CoSimulation) -> None:
+        """Build the planner and tracker for `sim`'s network (done on first use)."""
         network = sim.network
         self._sim = sim
         self.planner = LatticePlanner(network.paths, network.corridor, network.CORRIDOR_SPACING,
@@ -70,11 +71,11 @@ class HierarchicalDriver:
     def due(self, sim: CoSimulation) -> np.ndarray:
         """Slots whose AV starts a planning interval now (new AVs at once)."""
         if self._sim is not sim:
-            self._bind(sim)
+            self.bind(sim)
         new = sim.active & (sim.vehicle_id != self._vehicle)
         self._vehicle = np.where(sim.active, sim.vehicle_id, "")
-        self.plan_step[new] = 0
-        return sim.active & (new | (self.plan_step >= DECISION_INTERVAL))
+        self.plan_step[new] = DECISION_INTERVAL  # no plan yet
+        return sim.active & (self.plan_step >= DECISION_INTERVAL)
 
     def decide(self, sim: CoSimulation, slots: np.ndarray, u: np.ndarray) -> np.ndarray:
         """Plan for `slots` with macro-actions u, (M, 2), or (M, K, 2) alternatives in order of preference

@@ -113,7 +113,7 @@ def riccati_gains(A, B, C, D, Q, R, horizon: int) -> np.ndarray:
 
 
 # -- compiled kernels ------------------------------------------------------------------------------------
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy")
 def _step_into(z, u, params, out):
     """The kinematic bicycle of vehicle.py for one state (speed kept in [0, v_max]), into `out`."""
     dt, L, v_max = params[0], params[1], params[5]
@@ -131,14 +131,14 @@ def _step_into(z, u, params, out):
     out[3] = v_end
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy")
 def _step(z, u, params):
     out = np.empty(4)
     _step_into(z, u, params, out)
     return out
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy")
 def _outputs_into(z, u, params, out):
     L = params[1]
     theta, v = z[2], z[3]
@@ -152,14 +152,14 @@ def _outputs_into(z, u, params, out):
     out[8] = u[1] * tan / L
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy")
 def _outputs(z, u, params):
     out = np.empty(9)
     _outputs_into(z, u, params, out)
     return out
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy")
 def _linearise_into(z, u, params, A, B, C, D):
     """Analytic Jacobians of _step and _outputs into A (4x4), B (4x2), C (9x4), D (9x2); entries that are
     structurally zero must be zero on entry (speed saturation is ignored: the tracker then asks for
@@ -200,7 +200,7 @@ def _linearise_into(z, u, params, A, B, C, D):
     _output_jacobian_into(z, u, params, C, D)
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy")
 def _output_jacobian_into(z, u, params, C, D):
     """C = dg/dz and D = dg/du alone (the terminal stage has no dynamics)."""
     L = params[1]
@@ -222,14 +222,14 @@ def _output_jacobian_into(z, u, params, C, D):
     D[8, 0], D[8, 1] = a * sec2 / L, k
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy")
 def _linearise(z, u, params):
     A, B, C, D = np.zeros((4, 4)), np.zeros((4, 2)), np.zeros((9, 4)), np.zeros((9, 2))
     _linearise_into(z, u, params, A, B, C, D)
     return A, B, C, D
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy")
 def _backward(A, B, C, D, e, du, q, r):
     """Riccati difference equations with cross and affine terms, Q = diag(q), R = diag(r).
 
@@ -243,7 +243,7 @@ def _backward(A, B, C, D, e, du, q, r):
     return K, k
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy")
 def _backward_into(A, B, C, D, e, du, q, r, K, k):
     """_backward writing K and k in place, with fixed-size scratch (no allocation per stage)."""
     N = A.shape[0]
@@ -339,18 +339,18 @@ def _backward_into(A, B, C, D, e, du, q, r, K, k):
                 Vzz[i, j] = 0.5 * (Vzz_new[i, j] + Vzz_new[j, i])
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy")
 def _clip_input(u, params):
     u[0] = min(max(u[0], -params[2]), params[2])
     u[1] = min(max(u[1], -params[4]), params[3])
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy")
 def _wrap(angle):
     return (angle + np.pi) % (2.0 * np.pi) - np.pi
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, error_model="numpy")
 def _track_batch(state, y_ref, u_ref, q, r, params, iterations, tolerance):
     n_agents = state.shape[0]
     N = y_ref.shape[1] - 1

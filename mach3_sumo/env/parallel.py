@@ -84,7 +84,7 @@ class Mach3ParallelEnv(ParallelEnv):
     def reset(self, seed: int | None = None, options: dict | None = None):
         self.sim.reset(0 if seed is None else seed)
         self._last_action[:] = 0.0
-        self.driver.due(self.sim)  # bind to the co-simulation and note the AVs present
+        self.driver.due(self.sim)  # note the AVs present: the agents' first actions plan for them
         self.agents = [str(self.sim.vehicle_id[k]) for k in np.flatnonzero(self.sim.active)]
         observations = self._observe(self._slots(self.agents))
         return observations, {agent: {"slot": self._slot(agent)} for agent in self.agents}
