@@ -82,6 +82,8 @@ class HierarchicalDriver:
         (a scripted HLL's fallbacks; the learned HLL gives one). AVs whose every alternative has no valid
         trajectory end with WR. Returns the slots that got a plan."""
         u = u[:, None, :] if u.ndim == 2 else u
+        # The measured state (starting from the current plan's velocities instead was tried: calmer
+        # in yield's stop-and-go, but cruise then ran out of feasible waypoints at roundabout entries).
         state = frenet_state(sim.network.paths, sim.route[slots], sim.s[slots], sim.d[slots], sim.heading[slots],
                              sim.speed[slots], sim.accel[slots])
         pending = np.arange(len(slots))

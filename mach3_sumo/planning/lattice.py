@@ -33,8 +33,8 @@ from ..config import PlannerConfig, VehicleConfig
 from ..geometry.frenet import PathSet
 
 # Columns of a planned trajectory, (N, H + 1, TRAJECTORY_FIELDS).
-X, Y, HEADING, SPEED, ACCEL, CURVATURE, S, D, S_DOT, D_DOT = range(10)
-TRAJECTORY_FIELDS = 10
+X, Y, HEADING, SPEED, ACCEL, CURVATURE, S, D, S_DOT, D_DOT, S_DDOT, D_DDOT = range(12)
+TRAJECTORY_FIELDS = 12
 LOW_SPEED = 0.5
 """Below this speed [m/s] the curvature limit is not checked (the path's heading is undefined at rest)."""
 
@@ -46,7 +46,8 @@ class Plan(NamedTuple):
     """(N,) a feasible trajectory was found."""
     trajectory: np.ndarray
     """(N, H + 1, TRAJECTORY_FIELDS): x, y [m], heading [rad], speed [m/s], acceleration [m/s^2],
-    curvature [1/m], s, d [m], s', d' [m/s] of the rear axle at t = 0, dt, ..., H dt (NaN where invalid)."""
+    curvature [1/m], s, d [m], s', d' [m/s], s'', d'' [m/s^2] of the rear axle at t = 0, dt, ..., H dt
+    (NaN where invalid)."""
     cost: np.ndarray
     """(N,) J of the chosen candidate (inf where invalid)."""
     candidate: np.ndarray
@@ -65,18 +66,26 @@ class FrenetState(NamedTuple):
 
 
 def frenet_state(paths: PathSet, path: np.ndarray, s: np.ndarray, d: np.ndarray, heading: np.ndarray,
-                 speed: np.ndarray, accel: np.ndarray) -> FrenetState:
-    """Frenet velocities from the Cartesian state: with dtheta the heading relative to the path,
-    s' = v cos(dtheta) / (1 - kappa d), d' = v sin(dtheta); accelerations a cos(dtheta), a sin(dtheta)
-    (the curvature terms of the accelerations are neglected). Below LOW_SPEED a braking AV counts as
-    stopping (no deceleration left): the model clamps speed at 0, and a start that keeps braking at
-    standstill would leave every candidate reversing."""
+                 speed: np.ndarray, accel: np.ndarray, curvature: np.ndarray | None = None) -> FrenetState:
+    """Frenet state from the Cartesian state of the rear axle: with dtheta the heading relative to the
+    path and kappa_r the path's curvature,
+        s' = v cos(dtheta) / (1 - kappa_r d),  d' = v sin(dtheta),  s'' = a cos(dtheta),
+        d'' = a sin(dtheta) [+ v^2 cos(dtheta) (kappa - kappa_r / (1 - kappa_r d)) given the AV's own
+        curvature kappa = tan(delta) / L: a car going straight where the path bends drifts off it].
+    Without `curvature` the AV is taken to turn with the path (the drift term is left out), which makes
+    plans that start from a lagging steering angle calmer.
+    Below LOW_SPEED a braking AV counts as stopping (no deceleration left): the model clamps speed at 0,
+    and a start that keeps braking at standstill would leave every candidate reversing."""
     _, path_heading = paths.to_cartesian(path, s, np.zeros_like(s))
     relative = heading - path_heading
-    kappa = paths.curvature_at(path, s)
+    kappa_r = paths.curvature_at(path, s)
+    scale = np.maximum(1.0 - kappa_r * d, 0.1)
     cos, sin = np.cos(relative), np.sin(relative)
     accel = np.where(speed < LOW_SPEED, np.maximum(accel, 0.0), accel)
-    return FrenetState(s, speed * cos / np.maximum(1.0 - kappa * d, 0.1), accel * cos, d, speed * sin, accel * sin)
+    d_ddot = accel * sin
+    if curvature is not None:
+        d_ddot = d_ddot + speed**2 * cos * (curvature - kappa_r / scale)
+    return FrenetState(s, speed * cos / scale, accel * cos, d, speed * sin, d_ddot)
 
 
 class LatticePlanner:
@@ -277,7 +286,7 @@ def _plan_batch(points, tangent, seg_start, n_segments, curvature, seg_len, corr
     dt = limits[6]
     n_t = len(times)
     valid = np.zeros(n, dtype=np.bool_)
-    traj = np.full((n, H + 1, 10), np.nan)
+    traj = np.full((n, H + 1, 12), np.nan)
     best_cost = np.full(n, np.inf)
     best = np.full(n, -1, dtype=np.int64)
     for i in range(n):
@@ -342,3 +351,5 @@ def _fill(out, lon, lat, T, s0, s_end, v_f, d_f, H, dt, points, tangent, seg_sta
         out[n, 7] = d
         out[n, 8] = sd
         out[n, 9] = dd
+        out[n, 10] = sdd
+        out[n, 11] = ddd

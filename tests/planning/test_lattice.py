@@ -86,3 +86,22 @@ def test_straight_road_closed_forms():
     t = np.arange(31) * 0.1
     tau = np.minimum(t / T, 1.0)
     np.testing.assert_allclose(change.trajectory[0, :, D], 3.5 * (10 * tau**3 - 15 * tau**4 + 6 * tau**5), atol=1e-9)
+
+
+def test_frenet_state_of_a_car_on_a_circular_path():
+    """On a circle of radius R, a car at the centreline heading along it at v has s' = v, d' = 0; one
+    driving straight on (curvature 0) drifts outward: d'' = -v^2 / R."""
+    from mach3_sumo.geometry.frenet import PathSet, smooth_polyline
+    from mach3_sumo.planning.lattice import frenet_state
+
+    radius, v = 20.0, 6.0
+    angle = np.linspace(0.0, np.pi, 200)
+    points, curvature = smooth_polyline(np.column_stack([radius * np.cos(angle), radius * np.sin(angle)]))
+    paths = PathSet([points], [curvature])
+    s = np.array([paths.length[0] / 2])
+    _, heading = paths.to_cartesian(np.array([0]), s, np.zeros(1))
+    along = frenet_state(paths, np.array([0]), s, np.zeros(1), heading, np.array([v]), np.zeros(1))
+    assert along.s_dot[0] == pytest.approx(v, rel=1e-3) and abs(along.d_dot[0]) < 1e-2
+    straight = frenet_state(paths, np.array([0]), s, np.zeros(1), heading, np.array([v]), np.zeros(1),
+                            curvature=np.zeros(1))
+    assert straight.d_ddot[0] == pytest.approx(-v**2 / radius, rel=0.02)
