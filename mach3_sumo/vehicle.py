@@ -47,27 +47,33 @@ def bicycle_step(x: np.ndarray, y: np.ndarray, heading: np.ndarray, speed: np.nd
 
 
 @numba.njit(cache=True)
+def advance(x, y, heading, speed, steer, accel, dt, wheelbase, max_speed):
+    """One exact step of one vehicle, inputs already within limits: new x, y, heading (not wrapped),
+    speed. Accelerating for (v_end - v) / a, then at v_end for the rest of the step, it covers
+    distance = v_end dt - (v_end - v)^2 / (2 a) (v dt when a = 0) along an arc of curvature
+    tan(steer) / wheelbase, whose chord is 2 sin(turn / 2) / curvature."""
+    v_end = min(max(speed + accel * dt, 0.0), max_speed)
+    change = v_end - speed
+    distance = v_end * dt - (change * change / (2.0 * accel) if accel != 0.0 else 0.0)
+    turn = distance * np.tan(steer) / wheelbase
+    half = 0.5 * turn
+    chord = distance * (np.sin(half) / half if half != 0.0 else 1.0)
+    return x + chord * np.cos(heading + half), y + chord * np.sin(heading + half), heading + turn, v_end
+
+
+@numba.njit(cache=True)
 def _bicycle(x, y, heading, speed, steer, accel, dt, wheelbase, max_speed, max_accel, max_decel, max_steer):
     n = len(x)
     out = np.empty((6, n))
     for i in range(n):
         delta = min(max(steer[i], -max_steer), max_steer)
         a = min(max(accel[i], -max_decel), max_accel)
-        v_end = min(max(speed[i] + a * dt, 0.0), max_speed)
-        # Accelerating for (v_end - v) / a, then at v_end for the rest of the step:
-        # distance = v_end dt - (v_end - v)^2 / (2 a)  (no change of speed when a = 0).
-        change = v_end - speed[i]
-        distance = v_end * dt - (change * change / (2.0 * a) if a != 0.0 else 0.0)
-        turn = distance * np.tan(delta) / wheelbase
-        half = 0.5 * turn
-        chord = distance * (np.sin(half) / half if half != 0.0 else 1.0)  # 2 sin(turn/2) / curvature
-        mid = heading[i] + half
-        out[0, i] = x[i] + chord * np.cos(mid)
-        out[1, i] = y[i] + chord * np.sin(mid)
-        out[2, i] = (heading[i] + turn + np.pi) % (2.0 * np.pi) - np.pi
-        out[3, i] = v_end
+        nx, ny, nh, nv = advance(x[i], y[i], heading[i], speed[i], delta, a, dt, wheelbase, max_speed)
+        out[0, i], out[1, i] = nx, ny
+        out[2, i] = (nh + np.pi) % (2.0 * np.pi) - np.pi
+        out[3, i] = nv
         out[4, i] = delta
-        out[5, i] = change / dt
+        out[5, i] = (nv - speed[i]) / dt
     return out[0], out[1], out[2], out[3], out[4], out[5]
 
 

@@ -34,6 +34,7 @@ import numpy as np
 
 from ..config import TrackerConfig, VehicleConfig
 from ..planning.lattice import ACCEL, CURVATURE, HEADING, SPEED, X, Y
+from ..vehicle import advance
 
 N_STATE, N_INPUT, N_OUTPUT = 4, 2, 9
 
@@ -115,27 +116,8 @@ def riccati_gains(A, B, C, D, Q, R, horizon: int) -> np.ndarray:
 # -- compiled kernels ------------------------------------------------------------------------------------
 @numba.njit(cache=True, error_model="numpy")
 def _step_into(z, u, params, out):
-    """The kinematic bicycle of vehicle.py for one state (speed kept in [0, v_max]), into `out`."""
-    dt, L, v_max = params[0], params[1], params[5]
-    theta, v = z[2], z[3]
-    a = u[1]
-    v_end = min(max(v + a * dt, 0.0), v_max)
-    change = v_end - v
-    distance = v_end * dt - (change * change / (2.0 * a) if a != 0.0 else 0.0)
-    turn = distance * np.tan(u[0]) / L
-    half = 0.5 * turn
-    chord = distance * (np.sin(half) / half if half != 0.0 else 1.0)
-    out[0] = z[0] + chord * np.cos(theta + half)
-    out[1] = z[1] + chord * np.sin(theta + half)
-    out[2] = theta + turn
-    out[3] = v_end
-
-
-@numba.njit(cache=True, error_model="numpy")
-def _step(z, u, params):
-    out = np.empty(4)
-    _step_into(z, u, params, out)
-    return out
+    """The kinematic bicycle of vehicle.py for one state (inputs within limits), into `out`."""
+    out[0], out[1], out[2], out[3] = advance(z[0], z[1], z[2], z[3], u[0], u[1], params[0], params[1], params[5])
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -150,13 +132,6 @@ def _outputs_into(z, u, params, out):
     out[6] = u[1] * c - v * omega * s
     out[7] = u[1] * s + v * omega * c
     out[8] = u[1] * tan / L
-
-
-@numba.njit(cache=True, error_model="numpy")
-def _outputs(z, u, params):
-    out = np.empty(9)
-    _outputs_into(z, u, params, out)
-    return out
 
 
 @numba.njit(cache=True, error_model="numpy")
