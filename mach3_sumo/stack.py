@@ -67,11 +67,15 @@ class HierarchicalDriver:
         self.target = np.zeros((n, 2))
         """Last waypoint per slot: d_f [m], v_f [m/s]."""
         self._vehicle = np.full(n, "", dtype=object)
+        self._last_step = 0
 
     def due(self, sim: CoSimulation) -> np.ndarray:
         """Slots whose AV starts a planning interval now (new AVs at once)."""
         if self._sim is not sim:
             self.bind(sim)
+        if sim.step_count < self._last_step:  # a new episode: AV ids start again at av0
+            self._vehicle[:] = ""
+        self._last_step = sim.step_count
         new = sim.active & (sim.vehicle_id != self._vehicle)
         self._vehicle = np.where(sim.active, sim.vehicle_id, "")
         self.plan_step[new] = DECISION_INTERVAL  # no plan yet

@@ -45,3 +45,15 @@ def test_yield_collides_less_than_cruise():
     yielding, _ = outcomes("roundabout", "yield")
     assert yielding["collision"] < cruise["collision"] / 2
     assert yielding["success"] > 0
+
+
+def test_a_new_episode_plans_afresh():
+    """AV ids restart at av0 after a reset: the driver must not reuse the last episode's plans."""
+    driver = make_policy("cruise")
+    sim = CoSimulation(SimConfig(net="intersection", horizon=62, agents=4))  # ends mid-interval
+    try:
+        first = run_episode(sim, driver, 0)
+        second = run_episode(sim, driver, 0)
+        assert first == second  # same seed, same episode, whatever came before
+    finally:
+        sim.close()
