@@ -57,11 +57,16 @@ def test_same_seed_gives_identical_csvs_and_another_seed_does_not(tmp_path):
     assert (tmp_path / "a" / "vehicles.csv").read_bytes() != (tmp_path / "c" / "vehicles.csv").read_bytes()
 
 
-def test_user_network_from_another_directory(tmp_path, grid_net):
-    result = cli("evaluate", "--net", grid_net, "--policy", "track", "--episodes", "1", "--horizon", "300",
+@pytest.mark.parametrize("policy", ["track", "cruise", "yield"])
+def test_user_network_from_another_directory(tmp_path, grid_net, policy):
+    result = cli("evaluate", "--net", grid_net, "--policy", policy, "--episodes", "1", "--horizon", "300",
                  "--quiet", "--out", "out", cwd=tmp_path)
     assert result.returncode == 0, result.stderr
-    assert len(pd.read_csv(tmp_path / "out" / "vehicles.csv")) > 0
+    vehicles = pd.read_csv(tmp_path / "out" / "vehicles.csv")
+    assert len(vehicles) > 0 and (vehicles["outcome"] == "success").any()
+    # netgenerate's right turns (3.9 m radius, 3.2 m lanes) taken at 8.3 m/s: the tracker lags by up to
+    # half a metre and a few AVs clip the kerb; it is the rare outcome, not the rule
+    assert (vehicles["outcome"] == "offroad").mean() < 0.15
 
 
 def test_background_traffic_through_the_cli(tmp_path):
