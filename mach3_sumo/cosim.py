@@ -102,6 +102,7 @@ class CoSimulation:
         self._next_id = 0
         self._slot_of.clear()
         self._pending_route.clear()
+        self._finished, self._finished_slots, self.finished_slots = [], {}, {}
         for placement in self.demand.reset_placements(self.n_agents, self._rng):
             self._queue(placement)
         self.bridge.step()
