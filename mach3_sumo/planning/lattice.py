@@ -335,13 +335,20 @@ def _fill(out, lon, lat, T, s0, s_end, v_f, d_f, H, dt, points, tangent, seg_sta
         s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, n * dt, s_end, v_f, d_f)
         kappa_ref, j = _path_curvature(seg_start, seg_len, curvature, n_seg, s0 + s)
         along = s0 + s - seg_start[j]
-        tx, ty = tangent[j, 0], tangent[j, 1]
+        # The normal turns smoothly along the segment (from the mean of the neighbouring segments'
+        # tangents at each vertex), so offset points and headings do not jump at the vertices.
+        frac = min(max(along / max(seg_len[j], 1e-12), 0.0), 1.0)
+        ax, ay = tangent[j, 0] + tangent[max(j - 1, 0), 0], tangent[j, 1] + tangent[max(j - 1, 0), 1]
+        bx, by = tangent[j, 0] + tangent[min(j + 1, n_seg - 1), 0], tangent[j, 1] + tangent[min(j + 1, n_seg - 1), 1]
+        tx, ty = (1.0 - frac) * ax + frac * bx, (1.0 - frac) * ay + frac * by
+        norm = np.hypot(tx, ty)
+        tx, ty = tx / norm, ty / norm
         scale = max(1.0 - kappa_ref * d, 0.1)
         speed2 = sd * sd + dd * dd
         if speed2 > 1e-4:
             relative = np.arctan2(dd, sd * scale)
-        out[n, 0] = points[j, 0] + along * tx - d * ty
-        out[n, 1] = points[j, 1] + along * ty + d * tx
+        out[n, 0] = points[j, 0] + along * tangent[j, 0] - d * ty
+        out[n, 1] = points[j, 1] + along * tangent[j, 1] + d * tx
         out[n, 2] = (np.arctan2(ty, tx) + relative + np.pi) % (2.0 * np.pi) - np.pi
         out[n, 3] = np.sqrt((sd * scale) ** 2 + dd * dd)
         out[n, 4] = sdd * np.cos(relative) + ddd * np.sin(relative)
