@@ -130,6 +130,10 @@ class CoSimulation:
         self.finished_slots, self._finished_slots = self._finished_slots, {}
         return finished
 
+    def slot_of(self, vehicle_id: str) -> int | None:
+        """The slot of an AV that is driving or queued for insertion (None otherwise)."""
+        return self._slot_of.get(vehicle_id)
+
     def terminate(self, slots: np.ndarray, outcome: str) -> None:
         """End active AVs now with `outcome` (the planner found no valid trajectory, say); their records
         come back from the next `step()`."""

@@ -130,6 +130,9 @@ class Mach3ParallelEnv(ParallelEnv):
         continuing = [a for a in self.agents if a not in outcomes]
         new_agents = sorted((str(v) for v in sim.vehicle_id[sim.active] if str(v) not in rewards),
                             key=lambda a: int(a[2:]))
+        fresh = self._slots(new_agents)  # their "last action" is the default, not the slot's last occupant's
+        self._last_action[fresh] = (np.zeros((len(fresh), 2)) if self.end_to_end
+                                    else _DefaultHLL().macro_actions(sim, fresh))
         observations = {**self._observe(self._slots(continuing + new_agents)), **final_obs}
         everyone = self.agents + new_agents
         rewards.update(dict.fromkeys(new_agents, 0.0))
@@ -149,11 +152,11 @@ class Mach3ParallelEnv(ParallelEnv):
 
     # -- helpers -----------------------------------------------------------------------------------------
     def _slot(self, agent: str) -> int:
-        k = self.sim._slot_of.get(agent)
-        return -1 if k is None else int(k)
+        k = self.sim.slot_of(agent)
+        return -1 if k is None else k
 
     def _slots(self, agents) -> np.ndarray:
-        return np.array([self.sim._slot_of[a] for a in agents], dtype=np.int64)
+        return np.array([self.sim.slot_of(a) for a in agents], dtype=np.int64)
 
     def _observe(self, slots: np.ndarray) -> dict:
         obs = self.observer(slots, self._last_action[slots])
