@@ -9,7 +9,6 @@ import os
 import xml.etree.ElementTree as ElementTree
 from dataclasses import dataclass
 from functools import cached_property
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -32,10 +31,11 @@ class NetworkError(ValueError):
 def data_dir(kind: str) -> Path:
     """Folder of the bundled `networks` or `routes`: the repository's when running from a checkout,
     else the installed package data."""
-    checkout = Path(__file__).resolve().parents[2] / kind
-    if checkout.is_dir():
+    package = Path(__file__).resolve().parents[1]
+    checkout = package.parent / kind
+    if checkout.is_dir() and (package.parent / "pyproject.toml").is_file():
         return checkout
-    return Path(str(resources.files(f"mach3_sumo.data.{kind}")))
+    return package / "data" / kind  # where pyproject.toml maps them in an installed package
 
 
 def resolve_net(net: str | os.PathLike) -> Path:

@@ -118,3 +118,21 @@ def test_xml_that_is_not_a_network_is_an_error(tmp_path):
 def test_network_without_route_is_an_error(dead_end_net):
     with pytest.raises(NetworkError, match="no connected entry->exit route"):
         Network(dead_end_net)
+
+
+def test_bundled_networks_ship_with_an_installed_package(tmp_path):
+    """Outside a checkout (a plain `pip install`), bundled names resolve to the package's data."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--no-build-isolation",
+                    "--target", str(tmp_path / "site"), str(root)], check=True, capture_output=True)
+    probe = ("from mach3_sumo.sim.network import Network, resolve_net, data_dir; "
+             "n = Network(resolve_net('roundabout')); print(len(n.routes), data_dir('routes'))")
+    out = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, capture_output=True, text=True,
+                         env={"PYTHONPATH": str(tmp_path / "site"), "PATH": os.environ["PATH"]}, check=True)
+    count, routes = out.stdout.split()
+    assert count == "12"
+    assert routes.startswith(str(tmp_path / "site")) and (Path(routes) / "roundabout.rou.xml").exists()
