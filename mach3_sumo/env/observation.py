@@ -112,8 +112,10 @@ class Observer:
         half = np.array(list(sim.background.values())).reshape(-1, 2)
         half_length = np.concatenate([np.full(len(others), 0.5 * v.length), half[:, 0]])
         half_width = np.concatenate([np.full(len(others), 0.5 * v.width), half[:, 1]])
-        position = {int(k): i for i, k in enumerate(others)}
-        own = np.array([position.get(int(k), -1) for k in slots])
+        own = np.full(len(slots), -1)  # each ego's row among the boxes, skipped by its own rays
+        if len(others):
+            where = np.minimum(np.searchsorted(others, slots), len(others) - 1)  # others is sorted
+            own = np.where(others[where] == slots, where, -1)
         return lidar_scan(centres[slots], sim.heading[slots], own, centre, heading, half_length, half_width,
                           N_RAYS, LIDAR_RANGE)
 

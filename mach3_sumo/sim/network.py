@@ -152,16 +152,24 @@ class Network:
             stretches.append(np.column_stack([starts[:-1][inside], starts[1:][inside]]))
         return stretches
 
+    @cached_property
+    def _junction_table(self) -> np.ndarray:
+        """(routes, J, 2) junction stretches padded with inf."""
+        width = max(1, max(len(j) for j in self.junction_stretches))
+        table = np.full((len(self.routes), width, 2), np.inf)
+        for i, stretches in enumerate(self.junction_stretches):
+            table[i, : len(stretches)] = stretches
+        return table
+
     def distance_to_junction(self, route: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Distance [m] from arc length s to the entry of the next junction on each route (0 inside one,
         inf past the last)."""
-        out = np.full(len(route), np.inf)
-        for n, (r, x) in enumerate(zip(np.asarray(route).tolist(), np.asarray(s, dtype=float).tolist())):
-            ahead = self.junction_stretches[r]
-            ahead = ahead[ahead[:, 1] > x]
-            if len(ahead):
-                out[n] = max(ahead[0, 0] - x, 0.0)
-        return out
+        table = self._junction_table[np.asarray(route)]  # (N, J, 2)
+        s = np.asarray(s, dtype=np.float64)
+        ahead = table[..., 1] > s[:, None]  # stretches not yet left
+        first = np.argmax(ahead, axis=1)
+        start = table[np.arange(len(s)), first, 0]
+        return np.where(ahead.any(axis=1), np.maximum(start - s, 0.0), np.inf)
 
     CORRIDOR_SPACING = 0.5
     """Spacing of the corridor samples along each path [m]."""
