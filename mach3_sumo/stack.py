@@ -19,10 +19,12 @@ import numpy as np
 from .config import PlannerConfig, TrackerConfig
 from .control.lqr import LqrTracker
 from .cosim import CoSimulation
-from .planning.lattice import TRAJECTORY_FIELDS, LatticePlanner, frenet_state
+from .planning.lattice import D_DDOT, D_DOT, TRAJECTORY_FIELDS, X, Y, FrenetState, LatticePlanner, frenet_state
 
 DECISION_INTERVAL = 4
 """D: primitive steps per planning interval."""
+REPLAN_TOLERANCE = 0.3
+"""Largest distance from the current plan [m] at which a new plan continues its lateral motion."""
 
 
 def waypoint(u: np.ndarray, d: np.ndarray, lane_width: float, max_speed: float) -> tuple[np.ndarray, np.ndarray]:
@@ -86,10 +88,7 @@ class HierarchicalDriver:
         (a scripted HLL's fallbacks; the learned HLL gives one). AVs whose every alternative has no valid
         trajectory end with WR. Returns the slots that got a plan."""
         u = u[:, None, :] if u.ndim == 2 else u
-        # The measured state (starting from the current plan's velocities instead was tried: calmer
-        # in yield's stop-and-go, but cruise then ran out of feasible waypoints at roundabout entries).
-        state = frenet_state(sim.network.paths, sim.route[slots], sim.s[slots], sim.d[slots], sim.heading[slots],
-                             sim.speed[slots], sim.accel[slots])
+        state = self.start_state(sim, slots)
         pending = np.arange(len(slots))
         for option in range(u.shape[1]):
             if not len(pending):
@@ -106,6 +105,20 @@ class HierarchicalDriver:
             pending = pending[~plan.valid]
         sim.terminate(slots[pending], "no_trajectory")
         return np.setdiff1d(slots, slots[pending])
+
+    def start_state(self, sim: CoSimulation, slots: np.ndarray) -> FrenetState:
+        """Where a new plan starts: the measured state, except that an AV within REPLAN_TOLERANCE of its
+        current plan keeps that plan's lateral velocity and acceleration (as FRENETIX continues its
+        previous trajectory). Measured lateral rates lag in curves whose bend reverses, and a plan that
+        starts from them drifts; the longitudinal ones stay measured, since starting from the plan's speed
+        left cruise without feasible waypoints at roundabout entries."""
+        measured = frenet_state(sim.network.paths, sim.route[slots], sim.s[slots], sim.d[slots],
+                                sim.heading[slots], sim.speed[slots], sim.accel[slots])
+        step = np.minimum(self.plan_step[slots], self.planner_config.horizon_steps)
+        planned = self.plan[slots, step]
+        near = np.hypot(planned[:, X] - sim.x[slots], planned[:, Y] - sim.y[slots]) < REPLAN_TOLERANCE
+        return measured._replace(d_dot=np.where(near, planned[:, D_DOT], measured.d_dot),
+                                 d_ddot=np.where(near, planned[:, D_DDOT], measured.d_ddot))
 
     def act(self, sim: CoSimulation) -> tuple[np.ndarray, np.ndarray]:
         """Steering [rad] and acceleration [m/s^2] for every slot (zero where inactive)."""
