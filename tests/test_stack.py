@@ -40,6 +40,11 @@ def test_cruise_stays_on_the_road_and_collides_at_conflict_points(net):
     assert counts["collision"] > 0
 
 
+def test_yield_stays_on_the_road_at_the_intersection():
+    counts, _ = outcomes("intersection", "yield")
+    assert counts["offroad"] == 0 and counts["success"] > 0
+
+
 def test_yield_collides_less_than_cruise():
     cruise, _ = outcomes("roundabout", "cruise")
     yielding, _ = outcomes("roundabout", "yield")
