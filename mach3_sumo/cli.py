@@ -12,7 +12,7 @@ from pathlib import Path
 
 from .config import ConfigError, SimConfig, load_sim_config
 from .sim.bridge import BridgeError
-from .sim.network import BUNDLED_NETWORKS, NetworkError
+from .sim.network import NetworkError
 
 EXIT_USAGE = 2
 DEFAULT_POLICY = "sumo"

@@ -88,7 +88,7 @@ def test_no_background_by_default():
     assert not sim.background
 
 
-def test_track_avs_collide_with_background_cars_too():
+def test_track_avs_still_collide_among_background_traffic():
     records, sim = episode("intersection", TrackPolicy(), horizon=600, background=1200.0, agents=6)
     assert any(r.outcome == "collision" for r in records)
 

@@ -284,7 +284,6 @@ def _plan_batch(points, tangent, seg_start, n_segments, curvature, seg_len, corr
                 path, s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, limits):
     n = len(path)
     dt = limits[6]
-    n_t = len(times)
     valid = np.zeros(n, dtype=np.bool_)
     traj = np.full((n, H + 1, 12), np.nan)
     best_cost = np.full(n, np.inf)
