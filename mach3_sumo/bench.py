@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from .config import SimConfig
+from .config import Config, SimConfig
 from .cosim import CoSimulation
 from .policy.scripted import TrackPolicy
 from .sim.bridge import MOVE_KEEP_ROUTE, MOVE_MATCH_THRESHOLD, SumoBridge
@@ -133,7 +133,7 @@ class _LayerTimer:
         def timed(*args, **kwargs):
             t0 = time.perf_counter()
             result = original(*args, **kwargs)
-            agents = len(args[1]) if method == "macro_actions" else len(args[0])
+            agents = len(args[0])  # observations (HLL), paths (MLL), states (LLL): one row per agent
             self.calls.append((agents, time.perf_counter() - t0))
             return result
 
@@ -168,31 +168,41 @@ def bench_stack(net: str = "roundabout", agents: int = 40, steps: int = 1000, hl
     """Per-layer latency per agent per call (HLL, MLL, LLL) and primitive steps/s of the whole stack with
     `agents` AVs, against bare SUMO replaying the same SUMO calls, python-control's dlqr and, when it is
     installed, FRENETIX, all in this run."""
-    from .policy.scripted import make_policy
+    from .env.arrays import Mach3ArrayEnv
+    from .evaluate import scatter
+    from .policy.registry import make_policy
 
-    sim = CoSimulation(SimConfig(net=net, agents=agents, horizon=10 * steps), bridge=_RecordingBridge())
-    driver = make_policy(hll)
+    env = Mach3ArrayEnv(Config(sim=SimConfig(net=net, agents=agents, horizon=10 * steps)), bridge=_RecordingBridge())
+    sim = env.sim
+    policy = make_policy(hll)
+
+    def interval(decision):
+        slots = decision.mask.nonzero()[0]
+        u = policy.macro_actions(decision.observation[slots], decision.previous_macro_action[slots],
+                                 sim.view(slots))
+        return env.step(scatter(u, env.n_slots, slots))[1]
+
     try:
-        sim.reset(1)  # warm-up: numba compiles (or loads its cache) on first use
-        for _ in range(20):
-            sim.step(*driver.act(sim))
+        decision = env.reset(1)  # warm-up: numba compiles (or loads its cache) on first use
+        for _ in range(5):
+            decision = interval(decision)
         sim.bridge.log = [[]]
-        sim.reset(0)
-        timers = {"HLL": _LayerTimer(driver.hll, "macro_actions"), "MLL": _LayerTimer(driver.planner, "plan"),
-                  "LLL": _LayerTimer(driver.tracker, "track")}
+        decision = env.reset(0)
+        timers = {"HLL": _LayerTimer(policy, "macro_actions"), "MLL": _LayerTimer(env.driver.planner, "plan"),
+                  "LLL": _LayerTimer(env.driver.tracker, "track")}
         t0 = time.perf_counter()
-        done = 0
-        # at least `steps` primitive steps and 10,000 planning intervals
-        while done < steps or sum(n for n, _ in timers["MLL"].calls) < MIN_INTERVALS:
-            sim.step(*driver.act(sim))
-            done += 1
+        # at least `steps` primitive steps and 10,000 planning intervals, or until the episode ends
+        while not decision.done and (sim.step_count < steps
+                                     or sum(n for n, _ in timers["MLL"].calls) < MIN_INTERVALS):
+            decision = interval(decision)
         stack_time = time.perf_counter() - t0
-        steps = done
+        steps = sim.step_count
         bare_time = _replay_bare(sim, sim.bridge.log, 0)
     finally:
-        sim.close()
+        env.close()
     result = {"stack_steps_per_s": steps / stack_time, "bare_steps_per_s": steps / bare_time}
-    print(f"hierarchical stack ({hll} HLL -> lattice MLL -> LQR LLL) on {net}, {agents} AVs, {steps} steps")
+    print(f"hierarchical stack ({hll} HLL -> lattice MLL -> LQR LLL, observations and rewards included) on "
+          f"{net}, {agents} AVs, {steps} steps")
     print(f"  {'layer':<5} {'calls':>7} {'agent-calls':>12} {'mean':>9} {'min':>9} {'max':>9}   [us per agent per call]")
     for name, timer in timers.items():
         per_agent = timer.per_agent_us()

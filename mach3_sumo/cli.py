@@ -10,13 +10,14 @@ import dataclasses
 import sys
 from pathlib import Path
 
-from .config import ConfigError, SimConfig, load_sim_config
+from .config import Config, ConfigError, load_config
 from .sim.bridge import BridgeError
 from .sim.network import NetworkError
 
 EXIT_USAGE = 2
-DEFAULT_POLICY = "sumo"
-"""Best policy available without a trained checkpoint (by SR on both bundled networks)."""
+DEFAULT_POLICY = "yield"
+"""Best of our own controllers until a learned policy ships (SUMO's drivers, `sumo`, are the human
+reference, not our controller)."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -55,23 +56,30 @@ def _add_scenario_options(parser: argparse.ArgumentParser) -> None:
                                       "[default: roundabout]")
     parser.add_argument("--agents", type=_positive_int, help="AVs kept active at once "
                                                             "[default: roundabout 40, intersection 30]")
-    parser.add_argument("--horizon", type=_positive_int, help="episode length in 0.1 s steps [default: 1000]")
+    parser.add_argument("--horizon", type=_positive_int, help="insertion horizon in 0.1 s steps: AVs enter only "
+                                                              "before it, then the episode drains [default: 1000]")
+    parser.add_argument("--av-max-steps", type=_positive_int, dest="av_max_steps",
+                        help="steps an AV may drive before it times out [default: 1000]")
     parser.add_argument("--background", type=_rate, metavar="VEH_PER_HOUR",
                         help="SUMO-driven background traffic per entry [default: 0]")
     parser.add_argument("--backend", choices=("libsumo", "traci"), help="SUMO API [default: libsumo]")
     parser.add_argument("--gui", action="store_true", default=None, help="show sumo-gui (TraCI; needs a display)")
-    parser.add_argument("--config", type=Path, help="TOML file with a [sim] table (options given here win)")
+    parser.add_argument("--config", type=Path, help="TOML file with [sim], [planner], [tracker] and [reward] "
+                                                    "tables (options given here win)")
 
 
-def _sim_config(args: argparse.Namespace) -> SimConfig:
-    overrides = {k: getattr(args, k) for k in ("net", "agents", "horizon", "background", "backend", "gui")}
+def _config(args: argparse.Namespace) -> Config:
+    overrides = {k: getattr(args, k) for k in ("net", "agents", "horizon", "av_max_steps", "background",
+                                               "backend", "gui")}
     if args.config is not None:
-        return load_sim_config(args.config, **overrides)
-    return dataclasses.replace(SimConfig(), **{k: v for k, v in overrides.items() if v is not None})
+        return load_config(args.config, **overrides)
+    config = Config()
+    sim = dataclasses.replace(config.sim, **{k: v for k, v in overrides.items() if v is not None})
+    return dataclasses.replace(config, sim=sim)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from .policy.scripted import POLICIES
+    from .policy.registry import names
 
     parser = _Parser(prog="mach3-sumo", description=__doc__.splitlines()[0])
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -79,7 +87,8 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate = commands.add_parser("evaluate", help="run episodes and write the ten KPIs to CSV")
     _add_scenario_options(evaluate)
     evaluate.add_argument("--policy", default=DEFAULT_POLICY,
-                          help=f"one of {', '.join(POLICIES)} [default: {DEFAULT_POLICY}]")
+                          help=f"one of {', '.join(names())} [default: {DEFAULT_POLICY}]")
+    evaluate.add_argument("--checkpoint", type=Path, help="weights of a learned policy (a file written by train)")
     evaluate.add_argument("--episodes", type=_positive_int, default=5, help="episodes to run [default: 5]")
     evaluate.add_argument("--seed", type=_int, default=0, help="seed of the first episode; episode k uses "
                                                               "seed + k [default: 0]")
@@ -110,13 +119,11 @@ def build_parser() -> argparse.ArgumentParser:
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from .evaluate import evaluate
     from .kpi import format_summary
-    from .policy.scripted import POLICIES, make_policy
+    from .policy.registry import make_policy
 
-    if args.policy not in POLICIES:
-        raise ConfigError(f"--policy: unknown policy {args.policy!r} (choose from {', '.join(POLICIES)})")
-    config = _sim_config(args)
-    summary = evaluate(config, make_policy(args.policy), args.episodes, args.seed, args.out,
-                       progress=not args.quiet)
+    policy = make_policy(args.policy, args.checkpoint)
+    config = _config(args)
+    summary = evaluate(config, policy, args.episodes, args.seed, args.out, progress=not args.quiet)
     print(format_summary(summary))
     print(f"wrote {args.out / 'vehicles.csv'}, {args.out / 'episodes.csv'}, {args.out / 'summary.csv'}")
     return 0

@@ -103,14 +103,24 @@ class SimConfig:
     agents: int | None = None
     """AVs kept active at once; None takes the network's default (roundabout 40, intersection 30, else 30)."""
     horizon: int = 1000
-    """Episode length [primitive steps]."""
+    """Insertion horizon [primitive steps]: AVs are inserted and re-inserted only during the first `horizon`
+    steps; after that nobody new enters and the episode drains (MetaDrive's multi-agent protocol)."""
+    av_max_steps: int = 1000
+    """Steps an AV may drive after entering before it times out (TR) [primitive steps]; MetaDrive's
+    per-vehicle horizon."""
+    max_episode_steps: int | None = None
+    """Hard cap on an episode's length [primitive steps]; None means 5 x horizon. AVs still driving at the cap
+    time out."""
+    drain: bool = True
+    """After the horizon, run on until every AV has ended (evaluation). False cuts the episode at the
+    horizon instead (training): AVs still driving are truncated with outcome `cut`, never terminated."""
+    decision_interval: int = 4
+    """D: primitive steps per planning interval. Every HLL decides on one shared clock, at the steps that
+    are multiples of D, and AVs enter only at those steps."""
     step_length: float = 0.1
     """Primitive step [s]."""
     background: float = 0.0
     """SUMO-driven background traffic per entry [veh/h]; 0 as in the paper."""
-    vehicle_time_limit: int = 900
-    """Steps an AV may drive after entering before it times out [primitive steps] (90 s: 1.6 times the
-    free-flow time of the longest bundled route, 466 m at 8.3 m/s)."""
     success_distance: float = 5.0
     """An AV succeeds when its rear axle is this close to the end of its route [m]."""
     offroad_tolerance: float = 0.1
@@ -134,7 +144,10 @@ class SimConfig:
             (self.horizon >= 1, "--horizon must be at least 1 step"),
             (self.step_length > 0, "step_length must be positive"),
             (self.background >= 0 and math.isfinite(self.background), "--background must be >= 0 veh/h"),
-            (self.vehicle_time_limit >= 1, "vehicle_time_limit must be at least 1 step"),
+            (self.av_max_steps >= 1, "--av-max-steps must be at least 1 step"),
+            (self.max_episode_steps is None or self.max_episode_steps >= self.horizon,
+             "max_episode_steps must be at least the horizon"),
+            (self.decision_interval >= 1, "decision_interval must be at least 1 step"),
             (self.backend in ("libsumo", "traci"), f"--backend must be libsumo or traci, not {self.backend!r}"),
             (self.spawn_gap > self.vehicle.length, "spawn_gap must exceed the vehicle length"),
         ]
@@ -143,18 +156,60 @@ class SimConfig:
                 raise ConfigError(message)
         return self
 
+    @property
+    def episode_cap(self) -> int:
+        """The hard cap on an episode's length [primitive steps]."""
+        return self.max_episode_steps if self.max_episode_steps is not None else 5 * self.horizon
+
+
+@dataclass(frozen=True)
+class RewardConfig:
+    """The individual reward of paper §3.1, per primitive step:
+    r^I = c1 r^d + c2 r^s + c3 r^l + r^t, with r^d the progress along the AV's current lane [m],
+    r^s = |v| / v_max and r^l = -|d_t - d_{t-1}| [m]; r^t is paid in the step an AV ends."""
+
+    drive_weight: float = 0.2
+    """c1, on the progress along the current lane [1/m]."""
+    speed_weight: float = 0.2
+    """c2, on the normalised speed."""
+    lateral_weight: float = 0.2
+    """c3, on the lateral move [1/m]."""
+    success: float = 10.0
+    """r^succ, reaching the end of the route."""
+    offroad: float = -10.0
+    """r^out, leaving the drivable area."""
+    no_trajectory: float = -10.0
+    """r^way, a waypoint without a valid trajectory."""
+    collision: float = -10.0
+    """r^coll, a collision."""
+
+
+@dataclass(frozen=True)
+class Config:
+    """Everything a run is made of: scenario, planner, tracker and reward. A TOML file fills it with the
+    tables `[sim]` (and `[sim.vehicle]`), `[planner]`, `[tracker]` and `[reward]`."""
+
+    sim: SimConfig = field(default_factory=SimConfig)
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    tracker: TrackerConfig = field(default_factory=TrackerConfig)
+    reward: RewardConfig = field(default_factory=RewardConfig)
+
+
+TABLES = {"sim": SimConfig, "planner": PlannerConfig, "tracker": TrackerConfig, "reward": RewardConfig}
+"""TOML tables and the dataclass each fills."""
+
 
 def _from_dict(cls, values: dict[str, Any], where: str):
-    """Build dataclass `cls` from a TOML table, rejecting unknown keys."""
+    """Build dataclass `cls` from a TOML table, rejecting unknown keys and values of the wrong type."""
     known = {f.name: f for f in dataclasses.fields(cls)}
     kwargs = {}
     for key, value in values.items():
         if key not in known:
-            raise ConfigError(f"{where}: unknown key {key!r}")
+            raise ConfigError(f"{where}: unknown key {key!r} (known: {', '.join(known)})")
         if key == "vehicle":
             if not isinstance(value, dict):
                 raise ConfigError(f"{where}: 'vehicle' must be a table")
-            value = _from_dict(VehicleConfig, value, f"{where}[vehicle]")
+            value = _from_dict(VehicleConfig, value, f"{where}.vehicle")
         elif not _type_ok(value, known[key].type):
             raise ConfigError(f"{where}: {key} = {value!r} is not of type {known[key].type}")
         kwargs[key] = value
@@ -172,14 +227,32 @@ def _type_ok(value: Any, annotation: str) -> bool:
     return any(isinstance(value, accepted[k]) for k in kinds)
 
 
-def load_sim_config(path: str | Path, **overrides: Any) -> SimConfig:
-    """Read a SimConfig from the `[sim]` table of a TOML file, then apply non-None overrides."""
+def load_config(path: str | Path, **sim_overrides: Any) -> Config:
+    """Read a Config from a TOML file, then apply the non-None `sim_overrides` to its `[sim]` table.
+
+    Every top-level entry must be one of the tables of TABLES; a misspelt table or key is an error, not
+    ignored. A relative `net` path in the file is taken relative to the file's folder."""
     path = Path(path)
     try:
         data = tomllib.loads(path.read_text())
     except FileNotFoundError:
         raise ConfigError(f"{path}: no such file") from None
+    except IsADirectoryError:
+        raise ConfigError(f"{path}: is a folder, not a TOML file") from None
+    except UnicodeDecodeError:
+        raise ConfigError(f"{path}: not a text file (TOML expected)") from None
     except tomllib.TOMLDecodeError as error:
         raise ConfigError(f"{path}: not valid TOML ({error})") from None
-    config = _from_dict(SimConfig, data.get("sim", {}), str(path))
-    return dataclasses.replace(config, **{k: v for k, v in overrides.items() if v is not None})
+    parts = {}
+    for name, values in data.items():
+        if name not in TABLES:
+            raise ConfigError(f"{path}: unknown table [{name}] (known: {', '.join(f'[{t}]' for t in TABLES)})")
+        if not isinstance(values, dict):
+            raise ConfigError(f"{path}: {name} must be a table [{name}], not {values!r}")
+        if name == "sim" and isinstance(values.get("net"), str) and values["net"].endswith(".xml"):
+            net = Path(values["net"])
+            values = {**values, "net": str(net if net.is_absolute() else path.parent / net)}
+        parts[name] = _from_dict(TABLES[name], values, f"{path} [{name}]")
+    config = Config(**parts)
+    sim = dataclasses.replace(config.sim, **{k: v for k, v in sim_overrides.items() if v is not None})
+    return dataclasses.replace(config, sim=sim)

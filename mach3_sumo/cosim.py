@@ -7,6 +7,17 @@ insertion to its outcome, then the slot frees and a replacement AV is queued at 
     -> Frenet progress -> our checks (box collisions, off-road, success, time limit) -> outcomes
     -> finished AVs removed from SUMO, replacements queued
 
+Episode protocol (MetaDrive's multi-agent envs, which the paper's tables use): AVs enter only during the
+first `horizon` steps; after that nobody new enters and the episode runs on until every AV has ended
+(`drain`), or at most `episode_cap` steps, when the AVs still driving time out. Every AV that entered ends
+with exactly one outcome. Training may instead cut the episode at the horizon (`drain=False`): AVs still
+driving then end with outcome `cut`, a truncation.
+
+AVs enter only at decision steps (multiples of D), so every HLL decides on one shared clock and every
+planning interval of an AV is D steps long (as MetaDrive spawns agents between env steps). SUMO still
+decides whether there is room: queued AVs are offered to SUMO's insertion in the step that ends at a
+decision step, and an AV SUMO could not insert then is withdrawn and offered again at the next one.
+
 Only `sim.bridge` talks to SUMO.
 """
 
@@ -22,7 +33,7 @@ from .geometry.collision import box_corners, overlapping_pairs
 from .kpi import VehicleRecord
 from .sim.bridge import SumoBridge
 from .sim.network import Network, resolve_net
-from .sim.traffic import AV_TYPE, Demand, route_files
+from .sim.traffic import AV_TYPE, Demand, Placement, route_files
 from .vehicle import bicycle_step, from_sumo_angle, offset_along, to_sumo_angle, wrap_angle
 
 PARK_XY = (1e6, 1e6)
@@ -82,6 +93,10 @@ class CoSimulation:
         self._finished: list[VehicleRecord] = []
         self._slot_of: dict[str, int] = {}
         self._pending_route: dict[str, int] = {}
+        self._waiting: dict[str, Placement] = {}
+        """AVs queued for a slot and not yet inserted by SUMO, with where they enter."""
+        self._offered: list[str] = []
+        """Waiting AVs handed to SUMO's insertion for the step now running."""
         self._finished_slots: dict[str, int] = {}
         self.finished_slots: dict[str, int] = {}
         """Slot of each AV whose record the last `step()` returned; the slot keeps that AV's final pose
@@ -102,16 +117,37 @@ class CoSimulation:
         self._next_id = 0
         self._slot_of.clear()
         self._pending_route.clear()
+        self._waiting.clear()
         self._finished, self._finished_slots, self.finished_slots = [], {}, {}
         for placement in self.demand.reset_placements(self.n_agents, self._rng):
             self._queue(placement)
+        self._offer()
         self.bridge.step()
         self._sync_with_sumo()
+        self._withdraw()
+        if not self._entry_at(self._next_decision_step()):
+            self._drop_waiting()
 
     @property
     def done(self) -> bool:
-        """The episode horizon is reached."""
+        """The episode is over: the hard cap is reached, or (cut) the horizon, or (drain) every AV that
+        entered has ended and nobody can enter any more."""
+        config = self.config
+        if self.step_count >= config.episode_cap:
+            return True
+        if self.step_count < config.horizon:
+            return False
+        return not config.drain or not (self.active.any() or self._waiting)
+
+    @property
+    def draining(self) -> bool:
+        """Past the insertion horizon: nobody new enters."""
         return self.step_count >= self.config.horizon
+
+    @property
+    def decision_step(self) -> bool:
+        """The current step is a decision step of the shared clock (a multiple of D)."""
+        return self.step_count % self.config.decision_interval == 0
 
     def step(self, steer: np.ndarray | None = None, accel: np.ndarray | None = None) -> list[VehicleRecord]:
         """One primitive step with per-slot steering [rad] and acceleration [m/s^2] (ignored for
@@ -120,15 +156,25 @@ class CoSimulation:
         self._park(np.flatnonzero(~moved))  # AVs that finished last step kept their pose until now
         if not self.sumo_driven and moved.any():
             self._drive(moved, steer, accel)
+        if self._entry_at(self.step_count + 1):
+            self._offer()
         self.bridge.step()
         self.step_count += 1
         self._sync_with_sumo(moved)
+        self._withdraw()
         self._check()
-        if self.done:
-            self._end_all("timeout")
+        if not self._entry_at(self._next_decision_step()):
+            self._drop_waiting()
+        if self.done and self.active.any():
+            cut = not self.config.drain and self.step_count < self.config.episode_cap
+            self._end_all("cut" if cut else "timeout")
         finished, self._finished = self._finished, []
         self.finished_slots, self._finished_slots = self._finished_slots, {}
         return finished
+
+    def view(self, slots: np.ndarray) -> "WorldView":
+        """A read-only view of this co-simulation for HLLs deciding for `slots`."""
+        return WorldView(self, slots)
 
     def slot_of(self, vehicle_id: str) -> int | None:
         """The slot of an AV that is driving or queued for insertion (None otherwise)."""
@@ -240,6 +286,7 @@ class CoSimulation:
     def _enter(self, k: int) -> None:
         """SUMO inserted the AV of slot k: start tracking it from SUMO's pose."""
         vid = self.vehicle_id[k]
+        self._waiting.pop(vid, None)
         self.route[k] = self._pending_route.pop(vid)
         x, y, angle, speed = self.bridge.pose(vid)
         heading = float(from_sumo_angle(angle))
@@ -277,7 +324,7 @@ class CoSimulation:
         corners = box_corners(centre, self.heading, 0.5 * v.length, 0.5 * v.width)
         offroad = ~self.network.on_road(corners, self.config.offroad_tolerance).all(axis=1)
         success = self.s >= self._success_s[self.route]
-        timeout = self.steps >= self.config.vehicle_time_limit
+        timeout = self.steps >= self.config.av_max_steps
         reports = self.bridge.collisions()
         if reports:
             self.sumo_collision_reports += sum(a in self._slot_of or b in self._slot_of for a, b in reports)
@@ -297,7 +344,7 @@ class CoSimulation:
             self.bridge.remove_vehicle(vid)
         del self._slot_of[vid]
         self.vehicle_id[k] = ""
-        if not self.done:
+        if self._entry_at(self._next_decision_step()):
             self._queue(self.demand.reinsertion(self._rng), slot=k)
 
     def _end_all(self, outcome: str) -> None:
@@ -317,8 +364,9 @@ class CoSimulation:
             mean_abs_jerk=float(self._sum_jerk[k] / (steps - 1)) if steps > 1 else 0.0,
         )
 
-    def _queue(self, placement, slot: int | None = None) -> None:
-        """Ask SUMO to insert a new AV; it takes a free slot now and becomes active once inserted."""
+    def _queue(self, placement: Placement, slot: int | None = None) -> None:
+        """Queue a new AV for SUMO's insertion at the next decision step; it takes a free slot now and
+        becomes active once inserted."""
         if slot is None:
             slot = int(np.flatnonzero(self.vehicle_id == "")[0])
         vid = f"av{self._next_id}"
@@ -326,5 +374,69 @@ class CoSimulation:
         self.vehicle_id[slot] = vid
         self._pending_route[vid] = placement.route  # the slot keeps its finished AV's route until insertion
         self._slot_of[vid] = slot
-        self.bridge.add_vehicle(vid, self.network.routes[placement.route].id, AV_TYPE, placement.lane,
-                                placement.pos, placement.speed)
+        self._waiting[vid] = placement
+
+    def _entry_at(self, step: int) -> bool:
+        """AVs may enter at episode step `step`: a decision step within the insertion horizon."""
+        return step % self.config.decision_interval == 0 and step < self.config.horizon
+
+    def _next_decision_step(self) -> int:
+        interval = self.config.decision_interval
+        return (self.step_count // interval + 1) * interval
+
+    def _offer(self) -> None:
+        """Hand every waiting AV to SUMO's insertion for the coming step."""
+        for vid, placement in self._waiting.items():
+            self.bridge.add_vehicle(vid, self.network.routes[placement.route].id, AV_TYPE, placement.lane,
+                                    placement.pos, placement.speed)
+        self._offered = list(self._waiting)
+
+    def _withdraw(self) -> None:
+        """Take back the offered AVs SUMO found no room for: they wait for the next decision step."""
+        for vid in self._offered:
+            if vid in self._waiting:
+                self.bridge.remove_vehicle(vid)
+        self._offered = []
+
+    def _drop_waiting(self) -> None:
+        """Past the last entry step: the AVs still waiting never enter (and are never counted)."""
+        for vid in self._waiting:
+            k = self._slot_of.pop(vid)
+            self.vehicle_id[k] = ""
+            self._pending_route.pop(vid)
+        self._waiting.clear()
+
+
+class WorldView:
+    """What an HLL may read of the co-simulation, read-only: the slot arrays (`active`, `x`, `y`, `heading`,
+    `speed`, `steer`, `accel`, `s`, `d`, `route`), body-box centres, background vehicles, the network and
+    the vehicle model. `slots` are the slots the HLL decides for."""
+
+    _ARRAYS = ("active", "x", "y", "heading", "speed", "steer", "accel", "s", "d", "route", "background_pose")
+
+    def __init__(self, sim: CoSimulation, slots: np.ndarray):
+        self._sim = sim
+        self.slots = _read_only(np.asarray(slots, dtype=np.int64))
+        self.network = sim.network
+        self.vehicle = sim.vehicle
+        self.step_count = sim.step_count
+
+    def __getattr__(self, name: str) -> np.ndarray:
+        if name in WorldView._ARRAYS:
+            return _read_only(getattr(self._sim, name))
+        raise AttributeError(name)
+
+    @property
+    def background(self) -> dict[str, tuple[float, float]]:
+        """Background vehicle id -> (half length, half width) [m] (a copy)."""
+        return dict(self._sim.background)
+
+    def box_centres(self) -> np.ndarray:
+        """(N, 2) body-box centres of every slot [m]."""
+        return _read_only(self._sim.box_centres())
+
+
+def _read_only(array: np.ndarray) -> np.ndarray:
+    view = array.view()
+    view.flags.writeable = False
+    return view

@@ -1,47 +1,110 @@
-"""Batch KPI evaluation: episodes of a policy on a network -> vehicles.csv, episodes.csv, summary.csv."""
+"""Batch KPI evaluation: episodes of a policy on a network -> vehicles.csv, episodes.csv, summary.csv.
+
+An HLL runs through the array interface (`env.arrays`), the same decision clock, planner and tracker the
+environment and training use; a primitive policy (`sumo`, `track`) drives the co-simulation directly.
+Episodes follow the co-simulation's protocol: AVs enter during the first `horizon` steps, then the
+episode drains until every AV has ended (or the hard cap).
+"""
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
-from .config import SimConfig
+from .config import Config
 from .cosim import CoSimulation
+from .env.arrays import Mach3ArrayEnv
 from .kpi import ResultWriter, VehicleRecord
-
-PROGRESS_EVERY = 50
-"""Steps between progress-bar updates."""
+from .policy.registry import is_hierarchical
 
 
-def run_episode(sim: CoSimulation, policy, seed: int, progress: tqdm | None = None) -> list[VehicleRecord]:
-    """Reset `sim` with `seed`, drive it to the horizon with `policy`, return every AV's record."""
+class _Progress:
+    """Steps of the insertion phase on a bar; while an episode drains, the bar says so and counts the AVs
+    still driving instead of pretending to know how long it takes."""
+
+    def __init__(self, bar: tqdm | None, horizon: int, label: str):
+        self.bar, self.horizon, self.label = bar, horizon, label
+        self.shown = 0
+
+    def update(self, sim: CoSimulation) -> None:
+        if self.bar is None:
+            return
+        done = min(sim.step_count, self.horizon)
+        if done > self.shown:
+            self.bar.update(done - self.shown)
+            self.shown = done
+        if sim.draining and sim.step_count % 50 == 0:
+            self.bar.set_description(f"{self.label}: draining, {int(sim.active.sum())} AVs still driving")
+
+    def episode_done(self) -> None:
+        if self.bar is not None:
+            self.bar.update(self.horizon - self.shown)
+            self.bar.set_description(self.label)
+        self.shown = 0
+
+
+def run_episode(sim: CoSimulation, policy, seed: int, progress: _Progress | None = None) -> list[VehicleRecord]:
+    """Reset `sim` with `seed` and drive it with the primitive policy `policy` until the episode is over;
+    return every AV's record."""
     sim.reset(seed)
     records: list[VehicleRecord] = []
     while not sim.done:
         steer, accel = policy.act(sim)
         records += sim.step(steer, accel)
-        if progress is not None and sim.step_count % PROGRESS_EVERY == 0:
-            progress.update(PROGRESS_EVERY)
-    if progress is not None:
-        progress.update(sim.step_count % PROGRESS_EVERY)
+        if progress is not None:
+            progress.update(sim)
     return records
 
 
-def evaluate(config: SimConfig, policy, episodes: int, seed: int, out_dir: str | Path,
+def run_hll_episode(env: Mach3ArrayEnv, hll, seed: int, progress: _Progress | None = None) -> list[VehicleRecord]:
+    """Reset `env` with `seed` and let the HLL `hll` decide at every decision step until the episode is
+    over; return every AV's record."""
+    decision = env.reset(seed)
+    records: list[VehicleRecord] = []
+    while not decision.done:
+        slots = decision.mask.nonzero()[0]
+        choice = hll.macro_actions(decision.observation[slots], decision.previous_macro_action[slots],
+                                   env.sim.view(slots))
+        u = _full(choice, env.n_slots, slots)
+        interval, decision = env.step(u)
+        records += interval.records
+        if progress is not None:
+            progress.update(env.sim)
+    return records
+
+
+def _full(choice: np.ndarray, n: int, slots: np.ndarray) -> np.ndarray:
+    """Scatter the deciding AVs' macro-actions (M, 2) or (M, K, 2) into slot rows."""
+    full = np.zeros((n, *np.shape(choice)[1:]))
+    full[slots] = choice
+    return full
+
+
+def evaluate(config: Config, policy, episodes: int, seed: int, out_dir: str | Path,
              progress: bool = True) -> pd.DataFrame:
-    """Run `episodes` episodes (episode k with seed + k); the tables in `out_dir` are rewritten after
-    every episode. Returns the summary table."""
-    sim = CoSimulation(config, sumo_driven=policy.sumo_driven)
+    """Run `episodes` episodes (episode k with seed + k) of `policy` (an object from `policy.registry`); the
+    tables in `out_dir` are rewritten after every episode. Returns the summary table."""
+    config = dataclasses.replace(config, sim=dataclasses.replace(config.sim, drain=True))
+    hierarchical = is_hierarchical(policy)
+    env = Mach3ArrayEnv(config) if hierarchical else None
+    sim = env.sim if hierarchical else CoSimulation(config.sim, sumo_driven=policy.sumo_driven)
     writer = ResultWriter(out_dir, {"network": sim.network.name, "policy": policy.name,
-                                    "agents": sim.n_agents, "background": config.background})
-    bar = tqdm(total=episodes * config.horizon, unit="step", desc=f"{policy.name} on {sim.network.name}",
-               disable=not progress, leave=False)
+                                    "agents": sim.n_agents, "background": config.sim.background})
+    label = f"{policy.name} on {sim.network.name}"
+    bar = tqdm(total=episodes * config.sim.horizon, unit="step", desc=label, disable=not progress, leave=False)
+    tracker = _Progress(bar if progress else None, config.sim.horizon, label)
     try:
         for episode in range(episodes):
-            records = run_episode(sim, policy, seed + episode, bar)
-            kpis = writer.add_episode(episode, seed + episode, records, config.horizon,
+            if hierarchical:
+                records = run_hll_episode(env, policy, seed + episode, tracker)
+            else:
+                records = run_episode(sim, policy, seed + episode, tracker)
+            tracker.episode_done()
+            kpis = writer.add_episode(episode, seed + episode, records, sim.step_count,
                                       {"sumo_collision_reports": sim.sumo_collision_reports})
             bar.set_postfix(episode=episode, SR=f"{kpis['SR']:.1f}%", CR=f"{kpis['CR']:.1f}%")
     finally:

@@ -1,11 +1,13 @@
 """Per-AV records -> the paper's ten KPIs per episode -> CSV tables.
 
-Every AV that entered the network during an episode ends with exactly one outcome, so
-SR + OR + WR + TR + CR = 100 %. Definitions (DESIGN.md):
+Episodes follow MetaDrive's multi-agent protocol (`cosim`): AVs enter during the first `horizon` steps,
+then the episode runs on until every AV has ended, so every AV that entered ends with exactly one outcome
+and SR + OR + WR + TR + CR = 100 %. Definitions (DESIGN.md):
 
     SR, OR, WR, TR, CR   share of AVs [%] that succeeded, went off-road, had no valid trajectory,
-                         timed out (still driving at the horizon or past the per-vehicle limit), collided
-    EFF                  (N_succ - N_fail) per 1000 primitive steps of episode, N_fail = every non-success
+                         timed out (past their own step limit, or still driving at the hard cap), collided
+    EFF                  (N_succ - N_fail) per 1000 primitive steps of the episode's real length T_ep,
+                         N_fail = every non-success
     ATS                  mean steps from entry to success, successful AVs only [steps]
     Avg SCR              mean over AVs of mean |d steer / dt| [rad/s]
     Avg Acc              mean over AVs of mean |acceleration| [m/s^2]
@@ -58,8 +60,9 @@ class VehicleRecord:
 VEHICLE_COLUMNS = ("episode", *(f.name for f in fields(VehicleRecord)))
 
 
-def episode_kpis(records: pd.DataFrame, horizon: int) -> dict[str, float]:
-    """The ten KPIs of one episode from its vehicle records (NaN where no AV qualifies)."""
+def episode_kpis(records: pd.DataFrame, episode_steps: int) -> dict[str, float]:
+    """The ten KPIs of one episode from its vehicle records and its real length [primitive steps] (NaN where
+    no AV qualifies)."""
     count = len(records)
     shares = {kpi: 100.0 * float(np.sum(records["outcome"] == outcome)) / count if count else np.nan
               for kpi, outcome in zip(RATE_KPIS, OUTCOMES)}
@@ -67,7 +70,7 @@ def episode_kpis(records: pd.DataFrame, horizon: int) -> dict[str, float]:
     n_succ = int(successes.sum())
     return {
         **shares,
-        "EFF": (n_succ - (count - n_succ)) * 1000.0 / horizon,
+        "EFF": (n_succ - (count - n_succ)) * 1000.0 / episode_steps,
         "ATS": float(records.loc[successes, "steps"].mean()) if n_succ else np.nan,
         "Avg SCR": float(records["mean_abs_steer_rate"].mean()) if count else np.nan,
         "Avg Acc": float(records["mean_abs_accel"].mean()) if count else np.nan,
@@ -106,15 +109,16 @@ class ResultWriter:
         self.vehicles: list[dict] = []
         self.episodes: list[dict] = []
 
-    def add_episode(self, episode: int, seed: int, records: list[VehicleRecord], horizon: int,
+    def add_episode(self, episode: int, seed: int, records: list[VehicleRecord], episode_steps: int,
                     extra: dict[str, object] | None = None) -> dict:
-        """Append one episode's records (and `extra` columns), rewrite the three tables, return its KPIs."""
+        """Append one episode's records (and `extra` columns), rewrite the three tables, return its KPIs.
+        `episode_steps` is the episode's real length [primitive steps]."""
         rows = [{"episode": episode, **asdict(r)} for r in records]
         self.vehicles.extend(rows)
         frame = pd.DataFrame(rows, columns=list(VEHICLE_COLUMNS))
-        kpis = episode_kpis(frame, horizon)
+        kpis = episode_kpis(frame, episode_steps)
         self.episodes.append({"episode": episode, "seed": seed, **self.meta, "vehicles": len(rows),
-                              "steps": horizon, **kpis, **(extra or {})})
+                              "steps": episode_steps, **kpis, **(extra or {})})
         self.write()
         return kpis
 

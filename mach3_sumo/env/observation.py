@@ -120,14 +120,25 @@ class Observer:
                           N_RAYS, LIDAR_RANGE)
 
 
-def joint_state(sim: CoSimulation) -> np.ndarray:
-    """(N, 10): every slot's 9-dim state s = (x, y, theta, x', y', theta', x'', y'', theta'') of the rear
-    axle in the global frame [m, rad, /s, /s^2], and an active flag; zeros for inactive slots."""
+STATE_SIZE = 9
+"""Entries of one agent's state s in the joint state."""
+
+
+def agent_states(sim: CoSimulation) -> np.ndarray:
+    """(N, 9) float32: every slot's state s = (x, y, theta, x', y', theta', x'', y'', theta'') of the rear
+    axle in the global frame [m, rad, /s, /s^2], whether active or not (a slot keeps the pose of an AV that
+    ended in the last step until the next one)."""
     v = sim.vehicle
     cos, sin = np.cos(sim.heading), np.sin(sim.heading)
     tan = np.tan(sim.steer)
     omega = sim.speed * tan / v.wheelbase
     state = np.stack([sim.x, sim.y, sim.heading, sim.speed * cos, sim.speed * sin, omega,
                       sim.accel * cos - sim.speed * omega * sin, sim.accel * sin + sim.speed * omega * cos,
-                      sim.accel * tan / v.wheelbase, np.ones_like(sim.x)], axis=1)
+                      sim.accel * tan / v.wheelbase], axis=1)
+    return state.astype(np.float32)
+
+
+def joint_state(sim: CoSimulation) -> np.ndarray:
+    """(N, 10): every slot's 9-dim state (`agent_states`) and an active flag; zeros for inactive slots."""
+    state = np.concatenate([agent_states(sim), np.ones((sim.n_agents, 1), np.float32)], axis=1)
     return np.where(sim.active[:, None], state, 0.0).astype(np.float32)

@@ -1,20 +1,27 @@
-"""PettingZoo ParallelEnv over the co-simulation: one step is one planning interval (D = 4 primitive steps).
+"""PettingZoo ParallelEnv over the array interface (`env.arrays`): one step is one planning interval.
 
-Agents are AV ids (`av0`, `av1`, ...). An AV that SUMO inserts during an interval is driven by a default
-macro-action (keep the lane, hold the speed) until the interval ends, then joins `agents` with its first
-observation. An AV that ends (success, collision, off-road, no valid trajectory) is terminated, one that
-times out or is still driving at the horizon is truncated; it receives its observation at that moment.
+Two ways to name agents:
 
-Rewards (paper §3.1), summed over the primitive steps of the interval:
-    r^I = 0.2 (s_t - s_{t-1}) + 0.2 |v_t| / v_max - 0.2 |d_t - d_{t-1}| + r^t,
-    r^t = +10 success, -10 off-road, no valid trajectory or collision, 0 otherwise;
-and infos[agent]["global_reward"] = R^G, the interval sum of the mean r^I over the AVs active in each step.
-infos also carry "outcome" (once an AV ends) and "slot". `state()` is the joint state (N slots x 10:
-the 9-dim state of `observation.joint_state` and an active flag).
+* `agent_ids="av"` (default): agents are AV ids (`av0`, `av1`, ...). An AV joins `agents` at the decision
+  step it enters (with its first observation, reward 0) and leaves when it ends: terminated by success,
+  collision, off-road or no valid trajectory, truncated by a timeout or an episode cut; it receives its
+  final observation then.
+* `agent_ids="slot"`: N agents `slot0 .. slot{N-1}` that live for the whole episode, as SuperSuit's vector
+  wrappers and padding-free learners need. A slot holds one AV at a time. When the slot's AV ends, the
+  slot's reward is that AV's last reward and its info carries `av_ended=True`, the AV's `outcome`,
+  `av_terminated` / `av_truncated` and `final_observation`; the slot carries on with the next AV (its
+  observation is the new AV's) or stays empty (zero observation, `empty=True`, actions ignored) until one
+  enters. PettingZoo removes terminated agents, so an AV boundary travels only in the info: a learner must
+  treat `av_ended` as the end of an episode for that slot, never bootstrapping across two AVs. All slots end
+  together when the episode does (terminated when it drained, truncated when it was cut or capped).
 
-End to end (`end_to_end=True`): no HLL/MLL/LLL; an action (steering / max_steer, throttle chi) in
-[-1, 1]^2 is applied for one primitive step, which is one env step; observations, rewards and
-terminations are the same.
+Rewards (paper §3.1, `env.reward`): the individual reward summed over the interval; infos carry the global
+reward R^G as "global_reward", and "slot". `state()` is the joint state (N slots x 10: the 9-dim state
+of `observation.agent_states` and an active flag).
+
+Actions outside the action space are clipped to it (Gaussian policies produce them routinely); a NaN or
+infinite action raises ValueError naming the agent. `reset(seed)` seeds the env's generator once;
+`reset()` then draws each episode's seed from it.
 """
 
 from __future__ import annotations
@@ -25,53 +32,47 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from ..config import SimConfig
-from ..cosim import CoSimulation
-from ..stack import DECISION_INTERVAL, HierarchicalDriver
-from .observation import OBSERVATION_SIZE, Observer, joint_state
-
-DRIVE_WEIGHT = SPEED_WEIGHT = LATERAL_WEIGHT = 0.2
-"""c1, c2, c3 of the individual reward."""
-TERMINAL_REWARD = {"success": 10.0, "offroad": -10.0, "no_trajectory": -10.0, "collision": -10.0, "timeout": 0.0}
-TERMINATED = {"success", "offroad", "no_trajectory", "collision"}
-"""Outcomes that terminate an agent; a timeout truncates it."""
-
-
-class _DefaultHLL:
-    """Keep the lane and hold the speed: the macro-action of AVs that have not acted yet."""
-
-    name = "default"
-
-    def macro_actions(self, sim, slots):
-        u = np.column_stack([np.full(len(slots), 0.5), sim.speed[slots] / sim.vehicle.max_speed])
-        return np.clip(u, 0.0, 1.0)
+from ..config import Config, SimConfig
+from .arrays import Decision, Interval, Mach3ArrayEnv
+from .observation import OBSERVATION_SIZE, STATE_SIZE
+from .reward import OUTCOME_NAMES
 
 
 class Mach3ParallelEnv(ParallelEnv):
     """MACH3 on SUMO as a PettingZoo parallel environment.
 
     Args:
-        config: the scenario (network, agents, horizon, background, backend).
+        config: the run (a SimConfig alone takes the default planner, tracker and reward).
         end_to_end: steering and throttle every primitive step instead of macro-actions every D steps.
+        agent_ids: `av` (one agent per AV) or `slot` (N agents that live for the whole episode).
     """
 
     metadata = {"name": "mach3_sumo_v0", "render_modes": [], "is_parallelizable": True}
+    render_mode = None
 
-    def __init__(self, config: SimConfig = SimConfig(), end_to_end: bool = False):
-        self.config = config
+    def __init__(self, config: Config | SimConfig = Config(), end_to_end: bool = False, agent_ids: str = "av"):
+        if agent_ids not in ("av", "slot"):
+            raise ValueError(f"agent_ids must be 'av' or 'slot', not {agent_ids!r}")
+        if isinstance(config, SimConfig):
+            config = Config(sim=config)
+        self.core = Mach3ArrayEnv(config, end_to_end=end_to_end)
+        self.config = self.core.config
         self.end_to_end = end_to_end
-        self.sim = CoSimulation(config)
-        self.driver = HierarchicalDriver(_DefaultHLL())
-        self.observer = Observer(self.sim)
-        self.substeps = 1 if end_to_end else DECISION_INTERVAL
-        n = self.sim.n_agents
-        # Every AV id an episode can hand out: at most one per slot per primitive step, plus the first N.
-        self.possible_agents = [f"av{k}" for k in range(n * (config.horizon + 1))]
+        self.slot_mode = agent_ids == "slot"
+        self.sim = self.core.sim
+        n = self.core.n_slots
+        sim_config = self.config.sim
+        if self.slot_mode:
+            self.possible_agents = [f"slot{k}" for k in range(n)]
+        else:
+            # at most one new AV per slot per decision step of the insertion horizon, plus the first N
+            entries = -(-sim_config.horizon // sim_config.decision_interval)
+            self.possible_agents = [f"av{k}" for k in range(n * (entries + 1))]
         self.agents: list[str] = []
-        self._last_action = np.zeros((n, 2))
-        self._action_space = spaces.Box(-1.0 if end_to_end else 0.0, 1.0, (2,), np.float32)
+        self._slot: dict[str, int] = {}
+        self._action_space = spaces.Box(self.core.action_low, 1.0, (2,), np.float32)
         self._observation_space = spaces.Box(-np.inf, np.inf, (OBSERVATION_SIZE,), np.float32)
-        self.state_space = spaces.Box(-np.inf, np.inf, (n, 10), np.float32)
+        self.state_space = spaces.Box(-np.inf, np.inf, (n, STATE_SIZE + 1), np.float32)
 
     @functools.lru_cache(maxsize=None)
     def observation_space(self, agent: str) -> spaces.Space:
@@ -82,89 +83,93 @@ class Mach3ParallelEnv(ParallelEnv):
         return self._action_space
 
     def reset(self, seed: int | None = None, options: dict | None = None):
-        self.sim.reset(0 if seed is None else seed)
-        self._last_action[:] = 0.0
-        self.driver.due(self.sim)  # note the AVs present: the agents' first actions plan for them
-        self.agents = [str(self.sim.vehicle_id[k]) for k in np.flatnonzero(self.sim.active)]
-        observations = self._observe(self._slots(self.agents))
-        return observations, {agent: {"slot": self._slot(agent)} for agent in self.agents}
+        decision = self.core.reset(seed)
+        if self.slot_mode:
+            self.agents = list(self.possible_agents)
+            self._slot = {agent: k for k, agent in enumerate(self.agents)}
+            return ({a: decision.observation[k] for a, k in self._slot.items()},
+                    {a: self._slot_info(decision, k) for a, k in self._slot.items()})
+        self._slot = self._av_slots(decision)
+        self.agents = list(self._slot)
+        return ({a: decision.observation[k] for a, k in self._slot.items()},
+                {a: {"slot": k} for a, k in self._slot.items()})
 
     def step(self, actions: dict):
-        sim = self.sim
-        slots = self._slots(self.agents)
-        rewards = dict.fromkeys(self.agents, 0.0)
-        outcomes, final_obs = {}, {}
-        if len(slots):
-            # an agent left out of `actions` keeps its lane and speed (end to end: coasts straight)
-            default = _DefaultHLL().macro_actions(sim, slots) if not self.end_to_end else np.zeros((len(slots), 2))
-            u = np.array([actions.get(a, default[i]) for i, a in enumerate(self.agents)],
-                         dtype=np.float64).reshape(len(slots), 2)
-            self._last_action[slots] = u
-            if not self.end_to_end:
-                self.driver.decide(sim, slots, np.clip(u, 0.0, 1.0))
-                for agent, k in zip(self.agents, slots.tolist()):
-                    if sim.vehicle_id[k] != agent:  # no valid trajectory: observe before the slot is parked
-                        final_obs[agent] = self.observer(np.array([k]), self._last_action[[k]])[0]
-        global_reward = 0.0
-        for _ in range(self.substeps):
-            if sim.done:
-                break
-            drove = np.flatnonzero(sim.active)
-            names = sim.vehicle_id[drove].tolist()
-            prev_s, prev_d = sim.s.copy(), sim.d.copy()
-            controls = self._end_to_end_controls() if self.end_to_end else self.driver.act(sim)
-            ended = {r.vehicle_id: r.outcome for r in sim.step(*controls)}
-            step = (DRIVE_WEIGHT * (sim.s - prev_s) + SPEED_WEIGHT * np.abs(sim.speed) / sim.vehicle.max_speed
-                    - LATERAL_WEIGHT * np.abs(sim.d - prev_d))
-            per_av = step[drove] + np.array([TERMINAL_REWARD.get(ended.get(v, ""), 0.0) for v in names])
-            global_reward += float(per_av.mean()) if len(drove) else 0.0
-            for vid, r in zip(names, per_av.tolist()):
-                if vid in rewards:
-                    rewards[vid] += r
-            for vid, outcome in ended.items():
-                if vid in rewards:  # an agent: its observation now, before the slot is reused
-                    outcomes[vid] = outcome
-                    if vid not in final_obs:
-                        k = sim.finished_slots[vid]
-                        final_obs[vid] = self.observer(np.array([k]), self._last_action[[k]])[0]
-        continuing = [a for a in self.agents if a not in outcomes]
-        new_agents = sorted((str(v) for v in sim.vehicle_id[sim.active] if str(v) not in rewards),
-                            key=lambda a: int(a[2:]))
-        fresh = self._slots(new_agents)  # their "last action" is the default, not the slot's last occupant's
-        self._last_action[fresh] = (np.zeros((len(fresh), 2)) if self.end_to_end
-                                    else _DefaultHLL().macro_actions(sim, fresh))
-        observations = {**self._observe(self._slots(continuing + new_agents)), **final_obs}
-        everyone = self.agents + new_agents
-        rewards.update(dict.fromkeys(new_agents, 0.0))
-        terminations = {a: outcomes.get(a) in TERMINATED for a in everyone}
-        truncations = {a: outcomes.get(a) == "timeout" for a in everyone}
-        infos = {a: {"global_reward": global_reward, "slot": self._slot(a)} for a in everyone}
-        for agent, outcome in outcomes.items():
-            infos[agent]["outcome"] = outcome
-        self.agents = continuing + new_agents
-        return observations, rewards, terminations, truncations, infos
+        u = np.zeros((self.core.n_slots, 2))
+        decision = self.core.decision
+        for agent in self.agents:
+            k = self._slot[agent]
+            if not decision.mask[k]:
+                continue  # an empty slot: nothing to act for
+            if agent not in actions:
+                raise ValueError(f"no action for agent {agent}")
+            action = np.asarray(actions[agent], dtype=np.float64).reshape(-1)
+            if action.shape != (2,) or not np.isfinite(action).all():
+                raise ValueError(f"action of agent {agent} must be 2 finite numbers, not {action.tolist()}")
+            u[k] = action
+        interval, decision = self.core.step(u)
+        return self._slot_step(interval, decision) if self.slot_mode else self._av_step(interval, decision)
 
     def state(self) -> np.ndarray:
-        return joint_state(self.sim)
+        decision = self.core.decision
+        return np.concatenate([decision.state, decision.mask[:, None].astype(np.float32)], axis=1)
 
     def close(self) -> None:
-        self.sim.close()
+        self.core.close()
 
-    # -- helpers -----------------------------------------------------------------------------------------
-    def _slot(self, agent: str) -> int:
-        k = self.sim.slot_of(agent)
-        return -1 if k is None else k
+    # -- agents named by AV -------------------------------------------------------------------------------
+    @staticmethod
+    def _av_slots(decision: Decision) -> dict[str, int]:
+        slots = np.flatnonzero(decision.mask)
+        order = sorted(slots.tolist(), key=lambda k: int(decision.vehicle[k][2:]))
+        return {str(decision.vehicle[k]): k for k in order}
 
-    def _slots(self, agents) -> np.ndarray:
-        return np.array([self.sim.slot_of(a) for a in agents], dtype=np.int64)
+    def _av_step(self, interval: Interval, decision: Decision):
+        observations, rewards, terminations, truncations, infos = {}, {}, {}, {}, {}
+        continuing = []
+        for agent in self.agents:
+            k = self._slot[agent]
+            observations[agent] = interval.final_observation[k]
+            rewards[agent] = float(interval.reward[k])
+            terminations[agent] = bool(interval.terminated[k])
+            truncations[agent] = bool(interval.truncated[k])
+            infos[agent] = {"global_reward": float(interval.global_reward[k]), "slot": k}
+            if interval.outcome[k]:
+                infos[agent]["outcome"] = OUTCOME_NAMES[int(interval.outcome[k])]
+            else:
+                continuing.append(agent)
+        slots = self._av_slots(decision)
+        for agent, k in slots.items():
+            if agent not in self._slot:  # a newcomer
+                observations[agent] = decision.observation[k]
+                rewards[agent] = 0.0
+                terminations[agent] = truncations[agent] = False
+                infos[agent] = {"global_reward": 0.0, "slot": k}
+        self.agents = continuing + [a for a in slots if a not in self._slot]
+        self._slot = slots
+        return observations, rewards, terminations, truncations, infos
 
-    def _observe(self, slots: np.ndarray) -> dict:
-        obs = self.observer(slots, self._last_action[slots])
-        return dict(zip((str(v) for v in self.sim.vehicle_id[slots]), obs))
+    # -- agents named by slot -----------------------------------------------------------------------------
+    @staticmethod
+    def _slot_info(decision: Decision, k: int) -> dict:
+        return {"av": str(decision.vehicle[k]), "empty": not bool(decision.mask[k]), "av_ended": False}
 
-    def _end_to_end_controls(self) -> tuple[np.ndarray, np.ndarray]:
-        v = self.sim.vehicle
-        action = np.clip(self._last_action, -1.0, 1.0)
-        steer = action[:, 0] * v.max_steer
-        accel = np.where(action[:, 1] >= 0, action[:, 1] * v.max_accel, action[:, 1] * v.max_decel)
-        return steer, accel
+    def _slot_step(self, interval: Interval, decision: Decision):
+        observations, rewards, terminations, truncations, infos = {}, {}, {}, {}, {}
+        over = decision.done
+        drained = over and self.config.sim.drain and self.sim.step_count < self.config.sim.episode_cap
+        for agent, k in self._slot.items():
+            observations[agent] = decision.observation[k]
+            rewards[agent] = float(interval.reward[k])
+            terminations[agent] = over and drained
+            truncations[agent] = over and not drained
+            info = {**self._slot_info(decision, k), "global_reward": float(interval.global_reward[k])}
+            if interval.outcome[k]:
+                info.update(av_ended=True, ended_av=str(interval.vehicle[k]),
+                            outcome=OUTCOME_NAMES[int(interval.outcome[k])],
+                            av_terminated=bool(interval.terminated[k]), av_truncated=bool(interval.truncated[k]),
+                            final_observation=interval.final_observation[k])
+            infos[agent] = info
+        if over:
+            self.agents = []
+        return observations, rewards, terminations, truncations, infos

@@ -1,13 +1,20 @@
-"""Policies that need no learning: SUMO's own driver models, and a path tracker at v_max.
+"""Policies that need no learning: SUMO's own driver models, a path tracker at v_max, and the scripted
+HLLs `cruise` and `yield`.
 
-A policy maps the co-simulation's slot arrays to per-slot steering [rad] and acceleration [m/s^2].
+Two kinds of policy (`policy.registry` names them):
+* a primitive policy, `act(sim) -> (steer [rad], accel [m/s^2])` per slot every primitive step (`sumo`,
+  `track`);
+* an HLL, `macro_actions(observation, previous, world)` at every decision step: `observation` (M, 93) and
+  `previous` (M, 2) macro-actions of the M deciding AVs, `world` a read-only `cosim.WorldView` (its
+  `slots` are those M AVs' slots). It returns (M, 2) macro-actions in [0, 1]^2, or (M, K, 2) alternatives
+  in order of preference; the planner and tracker below it are the same for every HLL.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..cosim import CoSimulation
+from ..cosim import CoSimulation, WorldView
 
 
 class SumoPolicy:
@@ -50,8 +57,6 @@ class TrackPolicy:
         return steer, accel
 
 
-
-
 SPEED_STEP = 3.0
 """Largest speed change [m/s] a scripted HLL asks of one plan: a quintic speed change over the longest
 terminal time (3 s) peaks at 1.875 dv / T of acceleration, so +3 m/s needs 1.9 m/s^2 and leaves room for a
@@ -59,9 +64,9 @@ start that is still braking; asking
 for v_max from standstill would have no feasible trajectory (WR)."""
 
 
-def keep_lane(sim: CoSimulation, slots: np.ndarray, speeds: list[np.ndarray]) -> np.ndarray:
+def keep_lane(world: WorldView, speeds: list[np.ndarray]) -> np.ndarray:
     """(M, K, 2) keep-lane macro-actions for K target speeds [m/s] in order of preference."""
-    u_nu = np.clip(np.stack(speeds, axis=1) / sim.vehicle.max_speed, 0.0, 1.0)
+    u_nu = np.clip(np.stack(speeds, axis=1) / world.vehicle.max_speed, 0.0, 1.0)
     return np.stack([np.full_like(u_nu, 0.5), u_nu], axis=-1)
 
 
@@ -71,9 +76,9 @@ class CruiseHLL:
 
     name = "cruise"
 
-    def macro_actions(self, sim: CoSimulation, slots: np.ndarray) -> np.ndarray:
-        speed = sim.speed[slots]
-        return keep_lane(sim, slots, [speed + SPEED_STEP, speed])
+    def macro_actions(self, observation: np.ndarray, previous: np.ndarray, world: WorldView) -> np.ndarray:
+        speed = world.speed[world.slots]
+        return keep_lane(world, [speed + SPEED_STEP, speed])
 
 
 class YieldHLL:
@@ -106,12 +111,13 @@ class YieldHLL:
         """Least speed assumed in the prediction, so that standing vehicles see their conflicts [m/s]."""
 
     @staticmethod
-    def _junction_keys(sim: CoSimulation, slots: np.ndarray) -> np.ndarray:
+    def _junction_keys(sim: WorldView, slots: np.ndarray) -> np.ndarray:
         """Time [s] to the entry of the next junction on each AV's route (0 inside, inf past the last)."""
         distance = sim.network.distance_to_junction(sim.route[slots], sim.s[slots] + sim.vehicle.rear_to_front)
         return distance / np.maximum(sim.speed[slots], 1.0)
 
-    def macro_actions(self, sim: CoSimulation, slots: np.ndarray) -> np.ndarray:
+    def macro_actions(self, observation: np.ndarray, previous: np.ndarray, world: WorldView) -> np.ndarray:
+        sim, slots = world, world.slots
         active = np.flatnonzero(sim.active)
         centres = sim.box_centres()
         ego = centres[slots]
@@ -140,23 +146,6 @@ class YieldHLL:
         before = (key[None] < ego_key[:, None]) | ((key[None] == ego_key[:, None]) & (rank[None] < slots[:, None]))
         give_way = np.any(conflict & before & np.isfinite(ego_key)[:, None], axis=1)
         speed_now = sim.speed[slots]
-        go = keep_lane(sim, slots, [speed_now + SPEED_STEP, speed_now, speed_now - SPEED_STEP, 0.0 * speed_now])
-        stop = keep_lane(sim, slots, [0.0 * speed_now, speed_now - SPEED_STEP, speed_now, speed_now])
+        go = keep_lane(sim, [speed_now + SPEED_STEP, speed_now, speed_now - SPEED_STEP, 0.0 * speed_now])
+        stop = keep_lane(sim, [0.0 * speed_now, speed_now - SPEED_STEP, speed_now, speed_now])
         return np.where((blocked | give_way)[:, None, None], stop, go)
-
-
-HLLS = {"cruise": CruiseHLL, "yield": YieldHLL}
-"""Scripted high-level policies driving the planner and tracker."""
-
-
-def make_policy(name: str):
-    """A co-simulation policy by name: `sumo`, `track`, or a scripted HLL on the planner and tracker."""
-    if name in HLLS:
-        from ..stack import HierarchicalDriver
-
-        return HierarchicalDriver(HLLS[name]())
-    return {"sumo": SumoPolicy, "track": TrackPolicy}[name]()
-
-
-POLICIES = ("cruise", "yield", "sumo", "track")
-"""Policy names the CLI accepts."""
