@@ -39,7 +39,8 @@ def test_evaluate_writes_three_consistent_tables(tmp_path, net, policy):
     for row in episodes.itertuples():
         mine = vehicles[vehicles["episode"] == row.episode]
         assert len(mine) == row.vehicles
-        recomputed = episode_kpis(mine, 400)
+        assert row.steps >= 400  # the real length: AVs enter for 400 steps, then the episode drains
+        recomputed = episode_kpis(mine, row.steps)
         for kpi in KPIS:
             assert recomputed[kpi] == pytest.approx(episodes.loc[row.Index, kpi], nan_ok=True)
         assert sum(episodes.loc[row.Index, k] for k in ("SR", "OR", "WR", "TR", "CR")) == pytest.approx(100.0)
@@ -127,6 +128,46 @@ def test_toml_config_fills_the_scenario(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text('[sim]\nlanes = 3\n')
     assert_one_line_error(cli("evaluate", "--config", str(bad)), "bad.toml", "lanes")
+
+
+@pytest.mark.parametrize("text,fragments", [
+    ('[simulation]\nagents = 3\n', ("[simulation]", "unknown table")),
+    ('net = "intersection"\n', ("net", "unknown table")),
+    ('sim = 5\n', ("sim", "must be a table")),
+    ('[planner]\nt_minimum = 1.0\n', ("[planner]", "t_minimum")),
+    ('[reward]\nsuccess = "lots"\n', ("[reward]", "success")),
+    ('[tracker]\nposition_weight = true\n', ("[tracker]", "position_weight")),
+])
+def test_bad_config_tables_and_keys_are_errors_not_ignored(tmp_path, text, fragments):
+    path = tmp_path / "c.toml"
+    path.write_text(text)
+    assert_one_line_error(cli("evaluate", "--config", str(path)), "c.toml", *fragments)
+
+
+def test_binary_config_file_is_a_clear_error(tmp_path):
+    path = tmp_path / "c.toml"
+    path.write_bytes(bytes(range(256)))
+    assert_one_line_error(cli("evaluate", "--config", str(path)), "c.toml")
+
+
+def test_config_tables_reach_the_run(tmp_path):
+    """[reward], [planner] and [sim] from one file; the network path is relative to the file's folder."""
+    (tmp_path / "nets").mkdir()
+    net = Path(__file__).parents[1] / "networks" / "intersection.net.xml"
+    (tmp_path / "nets" / "x.net.xml").write_bytes(net.read_bytes())
+    config = tmp_path / "run.toml"
+    config.write_text('[sim]\nnet = "nets/x.net.xml"\nagents = 3\nhorizon = 60\nav_max_steps = 40\n'
+                      '[planner]\nn_terminal_times = 9\n[reward]\nsuccess = 20.0\n')
+    result = cli("evaluate", "--config", str(config), "--episodes", "1", "--quiet", "--out", str(tmp_path / "o"))
+    assert result.returncode == 0, result.stderr
+    vehicles = pd.read_csv(tmp_path / "o" / "vehicles.csv")
+    assert (vehicles["steps"] <= 40).all() and (vehicles["outcome"] == "timeout").any()
+
+
+def test_a_checkpoint_for_a_scripted_policy_is_refused(tmp_path):
+    path = tmp_path / "w.pt"
+    path.write_bytes(b"x")
+    assert_one_line_error(cli("evaluate", "--policy", "yield", "--checkpoint", str(path)), "--checkpoint", "yield")
 
 
 def test_net_info_lists_routes():

@@ -31,7 +31,8 @@ def test_every_av_that_entered_ends_with_exactly_one_outcome(net, policy):
     assert {r.outcome for r in records} <= set(OUTCOMES)
     # Every AV handed out a slot got an outcome: reset placements and re-insertions alike.
     assert len(records) >= sim.n_agents
-    assert all(0 <= r.entry_step <= r.end_step <= 500 and r.steps == r.end_step - r.entry_step for r in records)
+    assert all(0 <= r.entry_step <= r.end_step <= sim.step_count and r.steps == r.end_step - r.entry_step
+               for r in records)
     counts = collections.Counter(r.outcome for r in records)
     assert counts["success"] > 0
     if policy.name == "track":
@@ -39,9 +40,40 @@ def test_every_av_that_entered_ends_with_exactly_one_outcome(net, policy):
         assert counts["offroad"] == 0  # but it stays on its path
     else:
         assert counts["collision"] == 0  # SUMO's drivers keep their gaps
-    # AVs still driving at the horizon time out then, and none is left without an outcome
-    assert any(r.outcome == "timeout" and r.end_step == 500 for r in records)
     assert not sim.active.any()
+
+
+@pytest.mark.parametrize("policy", [SumoPolicy(), TrackPolicy()], ids=["sumo", "track"])
+def test_episode_protocol_entries_before_the_horizon_then_drain(policy):
+    """MetaDrive's protocol: AVs enter only during the first `horizon` steps, at decision steps; the
+    episode then runs until every AV has ended, so nobody is left driving and the timeouts are real."""
+    records, sim = episode("roundabout", policy, horizon=300)
+    assert all(r.entry_step < 300 and r.entry_step % 4 == 0 for r in records)
+    assert sim.step_count > 300  # it drained past the horizon
+    assert max(r.end_step for r in records) == sim.step_count
+    assert all(r.outcome != "timeout" for r in records)  # 1000 steps are enough for one trip here
+    assert sim.done and not sim.active.any()
+
+
+def test_per_av_step_limit_times_out():
+    records, sim = episode("roundabout", SumoPolicy(), horizon=100, av_max_steps=60)
+    assert records and all(r.steps <= 60 for r in records)
+    assert all(r.outcome == "timeout" and r.steps == 60 for r in records if r.outcome != "success")
+    assert sim.step_count <= 100 + 60
+
+
+def test_hard_cap_ends_an_episode_that_never_drains():
+    records, sim = episode("roundabout", SumoPolicy(), horizon=100, max_episode_steps=150)
+    assert sim.step_count == 150
+    driving_at_cap = [r for r in records if r.end_step == 150]
+    assert driving_at_cap and all(r.outcome == "timeout" for r in driving_at_cap)
+
+
+def test_training_cut_at_the_horizon_is_a_truncation():
+    records, sim = episode("intersection", TrackPolicy(), horizon=120, drain=False)
+    assert sim.step_count == 120
+    cut = [r for r in records if r.end_step == 120 and r.outcome == "cut"]
+    assert cut and not any(r.outcome == "timeout" for r in records)
 
 
 def test_moved_avs_keep_their_sumo_route_and_lane():

@@ -7,20 +7,20 @@ import collections
 import numpy as np
 import pytest
 
-from mach3_sumo.config import SimConfig
-from mach3_sumo.cosim import CoSimulation
-from mach3_sumo.evaluate import run_episode
-from mach3_sumo.policy.scripted import make_policy
+from mach3_sumo.config import Config, SimConfig
+from mach3_sumo.env.arrays import Mach3ArrayEnv
+from mach3_sumo.evaluate import run_hll_episode
+from mach3_sumo.policy.registry import make_policy
 from mach3_sumo.stack import waypoint
 
 
 def outcomes(net, policy, horizon=1000, seed=0):
-    driver = make_policy(policy)
-    sim = CoSimulation(SimConfig(net=net, horizon=horizon), sumo_driven=False)
+    hll = make_policy(policy)
+    env = Mach3ArrayEnv(Config(sim=SimConfig(net=net, horizon=horizon)))
     try:
-        return collections.Counter(r.outcome for r in run_episode(sim, driver, seed)), driver
+        return collections.Counter(r.outcome for r in run_hll_episode(env, hll, seed)), hll
     finally:
-        sim.close()
+        env.close()
 
 
 def test_waypoint_follows_the_paper_lane_formula():
@@ -54,11 +54,11 @@ def test_yield_collides_less_than_cruise():
 
 def test_a_new_episode_plans_afresh():
     """AV ids restart at av0 after a reset: the driver must not reuse the last episode's plans."""
-    driver = make_policy("cruise")
-    sim = CoSimulation(SimConfig(net="intersection", horizon=62, agents=4))  # ends mid-interval
+    hll = make_policy("cruise")
+    env = Mach3ArrayEnv(Config(sim=SimConfig(net="intersection", horizon=62, agents=4, drain=False)))
     try:
-        first = run_episode(sim, driver, 0)
-        second = run_episode(sim, driver, 0)
+        first = run_hll_episode(env, hll, 0)  # cut mid-interval
+        second = run_hll_episode(env, hll, 0)
         assert first == second  # same seed, same episode, whatever came before
     finally:
-        sim.close()
+        env.close()

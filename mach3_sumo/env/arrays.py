@@ -103,6 +103,7 @@ class Mach3ArrayEnv:
             raise ConfigError(f"decision_interval = {sim_config.decision_interval} steps is longer than a plan "
                               f"can be tracked ({config.planner.horizon_steps} planned - "
                               f"{config.tracker.horizon_steps} tracker steps)")
+        self._arguments = (config, end_to_end)
         self.config = dataclasses.replace(config, sim=sim_config)
         self.end_to_end = end_to_end
         self.sim = CoSimulation(sim_config, network=network, bridge=bridge)
@@ -116,6 +117,10 @@ class Mach3ArrayEnv:
         self._seeds: np.random.Generator | None = None
         self.episode_seed: int | None = None
         """Seed of the running episode."""
+
+    def __reduce__(self):
+        # A pickled env (for a worker process) is a fresh one of the same configuration.
+        return type(self), self._arguments
 
     # -- episode ------------------------------------------------------------------------------------------
     def reset(self, seed: int | None = None) -> Decision:

@@ -55,6 +55,7 @@ class Mach3ParallelEnv(ParallelEnv):
             raise ValueError(f"agent_ids must be 'av' or 'slot', not {agent_ids!r}")
         if isinstance(config, SimConfig):
             config = Config(sim=config)
+        self._arguments = (config, end_to_end, agent_ids)
         self.core = Mach3ArrayEnv(config, end_to_end=end_to_end)
         self.config = self.core.config
         self.end_to_end = end_to_end
@@ -73,6 +74,11 @@ class Mach3ParallelEnv(ParallelEnv):
         self._action_space = spaces.Box(self.core.action_low, 1.0, (2,), np.float32)
         self._observation_space = spaces.Box(-np.inf, np.inf, (OBSERVATION_SIZE,), np.float32)
         self.state_space = spaces.Box(-np.inf, np.inf, (n, STATE_SIZE + 1), np.float32)
+
+    def __reduce__(self):
+        # A copy (SuperSuit's vector wrappers pickle the env they wrap) is a fresh env of the same arguments:
+        # a running SUMO cannot travel, and libsumo runs one simulation per process anyway.
+        return type(self), self._arguments
 
     @functools.lru_cache(maxsize=None)
     def observation_space(self, agent: str) -> spaces.Space:

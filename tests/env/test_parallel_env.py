@@ -1,4 +1,5 @@
-"""The PettingZoo environment: API and seed tests on both networks, end-to-end mode, rewards, state."""
+"""The PettingZoo environment: API and seed tests (per-AV and fixed-slot agents, end to end), the same
+numbers as the array interface, SuperSuit's vector wrappers on the slot mode, bad actions."""
 
 from __future__ import annotations
 
@@ -6,14 +7,16 @@ import numpy as np
 import pytest
 from pettingzoo.test import parallel_api_test, parallel_seed_test
 
-from mach3_sumo.config import SimConfig
+from mach3_sumo.config import Config, SimConfig
+from mach3_sumo.env.arrays import Mach3ArrayEnv
 from mach3_sumo.env.observation import OBSERVATION_SIZE
-from mach3_sumo.env.parallel import TERMINAL_REWARD, Mach3ParallelEnv
+from mach3_sumo.env.parallel import Mach3ParallelEnv
 
 
 @pytest.mark.parametrize("net", ["roundabout", "intersection"])
-def test_parallel_api(net):
-    env = Mach3ParallelEnv(SimConfig(net=net, horizon=240, agents=12))
+@pytest.mark.parametrize("agent_ids", ["av", "slot"])
+def test_parallel_api(net, agent_ids):
+    env = Mach3ParallelEnv(SimConfig(net=net, horizon=240, agents=12), agent_ids=agent_ids)
     try:
         parallel_api_test(env, num_cycles=100)
     finally:
@@ -50,6 +53,11 @@ def test_a_second_libsumo_simulation_in_one_process_is_refused():
         second.close()
 
 
+def speed_up(observation: np.ndarray) -> np.ndarray:
+    """Keep the lane, ask for 35 % of v_max more than now (a feasible ramp)."""
+    return np.array([0.5, min(1.0, float(observation[3]) + 0.35)])
+
+
 def test_episode_rewards_outcomes_and_state():
     env = Mach3ParallelEnv(SimConfig(net="roundabout", horizon=600, agents=10))
     try:
@@ -59,8 +67,7 @@ def test_episode_rewards_outcomes_and_state():
         assert state.shape == (10, 10) and state[:, 9].sum() == 10
         seen, returns, ended = set(env.agents), {}, {}
         while env.agents:
-            actions = {a: np.array([0.5, min(1.0, obs[a][3] + 0.35)]) for a in env.agents}
-            obs, rewards, terminations, truncations, infos = env.step(actions)
+            obs, rewards, terminations, truncations, infos = env.step({a: speed_up(obs[a]) for a in env.agents})
             for agent, reward in rewards.items():
                 returns[agent] = returns.get(agent, 0.0) + reward
             for agent, info in infos.items():
@@ -73,7 +80,93 @@ def test_episode_rewards_outcomes_and_state():
             assert all(np.all(np.isfinite(o)) for o in obs.values())
         assert set(ended) == seen  # every agent ends exactly once
         successes = [a for a, o in ended.items() if o == "success"]
-        assert successes and all(returns[a] > TERMINAL_REWARD["success"] for a in successes)
+        assert successes and all(returns[a] > 10.0 for a in successes)
         assert len(seen) > 10  # re-inserted AVs joined as new agents
     finally:
         env.close()
+
+
+def test_pettingzoo_and_the_array_interface_give_the_same_numbers():
+    config = Config(sim=SimConfig(net="intersection", horizon=160, agents=6))
+    arrays = Mach3ArrayEnv(config)
+    try:
+        decision = arrays.reset(seed=5)
+        expected = []
+        while not decision.done:
+            u = np.zeros((6, 2))
+            for k in decision.mask.nonzero()[0]:
+                u[k] = speed_up(decision.observation[k])
+            interval, decision = arrays.step(u)
+            expected.append({str(interval.vehicle[k]): (interval.reward[k], interval.global_reward[k],
+                                                        interval.final_observation[k])
+                             for k in interval.acted.nonzero()[0]})
+    finally:
+        arrays.close()
+    env = Mach3ParallelEnv(config)
+    try:
+        obs, _ = env.reset(seed=5)
+        for want in expected:
+            acting = list(env.agents)
+            obs, rewards, _, _, infos = env.step({a: speed_up(obs[a]) for a in acting})
+            assert set(acting) == set(want)
+            for agent in acting:
+                reward, global_reward, final = want[agent]
+                assert rewards[agent] == reward and infos[agent]["global_reward"] == global_reward
+                np.testing.assert_array_equal(obs[agent], final)
+        assert not env.agents
+    finally:
+        env.close()
+
+
+def test_a_nan_action_names_the_agent():
+    env = Mach3ParallelEnv(SimConfig(net="intersection", horizon=40, agents=3))
+    try:
+        env.reset(seed=0)
+        actions = {a: np.array([0.5, 0.5]) for a in env.agents}
+        actions[env.agents[1]] = np.array([np.nan, 0.5])
+        with pytest.raises(ValueError, match=env.agents[1]):
+            env.step(actions)
+    finally:
+        env.close()
+
+
+def test_slot_mode_carries_each_avs_end_in_the_info():
+    env = Mach3ParallelEnv(SimConfig(net="intersection", horizon=300, agents=4), agent_ids="slot")
+    try:
+        obs, infos = env.reset(seed=1)
+        assert env.agents == ["slot0", "slot1", "slot2", "slot3"]
+        ended, empty_seen = [], False
+        while env.agents:
+            obs, rewards, terminations, truncations, infos = env.step({a: speed_up(obs[a]) for a in env.agents})
+            assert set(obs) == {"slot0", "slot1", "slot2", "slot3"}
+            for agent, info in infos.items():
+                if info["av_ended"]:
+                    ended.append(info["outcome"])
+                    assert info["final_observation"].shape == (OBSERVATION_SIZE,)
+                    assert info["av_terminated"] != info["av_truncated"]
+                if info["empty"]:
+                    empty_seen = True
+                    assert not obs[agent].any()
+        assert all(terminations.values())  # the episode drained: every slot ends together
+        assert "success" in ended and len(ended) > 4 and empty_seen
+    finally:
+        env.close()
+
+
+def test_slot_mode_through_supersuits_vector_wrapper():
+    supersuit = pytest.importorskip("supersuit")
+    env = Mach3ParallelEnv(SimConfig(net="intersection", horizon=200, agents=4), agent_ids="slot")
+    vec = supersuit.concat_vec_envs_v1(supersuit.pettingzoo_env_to_vec_env_v1(env), 1, num_cpus=0,
+                                       base_class="gymnasium")
+    try:
+        obs, infos = vec.reset(seed=0)
+        assert obs.shape == (4, OBSERVATION_SIZE)
+        av_ends = 0
+        for _ in range(150):  # 60 s at 5 m/s: the first AVs reach their exits
+            actions = np.tile([0.5, 0.6], (4, 1)).astype(np.float32)
+            obs, rewards, terminations, truncations, infos = vec.step(actions)
+            assert obs.shape == (4, OBSERVATION_SIZE) and rewards.shape == (4,)
+            av_ends += sum(bool(info.get("av_ended")) for info in infos)
+        assert av_ends > 0
+    finally:
+        vec.close()
