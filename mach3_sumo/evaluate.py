@@ -69,7 +69,7 @@ def run_hll_episode(env: Mach3ArrayEnv, hll, seed: int, progress: _Progress | No
         slots = decision.mask.nonzero()[0]
         choice = hll.macro_actions(decision.observation[slots], decision.previous_macro_action[slots],
                                    env.sim.view(slots))
-        u = _full(choice, env.n_slots, slots)
+        u = scatter(choice, env.n_slots, slots)
         interval, decision = env.step(u)
         records += interval.records
         if progress is not None:
@@ -77,7 +77,7 @@ def run_hll_episode(env: Mach3ArrayEnv, hll, seed: int, progress: _Progress | No
     return records
 
 
-def _full(choice: np.ndarray, n: int, slots: np.ndarray) -> np.ndarray:
+def scatter(choice: np.ndarray, n: int, slots: np.ndarray) -> np.ndarray:
     """Scatter the deciding AVs' macro-actions (M, 2) or (M, K, 2) into slot rows."""
     full = np.zeros((n, *np.shape(choice)[1:]))
     full[slots] = choice

@@ -158,7 +158,8 @@ class Mach3ParallelEnv(ParallelEnv):
     # -- agents named by slot -----------------------------------------------------------------------------
     @staticmethod
     def _slot_info(decision: Decision, k: int) -> dict:
-        return {"av": str(decision.vehicle[k]), "empty": not bool(decision.mask[k]), "av_ended": False}
+        # no `av_ended` here: SuperSuit merges the reset infos of its automatic reset over the last step's
+        return {"av": str(decision.vehicle[k]), "empty": not bool(decision.mask[k])}
 
     def _slot_step(self, interval: Interval, decision: Decision):
         observations, rewards, terminations, truncations, infos = {}, {}, {}, {}, {}
@@ -169,7 +170,7 @@ class Mach3ParallelEnv(ParallelEnv):
             rewards[agent] = float(interval.reward[k])
             terminations[agent] = over and drained
             truncations[agent] = over and not drained
-            info = {**self._slot_info(decision, k), "global_reward": float(interval.global_reward[k])}
+            info = {**self._slot_info(decision, k), "av_ended": False, "global_reward": float(interval.global_reward[k])}
             if interval.outcome[k]:
                 info.update(av_ended=True, ended_av=str(interval.vehicle[k]),
                             outcome=OUTCOME_NAMES[int(interval.outcome[k])],

@@ -98,7 +98,7 @@ class YieldHLL:
     name = "yield"
 
     def __init__(self, gap: float = 6.0, headway: float = 1.2, horizon: float = 3.0, clearance: float = 4.0,
-                 probe_speed: float = 4.0):
+                 probe_speed: float = 4.0, leader_angle: float = 100.0, standing_speed: float = 0.5):
         self.gap = gap
         """Distance kept to a vehicle ahead beyond one length at standstill [m]."""
         self.headway = headway
@@ -109,6 +109,11 @@ class YieldHLL:
         """Centre distance below which two predicted positions conflict [m]."""
         self.probe_speed = probe_speed
         """Least speed assumed in the prediction, so that standing vehicles see their conflicts [m/s]."""
+        self.leader_angle = leader_angle
+        """Inside a junction, largest heading difference [deg] of a vehicle ahead (also inside) that the ego
+        queues behind when both stand."""
+        self.standing_speed = standing_speed
+        """Below this speed a vehicle stands [m/s]."""
 
     @staticmethod
     def _junction_keys(sim: WorldView, slots: np.ndarray) -> np.ndarray:
@@ -134,7 +139,13 @@ class YieldHLL:
         ahead = rel[..., 0] * cos + rel[..., 1] * sin
         beside = -rel[..., 0] * sin + rel[..., 1] * cos
         limit = sim.vehicle.length + self.gap + self.headway * sim.speed[slots, None]
-        blocked = np.any(~same & (ahead > 0) & (ahead < limit) & (np.abs(beside) < 2.0), axis=1)
+        # Two cars standing inside a junction across each other's path are a conflict, ordered below, not
+        # leaders: queueing behind each other locked AVs that had both entered the junction.
+        along = np.cos(heading[None] - sim.heading[slots, None]) > np.cos(np.radians(self.leader_angle))
+        standing = speed < self.standing_speed
+        crossing_inside = (~along & (ego_key[:, None] == 0) & (key[None] == 0)
+                           & standing[np.searchsorted(active, slots)][:, None] & standing[None])
+        blocked = np.any(~same & ~crossing_inside & (ahead > 0) & (ahead < limit) & (np.abs(beside) < 2.0), axis=1)
         # junction conflicts, first come first served
         probe = np.maximum(speed, self.probe_speed)
         velocity = probe[:, None] * np.stack([np.cos(heading), np.sin(heading)], -1)

@@ -154,19 +154,26 @@ def test_slot_mode_carries_each_avs_end_in_the_info():
 
 
 def test_slot_mode_through_supersuits_vector_wrapper():
+    """SuperSuit's vector env (the CleanRL PPO route) runs the slot mode to the end of an episode; the
+    last AVs' `av_ended` survives the automatic reset that SuperSuit merges into the last step's infos."""
     supersuit = pytest.importorskip("supersuit")
-    env = Mach3ParallelEnv(SimConfig(net="intersection", horizon=200, agents=4), agent_ids="slot")
+    env = Mach3ParallelEnv(SimConfig(net="intersection", horizon=40, agents=4, max_episode_steps=1500),
+                           agent_ids="slot")
     vec = supersuit.concat_vec_envs_v1(supersuit.pettingzoo_env_to_vec_env_v1(env), 1, num_cpus=0,
                                        base_class="gymnasium")
     try:
         obs, infos = vec.reset(seed=0)
         assert obs.shape == (4, OBSERVATION_SIZE)
         av_ends = 0
-        for _ in range(150):  # 60 s at 5 m/s: the first AVs reach their exits
-            actions = np.tile([0.5, 0.6], (4, 1)).astype(np.float32)
-            obs, rewards, terminations, truncations, infos = vec.step(actions)
+        for _ in range(400):
+            obs, rewards, terminations, truncations, infos = vec.step(np.tile([0.5, 0.6], (4, 1)).astype(np.float32))
             assert obs.shape == (4, OBSERVATION_SIZE) and rewards.shape == (4,)
             av_ends += sum(bool(info.get("av_ended")) for info in infos)
-        assert av_ends > 0
+            if np.all(terminations | truncations):
+                break
+        assert np.all(terminations)  # drained
+        assert any(info.get("av_ended") for info in infos)  # the last AV's end, in the step it happened
+        assert av_ends >= 4
+        assert all(not info["empty"] for info in infos)  # the automatic reset's new episode has its AVs
     finally:
         vec.close()
