@@ -2,7 +2,7 @@
 CleanRL-style PPO loop (`ppo_continuous_action.py`, one shared policy for every slot), against random
 macro-actions on the same seeds.
 
-    .venv/bin/python examples/ppo_supersuit.py            # about 5 minutes on 2 cores
+    .venv/bin/python examples/ppo_supersuit.py | tee examples/ppo_supersuit.log   # a few minutes on 2 cores
 
 What the recipe must get right, beside CleanRL's loop:
 * `agent_ids="slot"`: N agents that live for the whole episode, so `pettingzoo_env_to_vec_env_v1` holds.
@@ -35,7 +35,7 @@ class Args:
     """Slots (AVs active at once)."""
     horizon: int = 400
     """Training episodes are cut here [primitive steps] (a truncation)."""
-    iterations: int = 30
+    iterations: int = 400
     """PPO iterations (rollout + update)."""
     num_steps: int = 64
     """Intervals per rollout (each gives one transition per slot)."""
@@ -163,7 +163,7 @@ def main(args: Args = Args()) -> None:
         minibatch = max(1, batch // args.num_minibatches)
         for _ in range(args.update_epochs):
             order = torch.randperm(batch)
-            for lo in range(0, batch, minibatch):
+            for lo in range(0, batch - minibatch + 1, minibatch):  # whole minibatches only
                 idx = order[lo : lo + minibatch]
                 _, newlogprob, entropy, newvalue = agent.act(b_obs[idx], b_actions[idx])
                 ratio = (newlogprob - b_logprobs[idx]).exp()
@@ -185,12 +185,12 @@ def main(args: Args = Args()) -> None:
         random = evaluate(evaluation, lambda obs: rng.uniform(0.0, 1.0, (len(obs), 2)).astype(np.float32),
                           args.eval_episodes)
         with torch.no_grad():
-            learned = evaluate(evaluation, lambda obs: agent.actor_mean(torch.tensor(obs)).numpy(),
-                               args.eval_episodes)
+            mean = evaluate(evaluation, lambda obs: agent.actor_mean(torch.tensor(obs)).numpy(), args.eval_episodes)
+            sampled = evaluate(evaluation, lambda obs: agent.act(torch.tensor(obs))[0].numpy(), args.eval_episodes)
     finally:
         evaluation.close()
     print(f"evaluation on {args.net}, {args.agents} slots, seeds 0-{args.eval_episodes - 1}, drained episodes:")
-    for name, result in (("random macro-actions", random), ("PPO (mean action)", learned)):
+    for name, result in (("random macro-actions", random), ("PPO (mean action)", mean), ("PPO (sampled)", sampled)):
         print(f"  {name:<22} {result['AVs']:4d} AVs  SR {result['SR']:5.1f} %  WR {result['WR']:5.1f} %  "
               f"CR {result['CR']:5.1f} %  mean return per AV {result['return']:7.2f}")
 

@@ -11,8 +11,8 @@ ego (9)
   3  speed / v_max
   4  steering angle / max_steer
   5  yaw rate v tan(delta) / L, / (v_max tan(max_steer) / L)
-  6  last macro-action u_lambda (or, end to end, last steering command)
-  7  last macro-action u_nu (or, end to end, last throttle command)
+  6  last macro-action u_lambda (or, end to end, last steering command); a newcomer: 0.5 (end to end 0)
+  7  last macro-action u_nu (or, end to end, last throttle command); a newcomer: speed / v_max (0)
   8  lateral offset from the centre of the current lane / (w / 2)
 navigation (12)
   9  lanes to the left of the current lane / 2
