@@ -10,9 +10,9 @@ import dataclasses
 import sys
 from pathlib import Path
 
-from .config import Config, ConfigError, load_config
-from .sim.bridge import BridgeError
-from .sim.network import NetworkError
+from . import __version__
+
+# Everything heavier is imported inside main(), so that Ctrl-C during start-up ends cleanly too.
 
 EXIT_USAGE = 2
 DEFAULT_POLICY = "yield"
@@ -68,20 +68,23 @@ def _add_scenario_options(parser: argparse.ArgumentParser) -> None:
                                                     "tables (options given here win)")
 
 
-def _config(args: argparse.Namespace) -> Config:
+def _config(args: argparse.Namespace):
+    from .config import Config, load_config
+
     overrides = {k: getattr(args, k) for k in ("net", "agents", "horizon", "av_max_steps", "background",
                                                "backend", "gui")}
     if args.config is not None:
         return load_config(args.config, **overrides)
     config = Config()
     sim = dataclasses.replace(config.sim, **{k: v for k, v in overrides.items() if v is not None})
-    return dataclasses.replace(config, sim=sim)
+    return dataclasses.replace(config, sim=sim).validate()
 
 
 def build_parser() -> argparse.ArgumentParser:
     from .policy.registry import names
 
     parser = _Parser(prog="mach3-sumo", description=__doc__.splitlines()[0])
+    parser.add_argument("--version", action="version", version=f"mach3-sumo {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     evaluate = commands.add_parser("evaluate", help="run episodes and write the ten KPIs to CSV")
@@ -95,6 +98,10 @@ def build_parser() -> argparse.ArgumentParser:
     evaluate.add_argument("--out", type=Path, default=Path("results"),
                           help="folder for vehicles.csv, episodes.csv, summary.csv [default: results]")
     evaluate.add_argument("--quiet", action="store_true", help="no progress bar")
+    again = evaluate.add_mutually_exclusive_group()
+    again.add_argument("--overwrite", action="store_true", help="replace the results already in --out")
+    again.add_argument("--resume", action="store_true", help="continue the run in --out after its last finished "
+                                                            "episode (same tables as an uninterrupted run)")
 
     net = commands.add_parser("net", help="bundled networks")
     net_commands = net.add_subparsers(dest="net_command", required=True, parser_class=_Parser)
@@ -121,9 +128,19 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     from .kpi import format_summary
     from .policy.registry import make_policy
 
+    from .config import ConfigError
+    from .env.arrays import SEED_LIMIT
+
+    if not 0 <= args.seed or args.seed + args.episodes - 1 >= SEED_LIMIT:
+        raise ConfigError(f"--seed {args.seed}: episode seeds seed .. seed + episodes - 1 must lie in 0 .. "
+                          f"{SEED_LIMIT - 1} (SUMO's range)")
     policy = make_policy(args.policy, args.checkpoint)
     config = _config(args)
-    summary = evaluate(config, policy, args.episodes, args.seed, args.out, progress=not args.quiet)
+    mode = "resume" if args.resume else "overwrite" if args.overwrite else "new"
+    checkpoint = str(args.checkpoint.resolve()) if args.checkpoint is not None else None
+    summary = evaluate(config, policy, args.episodes, args.seed, args.out, progress=not args.quiet, mode=mode,
+                       policy_file=checkpoint)
+    print(summary.attrs["title"])
     print(format_summary(summary))
     print(f"wrote {args.out / 'vehicles.csv'}, {args.out / 'episodes.csv'}, {args.out / 'summary.csv'}")
     return 0
@@ -157,6 +174,18 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
+    try:
+        return _run(argv)
+    except KeyboardInterrupt:
+        print("mach3-sumo: interrupted (finished episodes are kept)", file=sys.stderr)
+        return 130
+
+
+def _run(argv: list[str] | None) -> int:
+    from .config import ConfigError
+    from .sim.bridge import BridgeError
+    from .sim.network import NetworkError
+
     args = build_parser().parse_args(argv)
     handlers = {"evaluate": cmd_evaluate, "net": cmd_net, "bench": cmd_bench}
     try:
@@ -164,9 +193,6 @@ def main(argv: list[str] | None = None) -> int:
     except (ConfigError, NetworkError, BridgeError, OSError) as error:
         print(f"mach3-sumo: error: {error}", file=sys.stderr)
         return EXIT_USAGE
-    except KeyboardInterrupt:
-        print("mach3-sumo: interrupted (finished episodes are kept)", file=sys.stderr)
-        return 130
 
 
 if __name__ == "__main__":

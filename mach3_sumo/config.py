@@ -17,6 +17,17 @@ class ConfigError(ValueError):
     """A configuration value or file is unusable; the message names it."""
 
 
+def _check(checks: list[tuple[bool, str]]) -> None:
+    """Raise ConfigError with the message of the first failed check."""
+    for ok, message in checks:
+        if not ok:
+            raise ConfigError(message)
+
+
+def _finite(*values: float) -> bool:
+    return all(isinstance(v, (int, float)) and math.isfinite(v) for v in values)
+
+
 @dataclass(frozen=True)
 class VehicleConfig:
     """Geometry and limits of an autonomous vehicle (paper §4, MetaDrive's default car)."""
@@ -35,6 +46,22 @@ class VehicleConfig:
     """Largest braking deceleration, a positive number [m/s^2]."""
     max_steer_deg: float = 40.0
     """Largest front-wheel steering angle, either side [deg]."""
+
+    def validate(self) -> "VehicleConfig":
+        """Raise ConfigError naming the first impossible value; return self."""
+        _check([
+            (_finite(self.length, self.width, self.wheelbase, self.max_speed, self.max_accel, self.max_decel,
+                     self.max_steer_deg), "vehicle: every value must be a finite number"),
+            (self.length > 0, f"vehicle.length = {self.length} m must be positive"),
+            (self.width > 0, f"vehicle.width = {self.width} m must be positive"),
+            (0 < self.wheelbase < self.length, f"vehicle.wheelbase = {self.wheelbase} m must lie between 0 and the "
+                                               f"length ({self.length} m)"),
+            (self.max_speed > 0, f"vehicle.max_speed = {self.max_speed} m/s must be positive"),
+            (self.max_accel > 0, f"vehicle.max_accel = {self.max_accel} m/s^2 must be positive"),
+            (self.max_decel > 0, f"vehicle.max_decel = {self.max_decel} m/s^2 must be positive"),
+            (0 < self.max_steer_deg < 90, f"vehicle.max_steer_deg = {self.max_steer_deg} must lie in (0, 90) deg"),
+        ])
+        return self
 
     @property
     def max_steer(self) -> float:
@@ -75,6 +102,19 @@ class PlannerConfig:
     lane_width: float = 3.5
     """w: lateral distance between lane centres [m]."""
 
+    def validate(self) -> "PlannerConfig":
+        """Raise ConfigError naming the first unusable value; return self."""
+        _check([
+            (_finite(self.t_min, self.t_max, self.lane_width), "planner: t_min, t_max, lane_width must be finite"),
+            (self.horizon_steps >= 1, f"planner.horizon_steps = {self.horizon_steps} must be at least 1"),
+            (self.n_terminal_times >= 1, f"planner.n_terminal_times = {self.n_terminal_times} must be at least 1"),
+            (self.n_terminal_positions >= 1,
+             f"planner.n_terminal_positions = {self.n_terminal_positions} must be at least 1"),
+            (0 < self.t_min <= self.t_max, f"planner: need 0 < t_min <= t_max, not {self.t_min} and {self.t_max} s"),
+            (self.lane_width > 0, f"planner.lane_width = {self.lane_width} m must be positive"),
+        ])
+        return self
+
 
 @dataclass(frozen=True)
 class TrackerConfig:
@@ -92,6 +132,19 @@ class TrackerConfig:
     """Re-linearisations about the latest rollout (iLQR passes); stops early once converged."""
     tolerance: float = 1e-4
     """Convergence: largest change of a control between passes [rad or m/s^2]."""
+
+    def validate(self) -> "TrackerConfig":
+        """Raise ConfigError naming the first unusable value; return self."""
+        _check([
+            (_finite(self.position_weight, self.other_weight, self.input_weight, self.tolerance),
+             "tracker: weights and tolerance must be finite"),
+            (self.position_weight >= 0 and self.other_weight >= 0, "tracker: Q weights must be >= 0"),
+            (self.input_weight > 0, f"tracker.input_weight = {self.input_weight} must be positive (R > 0)"),
+            (self.horizon_steps >= 1, f"tracker.horizon_steps = {self.horizon_steps} must be at least 1"),
+            (self.iterations >= 1, f"tracker.iterations = {self.iterations} must be at least 1"),
+            (self.tolerance >= 0, f"tracker.tolerance = {self.tolerance} must be >= 0"),
+        ])
+        return self
 
 
 @dataclass(frozen=True)
@@ -138,22 +191,27 @@ class SimConfig:
     """The AV model."""
 
     def validate(self) -> "SimConfig":
-        """Raise ConfigError naming the first unusable value; return self."""
-        checks = [
-            (self.agents is None or self.agents >= 1, "--agents must be at least 1"),
-            (self.horizon >= 1, "--horizon must be at least 1 step"),
-            (self.step_length > 0, "step_length must be positive"),
-            (self.background >= 0 and math.isfinite(self.background), "--background must be >= 0 veh/h"),
-            (self.av_max_steps >= 1, "--av-max-steps must be at least 1 step"),
+        """Raise ConfigError naming the first unusable value (by its field name); return self."""
+        self.vehicle.validate()
+        _check([
+            (self.agents is None or self.agents >= 1, f"agents = {self.agents} must be at least 1"),
+            (self.horizon >= 1, f"horizon = {self.horizon} must be at least 1 step"),
+            (_finite(self.step_length) and self.step_length > 0, f"step_length = {self.step_length} must be positive"),
+            (_finite(self.background) and self.background >= 0, f"background = {self.background} must be >= 0 veh/h"),
+            (self.av_max_steps >= 1, f"av_max_steps = {self.av_max_steps} must be at least 1 step"),
             (self.max_episode_steps is None or self.max_episode_steps >= self.horizon,
-             "max_episode_steps must be at least the horizon"),
-            (self.decision_interval >= 1, "decision_interval must be at least 1 step"),
-            (self.backend in ("libsumo", "traci"), f"--backend must be libsumo or traci, not {self.backend!r}"),
-            (self.spawn_gap > self.vehicle.length, "spawn_gap must exceed the vehicle length"),
-        ]
-        for ok, message in checks:
-            if not ok:
-                raise ConfigError(message)
+             f"max_episode_steps = {self.max_episode_steps} must be at least the horizon ({self.horizon})"),
+            (self.decision_interval >= 1, f"decision_interval = {self.decision_interval} must be at least 1 step"),
+            (self.backend in ("libsumo", "traci"), f"backend must be libsumo or traci, not {self.backend!r}"),
+            (_finite(self.success_distance, self.offroad_tolerance, self.spawn_start, self.spawn_gap),
+             "success_distance, offroad_tolerance, spawn_start, spawn_gap must be finite"),
+            (self.success_distance >= 0, f"success_distance = {self.success_distance} m must be >= 0"),
+            (self.offroad_tolerance >= 0, f"offroad_tolerance = {self.offroad_tolerance} m must be >= 0"),
+            (self.spawn_start >= self.vehicle.length,
+             f"spawn_start = {self.spawn_start} m must be at least the vehicle length ({self.vehicle.length} m)"),
+            (self.spawn_gap > self.vehicle.length,
+             f"spawn_gap = {self.spawn_gap} m must exceed the vehicle length ({self.vehicle.length} m)"),
+        ])
         return self
 
     @property
@@ -183,6 +241,12 @@ class RewardConfig:
     collision: float = -10.0
     """r^coll, a collision."""
 
+    def validate(self) -> "RewardConfig":
+        """Raise ConfigError when a value is not a finite number; return self."""
+        _check([(_finite(getattr(self, f.name)), f"reward.{f.name} = {getattr(self, f.name)} must be finite")
+                for f in dataclasses.fields(self)])
+        return self
+
 
 @dataclass(frozen=True)
 class Config:
@@ -193,6 +257,14 @@ class Config:
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     tracker: TrackerConfig = field(default_factory=TrackerConfig)
     reward: RewardConfig = field(default_factory=RewardConfig)
+
+    def validate(self) -> "Config":
+        """Raise ConfigError naming the first unusable value; return self."""
+        self.sim.validate()
+        self.planner.validate()
+        self.tracker.validate()
+        self.reward.validate()
+        return self
 
 
 TABLES = {"sim": SimConfig, "planner": PlannerConfig, "tracker": TrackerConfig, "reward": RewardConfig}
@@ -254,5 +326,9 @@ def load_config(path: str | Path, **sim_overrides: Any) -> Config:
             values = {**values, "net": str(net if net.is_absolute() else path.parent / net)}
         parts[name] = _from_dict(TABLES[name], values, f"{path} [{name}]")
     config = Config(**parts)
+    try:
+        config.validate()
+    except ConfigError as error:
+        raise ConfigError(f"{path}: {error}") from None
     sim = dataclasses.replace(config.sim, **{k: v for k, v in sim_overrides.items() if v is not None})
-    return dataclasses.replace(config, sim=sim)
+    return dataclasses.replace(config, sim=sim).validate()

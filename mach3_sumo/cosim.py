@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import SimConfig
+from .config import ConfigError, SimConfig
 from .geometry.collision import box_corners, overlapping_pairs
 from .kpi import VehicleRecord
 from .sim.bridge import SumoBridge
@@ -58,8 +58,12 @@ class CoSimulation:
         self.network = network or Network(resolve_net(config.net))
         self.sumo_driven = sumo_driven
         self.vehicle = config.vehicle
-        self.n_agents = config.agents or self.network.default_agents
-        self.demand = Demand(self.network, config.spawn_start, config.spawn_gap)
+        self.demand = Demand(self.network, config.spawn_start, config.spawn_gap, config.vehicle.length)
+        capacity = self.demand.capacity
+        if config.agents is not None and config.agents > capacity:
+            raise ConfigError(f"agents = {config.agents} (--agents): the entry lanes of {self.network.name} hold at "
+                              f"most {capacity} AVs")
+        self.n_agents = config.agents or min(self.network.default_agents, capacity)
         self._workdir = tempfile.TemporaryDirectory(prefix="mach3-sumo-")
         self.route_files = route_files(self.network, self.vehicle, config.background, Path(self._workdir.name))
         self.bridge = bridge or SumoBridge(config.backend, config.gui)
@@ -319,8 +323,9 @@ class CoSimulation:
                                       np.concatenate([self._half_width, half[:, 1]]))
         else:
             pairs = overlapping_pairs(centre, self.heading, self._half_length, self._half_width)
-        collided = np.zeros(n + len(self.background), dtype=bool)
-        collided[pairs.ravel()] = True  # parked slots are never in a pair
+        partner = np.full(n + len(self.background), -1)  # parked slots are never in a pair
+        partner[pairs[:, 0]], partner[pairs[:, 1]] = pairs[:, 1], pairs[:, 0]
+        collided = partner >= 0
         corners = box_corners(centre, self.heading, 0.5 * v.length, 0.5 * v.width)
         offroad = ~self.network.on_road(corners, self.config.offroad_tolerance).all(axis=1)
         success = self.s >= self._success_s[self.route]
@@ -331,12 +336,21 @@ class CoSimulation:
         # 1 collision, 2 off-road, 3 success, 4 timeout, 0 still driving
         code = np.where(collided[:n], 1, np.where(offroad, 2, np.where(success, 3, np.where(timeout, 4, 0))))
         code *= active
-        for k in np.flatnonzero(code):
-            self._finish(int(k), _CHECK_OUTCOMES[code[k]])
+        ended = np.flatnonzero(code)
+        hit = {int(k): self._vehicle_at(int(partner[k]), n) for k in ended if code[k] == 1}
+        for k in ended.tolist():
+            self._finish(k, _CHECK_OUTCOMES[code[k]], hit=hit.get(k, ("", "")))
 
-    def _finish(self, k: int, outcome: str, in_sumo: bool = True) -> None:
-        """Close slot k with `outcome`, take the AV out of SUMO and queue a replacement."""
-        self._finished.append(self._record(k, outcome))
+    def _vehicle_at(self, index: int, n: int) -> tuple[str, str]:
+        """(id, kind) of row `index` of the collision check: AV slots first, then background vehicles."""
+        if index < n:
+            return str(self.vehicle_id[index]), "av"
+        return list(self.background)[index - n], "background"
+
+    def _finish(self, k: int, outcome: str, in_sumo: bool = True, hit: tuple[str, str] = ("", "")) -> None:
+        """Close slot k with `outcome` (and, for a collision, the id and kind of the vehicle hit), take the
+        AV out of SUMO and queue a replacement."""
+        self._finished.append(self._record(k, outcome, hit))
         self._finished_slots[str(self.vehicle_id[k])] = k
         self.active[k] = False  # the slot keeps the final pose (for a last observation) until the next step
         vid = self.vehicle_id[k]
@@ -353,7 +367,7 @@ class CoSimulation:
             self._finished_slots[str(self.vehicle_id[k])] = k
         self.active[:] = False
 
-    def _record(self, k: int, outcome: str) -> VehicleRecord:
+    def _record(self, k: int, outcome: str, hit: tuple[str, str] = ("", "")) -> VehicleRecord:
         steps = int(self.steps[k])
         return VehicleRecord(
             vehicle_id=str(self.vehicle_id[k]), route=self.network.routes[self.route[k]].id,
@@ -362,6 +376,7 @@ class CoSimulation:
             mean_abs_steer_rate=float(self._sum_steer_rate[k] / (steps - 1)) if steps > 1 else 0.0,
             mean_abs_accel=float(self._sum_accel[k] / steps) if steps else 0.0,
             mean_abs_jerk=float(self._sum_jerk[k] / (steps - 1)) if steps > 1 else 0.0,
+            collided_with=hit[0], collided_with_kind=hit[1],
         )
 
     def _queue(self, placement: Placement, slot: int | None = None) -> None:

@@ -9,17 +9,20 @@ episode drains until every AV has ended (or the hard cap).
 from __future__ import annotations
 
 import dataclasses
+import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
-from .config import Config
+from . import __version__
+from .config import Config, ConfigError
 from .cosim import CoSimulation
 from .env.arrays import Mach3ArrayEnv
-from .kpi import ResultWriter, VehicleRecord
+from .kpi import VehicleRecord
 from .policy.registry import is_hierarchical
+from .results import ResultWriter
 
 
 class _Progress:
@@ -84,21 +87,45 @@ def scatter(choice: np.ndarray, n: int, slots: np.ndarray) -> np.ndarray:
     return full
 
 
-def evaluate(config: Config, policy, episodes: int, seed: int, out_dir: str | Path,
-             progress: bool = True) -> pd.DataFrame:
+def kernels_compiled() -> bool:
+    """numba has cached the compiled kernels of this installation (the first run compiles them)."""
+    return any(Path(__file__).parent.rglob("*.nbi"))
+
+
+def evaluate(config: Config, policy, episodes: int, seed: int, out_dir: str | Path, progress: bool = True,
+             mode: str = "new", policy_file: str | None = None) -> pd.DataFrame:
     """Run `episodes` episodes (episode k with seed + k) of `policy` (an object from `policy.registry`); the
-    tables in `out_dir` are rewritten after every episode. Returns the summary table."""
+    tables in `out_dir` are rewritten after every episode (`results`). `mode` is `new`, `overwrite` or
+    `resume` (go on after the last finished episode of the same run). Returns the summary table, whose
+    `attrs["title"]` says what made it."""
     config = dataclasses.replace(config, sim=dataclasses.replace(config.sim, drain=True))
     hierarchical = is_hierarchical(policy)
     env = Mach3ArrayEnv(config) if hierarchical else None
     sim = env.sim if hierarchical else CoSimulation(config.sim, sumo_driven=policy.sumo_driven)
-    writer = ResultWriter(out_dir, {"network": sim.network.name, "policy": policy.name,
-                                    "agents": sim.n_agents, "background": config.sim.background})
+    try:
+        identity = {"package_version": __version__, "policy": policy.name, "checkpoint": policy_file,
+                    "network": str(sim.network.path.resolve()), "seed": seed, "agents": sim.n_agents,
+                    "config": dataclasses.asdict(config)}
+        writer = ResultWriter(out_dir, {"network": sim.network.name, "policy": policy.name, "agents": sim.n_agents,
+                                        "background": config.sim.background}, identity, mode)
+    except BaseException:
+        sim.close()
+        raise
     label = f"{policy.name} on {sim.network.name}"
-    bar = tqdm(total=episodes * config.sim.horizon, unit="step", desc=label, disable=not progress, leave=False)
+    title = (f"{policy.name} on {sim.network.name}, {sim.n_agents} AVs: {episodes} episodes, "
+             f"seeds {seed}-{seed + episodes - 1}")
+    if progress and not kernels_compiled():
+        print("compiling kernels (once, about a minute)", file=sys.stderr, flush=True)
+    if writer.finished > episodes:
+        sim.close()
+        raise ConfigError(f"--resume: {out_dir} holds {writer.finished} finished episodes, more than --episodes "
+                          f"{episodes}")
+    start = writer.finished
+    bar = tqdm(total=episodes * config.sim.horizon, initial=start * config.sim.horizon, unit="step", desc=label,
+               disable=not progress, leave=False)
     tracker = _Progress(bar if progress else None, config.sim.horizon, label)
     try:
-        for episode in range(episodes):
+        for episode in range(start, episodes):
             if hierarchical:
                 records = run_hll_episode(env, policy, seed + episode, tracker)
             else:
@@ -110,4 +137,6 @@ def evaluate(config: Config, policy, episodes: int, seed: int, out_dir: str | Pa
     finally:
         bar.close()
         sim.close()
-    return writer.summary()
+    summary = writer.summary()
+    summary.attrs["title"] = title
+    return summary

@@ -17,12 +17,10 @@ and SR + OR + WR + TR + CR = 100 %. Definitions (DESIGN.md):
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from .io import atomic_write_text
 
 OUTCOMES = ("success", "offroad", "no_trajectory", "timeout", "collision")
 """The five ways an AV's run ends, in the order of the rate KPIs."""
@@ -55,6 +53,10 @@ class VehicleRecord:
     """Mean |acceleration| [m/s^2]."""
     mean_abs_jerk: float
     """Mean |d acceleration / dt| [m/s^3]."""
+    collided_with: str = ""
+    """Id of the vehicle it collided with (an AV or a background vehicle); '' without a collision."""
+    collided_with_kind: str = ""
+    """`av` or `background` for a collision, '' otherwise."""
 
 
 VEHICLE_COLUMNS = ("episode", *(f.name for f in fields(VehicleRecord)))
@@ -96,38 +98,3 @@ def format_summary(summary: pd.DataFrame) -> str:
     for row in summary.itertuples():
         lines.append(f"{row.kpi:<{width}}  {f'{row.avg:.2f} ({row.std:.2f})':>20}  {row.unit}")
     return "\n".join(lines)
-
-
-class ResultWriter:
-    """Writes vehicles.csv, episodes.csv and summary.csv into a folder after every episode, atomically,
-    so an interrupted evaluation keeps every finished episode."""
-
-    def __init__(self, out_dir: str | Path, meta: dict[str, object]):
-        self.out_dir = Path(out_dir)
-        self.out_dir.mkdir(parents=True, exist_ok=True)
-        self.meta = meta
-        self.vehicles: list[dict] = []
-        self.episodes: list[dict] = []
-
-    def add_episode(self, episode: int, seed: int, records: list[VehicleRecord], episode_steps: int,
-                    extra: dict[str, object] | None = None) -> dict:
-        """Append one episode's records (and `extra` columns), rewrite the three tables, return its KPIs.
-        `episode_steps` is the episode's real length [primitive steps]."""
-        rows = [{"episode": episode, **asdict(r)} for r in records]
-        self.vehicles.extend(rows)
-        frame = pd.DataFrame(rows, columns=list(VEHICLE_COLUMNS))
-        kpis = episode_kpis(frame, episode_steps)
-        self.episodes.append({"episode": episode, "seed": seed, **self.meta, "vehicles": len(rows),
-                              "steps": episode_steps, **kpis, **(extra or {})})
-        self.write()
-        return kpis
-
-    def write(self) -> None:
-        vehicles = pd.DataFrame(self.vehicles, columns=list(VEHICLE_COLUMNS))
-        episodes = pd.DataFrame(self.episodes)
-        atomic_write_text(self.out_dir / "vehicles.csv", vehicles.to_csv(index=False))
-        atomic_write_text(self.out_dir / "episodes.csv", episodes.to_csv(index=False))
-        atomic_write_text(self.out_dir / "summary.csv", self.summary().to_csv(index=False))
-
-    def summary(self) -> pd.DataFrame:
-        return summarise(pd.DataFrame(self.episodes))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 import subprocess
 
 import pytest
@@ -40,3 +41,14 @@ def dead_end_net(tmp_path_factory) -> str:
     subprocess.run([sumo_binary("netconvert"), "-n", "n.nod.xml", "-e", "n.edg.xml", "-o", path.name],
                    cwd=folder, check=True, capture_output=True)
     return str(path)
+
+
+def _sigint_as_in_a_terminal() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
+@pytest.fixture
+def default_sigint():
+    """A `preexec_fn` that gives a child process Ctrl-C as in a terminal: a test runner started in the
+    background ignores SIGINT, and its children would inherit that."""
+    return _sigint_as_in_a_terminal

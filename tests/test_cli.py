@@ -195,3 +195,59 @@ def test_interrupted_evaluation_keeps_finished_episodes(tmp_path):
     assert len(episodes) >= 1
     assert not np.isnan(episodes.loc[0, "SR"])
     assert not list(tmp_path.glob(".*.tmp"))
+
+
+@pytest.mark.parametrize("args,fragment", [
+    (("--seed", "-1"), "--seed -1"),
+    (("--seed", "99999999999"), "--seed 99999999999"),
+    (("--seed", "2147483647", "--episodes", "2"), "--seed 2147483647"),
+    (("--agents", "100000"), "--agents"),
+])
+def test_bad_values_found_up_front(tmp_path, args, fragment):
+    assert_one_line_error(cli("evaluate", "--out", str(tmp_path / "o"), *args), fragment)
+    assert not (tmp_path / "o" / "episodes.csv").exists()
+
+
+@pytest.mark.parametrize("table,fragment", [
+    ("[sim.vehicle]\nwheelbase = 9.0\n", "wheelbase"),
+    ("[sim.vehicle]\nlength = -4.5\n", "length"),
+    ("[sim]\nspawn_gap = 1.0\n", "spawn_gap"),
+])
+def test_impossible_vehicle_geometry_names_the_file_and_key(tmp_path, table, fragment):
+    path = tmp_path / "geometry.toml"
+    path.write_text(table)
+    result = cli("evaluate", "--config", str(path), "--out", str(tmp_path / "o"))
+    assert_one_line_error(result, "geometry.toml", fragment)
+    assert "--" not in result.stderr.split("error:")[1]  # names the file's key, not a command-line option
+
+
+def test_out_that_is_a_file_or_cannot_be_made(tmp_path):
+    existing = tmp_path / "file"
+    existing.write_text("x")
+    assert_one_line_error(cli("evaluate", "--out", str(existing)), "--out", "not a folder")
+    assert_one_line_error(cli("evaluate", "--out", "/proc/mach3-sumo/out"), "--out", "cannot write")
+
+
+def test_version():
+    result = cli("--version")
+    assert result.returncode == 0 and result.stdout.startswith("mach3-sumo ")
+
+
+def test_printed_table_says_what_made_it(tmp_path):
+    result = evaluate(tmp_path, "--net", "intersection", "--policy", "track", "--agents", "4", "--seed", "7")
+    assert "track on intersection, 4 AVs: 2 episodes, seeds 7-8" in result.stdout
+
+
+@pytest.mark.parametrize("delay", [0.3, 1.5])
+def test_ctrl_c_during_start_up_is_one_line(tmp_path, delay, default_sigint):
+    import signal
+    import time
+
+    process = subprocess.Popen([sys.executable, "-m", "mach3_sumo.cli", "evaluate", "--quiet", "--out",
+                                str(tmp_path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               preexec_fn=default_sigint)
+    time.sleep(delay)
+    process.send_signal(signal.SIGINT)
+    _, stderr = process.communicate(timeout=60)
+    assert process.returncode == 130, stderr
+    assert "Traceback" not in stderr and len(stderr.strip().splitlines()) == 1

@@ -95,6 +95,7 @@ class Mach3ArrayEnv:
     """
 
     def __init__(self, config: Config = Config(), end_to_end: bool = False, bridge=None, network=None):
+        config.validate()
         sim_config = config.sim
         if end_to_end:
             sim_config = dataclasses.replace(sim_config, decision_interval=1)
@@ -115,6 +116,7 @@ class Mach3ArrayEnv:
         self._seen = np.full(n, "", dtype=object)
         self._decision: Decision | None = None
         self._seeds: np.random.Generator | None = None
+        self._closed = False
         self.episode_seed: int | None = None
         """Seed of the running episode."""
 
@@ -127,6 +129,7 @@ class Mach3ArrayEnv:
         """Start an episode. A seed seeds the env's generator and is the episode's SUMO seed (so seed s is
         the episode `evaluate` runs with seed s); None draws the next seed from that generator (seeded from
         the OS when no seed was ever given)."""
+        self._check_open()
         if seed is not None:
             if not 0 <= int(seed) < SEED_LIMIT:
                 raise ConfigError(f"seed must be in 0 .. {SEED_LIMIT - 1} (SUMO's range), not {seed}")
@@ -157,6 +160,7 @@ class Mach3ArrayEnv:
                 or (N, K, 2) alternatives tried in order until one has a valid trajectory (scripted HLLs);
                 end to end, (N, 2) (steering, throttle) in [-1, 1]^2.
         """
+        self._check_open()
         decision = self.decision
         if decision.done:
             raise RuntimeError("the episode is over: call reset()")
@@ -219,10 +223,15 @@ class Mach3ArrayEnv:
         return result, self._decision
 
     def close(self) -> None:
-        """Stop SUMO."""
+        """Stop SUMO (safe to call twice); the env cannot be used afterwards."""
         self.sim.close()
+        self._closed = True
 
     # -- internals ----------------------------------------------------------------------------------------
+    def _check_open(self) -> None:
+        if self._closed:
+            raise RuntimeError("the environment is closed: make a new one")
+
     def _checked(self, u, slots: np.ndarray, vehicle: np.ndarray) -> np.ndarray:
         u = np.asarray(u, dtype=np.float64)
         n = self.n_slots

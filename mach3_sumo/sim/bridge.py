@@ -53,6 +53,10 @@ class BridgeError(RuntimeError):
     """SUMO could not be started or refused a command; the message says why."""
 
 
+_SUMO_ERRORS = (libsumo.TraCIException, traci.exceptions.TraCIException, traci.exceptions.FatalTraCIError)
+"""What libsumo and traci raise when SUMO refuses a command or goes away."""
+
+
 def sumo_binary(name: str) -> str:
     """Path of a SUMO tool (`sumo`, `sumo-gui`, `netconvert`, ...), from PATH or the eclipse-sumo wheel."""
     found = shutil.which(name)
@@ -88,6 +92,7 @@ class SumoBridge:
         self.api = libsumo  # a traci connection once started with the traci backend
         self._label = f"mach3-{id(self)}"  # each traci bridge has its own SUMO process and connection
         self._running = False
+        self._step_length = 0.1
         self._subscribed: set[str] = set()
         self.departed: tuple[str, ...] = ()
         """Vehicles SUMO inserted during the last step."""
@@ -104,6 +109,7 @@ class SumoBridge:
         if self.gui:
             options += ["--start", "--quit-on-end"]
         global _libsumo_owner
+        self._step_length = float(step_length)
         try:
             if self._running:
                 self.api.load(options)
@@ -119,8 +125,7 @@ class SumoBridge:
                 traci.start([binary, *options], label=self._label)
                 self.api = traci.getConnection(self._label)
                 self._running = True
-        except (libsumo.TraCIException, traci.exceptions.TraCIException,
-                traci.exceptions.FatalTraCIError) as error:
+        except _SUMO_ERRORS as error:
             self._running = False
             raise BridgeError(f"SUMO refused to start on {net_file}: {error}") from None
         self.departed, self.arrived = (), ()
@@ -144,11 +149,24 @@ class SumoBridge:
         self.close()
 
     # -- time -------------------------------------------------------------------------------------------
+    def _refused(self, what: str, error: Exception) -> BridgeError:
+        """A one-line error naming the command, the vehicle and the step SUMO refused it in."""
+        try:
+            now = float(self.api.simulation.getTime())
+            when = f"step {round(now / self._step_length)} ({now:.1f} s)"
+        except _SUMO_ERRORS:
+            when = "a step after SUMO went away"
+        message = " ".join(str(error).split()) or type(error).__name__
+        return BridgeError(f"SUMO refused {what} at {when}: {message}")
+
     def step(self) -> None:
         """Advance one step; `departed` and `arrived` then list what changed in it."""
-        self.api.simulationStep()
-        self.departed = tuple(self.api.simulation.getDepartedIDList())
-        self.arrived = tuple(self.api.simulation.getArrivedIDList())
+        try:
+            self.api.simulationStep()
+            self.departed = tuple(self.api.simulation.getDepartedIDList())
+            self.arrived = tuple(self.api.simulation.getArrivedIDList())
+        except _SUMO_ERRORS as error:
+            raise self._refused("the simulation step", error) from None
         self._subscribed.difference_update(self.arrived)
 
     @property
@@ -160,30 +178,43 @@ class SumoBridge:
     def add_vehicle(self, vehicle_id: str, route_id: str, type_id: str, lane: int | str, pos: float | str,
                     speed: float | str) -> None:
         """Queue a vehicle for insertion; SUMO inserts it when there is room (it shows in `departed`)."""
-        self.api.vehicle.add(vehicle_id, route_id, typeID=type_id, departLane=str(lane),
-                             departPos=str(pos), departSpeed=str(speed))
+        try:
+            self.api.vehicle.add(vehicle_id, route_id, typeID=type_id, departLane=str(lane),
+                                 departPos=str(pos), departSpeed=str(speed))
+        except _SUMO_ERRORS as error:
+            raise self._refused(f"to add vehicle {vehicle_id}", error) from None
 
     def remove_vehicle(self, vehicle_id: str) -> None:
         """Take a vehicle out now (unsubscribing first: libsumo would fail on the next step otherwise)."""
-        if vehicle_id in self._subscribed:
-            self.api.vehicle.unsubscribe(vehicle_id)
-            self._subscribed.discard(vehicle_id)
-        self.api.vehicle.remove(vehicle_id, tc.REMOVE_ARRIVED)
+        try:
+            if vehicle_id in self._subscribed:
+                self.api.vehicle.unsubscribe(vehicle_id)
+                self._subscribed.discard(vehicle_id)
+            self.api.vehicle.remove(vehicle_id, tc.REMOVE_ARRIVED)
+        except _SUMO_ERRORS as error:
+            raise self._refused(f"to remove vehicle {vehicle_id}", error) from None
 
     def move_to_xy(self, vehicle_ids: Sequence[str], edge_ids: Sequence[str], lane_indices: np.ndarray,
                    front_xy: np.ndarray, angle_deg: np.ndarray) -> None:
         """Place vehicles for the next step: front bumper at `front_xy` [m], heading `angle_deg`
         [deg, 0 = north, clockwise]; the edge and lane are map-matching hints."""
         move = self.api.vehicle.moveToXY
-        for vid, edge, lane, (x, y), angle in zip(vehicle_ids, edge_ids, lane_indices.tolist(),
-                                                  front_xy.tolist(), angle_deg.tolist()):
-            move(vid, edge, lane, x, y, angle, MOVE_KEEP_ROUTE, MOVE_MATCH_THRESHOLD)
+        vid = ""
+        try:
+            for vid, edge, lane, (x, y), angle in zip(vehicle_ids, edge_ids, lane_indices.tolist(),
+                                                      front_xy.tolist(), angle_deg.tolist()):
+                move(vid, edge, lane, x, y, angle, MOVE_KEEP_ROUTE, MOVE_MATCH_THRESHOLD)
+        except _SUMO_ERRORS as error:
+            raise self._refused(f"to move vehicle {vid}", error) from None
 
     def subscribe_pose(self, vehicle_id: str) -> tuple[float, float]:
         """Report the vehicle's pose every step from now on; returns its (length, width) [m]."""
-        self.api.vehicle.subscribe(vehicle_id, _POSE_VARS)
-        self._subscribed.add(vehicle_id)
-        return self.api.vehicle.getLength(vehicle_id), self.api.vehicle.getWidth(vehicle_id)
+        try:
+            self.api.vehicle.subscribe(vehicle_id, _POSE_VARS)
+            self._subscribed.add(vehicle_id)
+            return self.api.vehicle.getLength(vehicle_id), self.api.vehicle.getWidth(vehicle_id)
+        except _SUMO_ERRORS as error:
+            raise self._refused(f"to report vehicle {vehicle_id}", error) from None
 
     def poses(self) -> dict[str, tuple[float, float, float, float, float]]:
         """Subscribed vehicles -> (front x [m], front y [m], angle [deg, north clockwise], speed [m/s],
@@ -194,8 +225,11 @@ class SumoBridge:
 
     def pose(self, vehicle_id: str) -> tuple[float, float, float, float]:
         """(front x [m], front y [m], angle [deg, north clockwise], speed [m/s]) of one vehicle."""
-        x, y = self.api.vehicle.getPosition(vehicle_id)
-        return x, y, self.api.vehicle.getAngle(vehicle_id), self.api.vehicle.getSpeed(vehicle_id)
+        try:
+            x, y = self.api.vehicle.getPosition(vehicle_id)
+            return x, y, self.api.vehicle.getAngle(vehicle_id), self.api.vehicle.getSpeed(vehicle_id)
+        except _SUMO_ERRORS as error:
+            raise self._refused(f"to report vehicle {vehicle_id}", error) from None
 
     def set_lane_changing(self, vehicle_id: str, allowed: bool) -> None:
         """Allow SUMO's lane-change model for a SUMO-driven vehicle, or forbid every lane change."""

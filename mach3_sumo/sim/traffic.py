@@ -18,6 +18,8 @@ BACKGROUND_TYPE = "human"
 """SUMO vehicle type of the background traffic (SUMO's default passenger car: 5 m x 1.8 m)."""
 FLOW_END = 1e6
 """Background flows run until the simulation stops [s]."""
+MIN_GAP = 2.5
+"""SUMO's gap between standing vehicles of the AV type [m] (minGap of its vType)."""
 
 
 def av_routes_xml(network: Network, vehicle: VehicleConfig) -> str:
@@ -29,7 +31,7 @@ def av_routes_xml(network: Network, vehicle: VehicleConfig) -> str:
         "<routes>",
         f'    <vType id="{AV_TYPE}" vClass="passenger" length="{vehicle.length}" width="{vehicle.width}" '
         f'maxSpeed="{vehicle.max_speed}" accel="{vehicle.max_accel}" decel="{vehicle.max_decel}" '
-        f'emergencyDecel="{vehicle.max_decel}" minGap="2.5" color="0,160,255"/>',
+        f'emergencyDecel="{vehicle.max_decel}" minGap="{MIN_GAP}" color="0,160,255"/>',
     ]
     for route in network.routes:
         lines.append(f'    <route id={quoteattr(route.id)} edges={quoteattr(" ".join(route.edges))}/>')
@@ -98,15 +100,19 @@ class Demand:
     when SUMO finds room, as SUMO's insertion does.
     """
 
-    def __init__(self, network: Network, spawn_start: float, spawn_gap: float):
+    def __init__(self, network: Network, spawn_start: float, spawn_gap: float, vehicle_length: float = 4.5):
         self.network = network
         self.slots: list[tuple[int, float]] = []  # (entry-lane index, front position [m])
         self.slot_routes: list[np.ndarray] = []
         by_lane: dict[tuple[str, int], list[int]] = {}
         for i, route in enumerate(network.routes):
             by_lane.setdefault((route.entry, route.entry_lane), []).append(i)
+        self.capacity = 0
+        """AVs the entry lanes of the routes hold bumper to bumper (SUMO's minGap apart): more AVs than
+        this can never all be on the network at once."""
         for (entry, lane_index), routes in by_lane.items():
             length = network.net.getEdge(entry).getLength()
+            self.capacity += int(length // (vehicle_length + MIN_GAP))
             for pos in np.arange(spawn_start, length - 20.0, spawn_gap):
                 self.slots.append((lane_index, float(pos)))
                 self.slot_routes.append(np.array(routes))

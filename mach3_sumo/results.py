@@ -1,0 +1,151 @@
+"""Result tables on disk: vehicles.csv, episodes.csv, summary.csv and the manifest run.json.
+
+After every episode the three tables are rewritten, each atomically (a temporary file, then a rename), in
+that order, and then `run.json`, which names the run (policy, network, seed, resolved configuration),
+counts the finished episodes and holds the SHA-256 of each table. SIGINT and SIGTERM wait until the four
+renames are done, so an interrupted run always leaves tables that agree with each other. A SIGKILL can
+fall between two renames: then the hashes in run.json tell, and `--resume` repairs the tables to the
+episodes the manifest counts before it goes on.
+
+An output folder that holds results is refused unless the run overwrites it (`overwrite`) or continues it
+(`resume`: the same run, from the episode after the last finished one, giving the same tables as an
+uninterrupted run).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import json
+import signal
+import threading
+from dataclasses import asdict
+from pathlib import Path
+
+import pandas as pd
+
+from .config import ConfigError
+from .io import atomic_write_text
+from .kpi import VEHICLE_COLUMNS, VehicleRecord, episode_kpis, summarise
+
+TABLES = ("vehicles.csv", "episodes.csv", "summary.csv")
+MANIFEST = "run.json"
+
+
+def check_out_dir(out_dir: Path) -> None:
+    """Make the output folder, or raise ConfigError naming --out when it cannot hold results."""
+    if out_dir.exists() and not out_dir.is_dir():
+        raise ConfigError(f"--out {out_dir}: exists and is not a folder")
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+        probe = out_dir / ".mach3-sumo-write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as error:
+        raise ConfigError(f"--out {out_dir}: cannot write there ({error.strerror or error})") from None
+
+
+def holds_results(out_dir: Path) -> bool:
+    return any((out_dir / name).exists() for name in (*TABLES, MANIFEST))
+
+
+class ResultWriter:
+    """Writes the tables of one evaluation run into `out_dir` after every episode.
+
+    Args:
+        out_dir: the folder (made if missing).
+        meta: columns every episode row carries (network, policy, agents, background).
+        identity: what makes two runs the same run (compared on --resume).
+        mode: `new` (refuse a folder with results), `overwrite`, or `resume`.
+    """
+
+    def __init__(self, out_dir: str | Path, meta: dict[str, object], identity: dict[str, object] | None = None,
+                 mode: str = "new"):
+        self.out_dir = Path(out_dir)
+        check_out_dir(self.out_dir)
+        self.meta = meta
+        self.identity = identity or {}
+        self.vehicles: list[dict] = []
+        self.episodes: list[dict] = []
+        for stray in self.out_dir.glob(".*.tmp"):  # left by a killed run
+            stray.unlink()
+        if holds_results(self.out_dir):
+            if mode == "new":
+                raise ConfigError(f"--out {self.out_dir}: holds results already (give --overwrite to replace them "
+                                  "or --resume to continue that run)")
+            if mode == "resume":
+                self._load()
+
+    @property
+    def finished(self) -> int:
+        """Episodes finished (and on disk)."""
+        return len(self.episodes)
+
+    def add_episode(self, episode: int, seed: int, records: list[VehicleRecord], episode_steps: int,
+                    extra: dict[str, object] | None = None) -> dict:
+        """Append one episode's records (and `extra` columns), rewrite the tables, return its KPIs.
+        `episode_steps` is the episode's real length [primitive steps]."""
+        rows = [{"episode": episode, **asdict(r)} for r in records]
+        frame = pd.DataFrame(rows, columns=list(VEHICLE_COLUMNS))
+        kpis = episode_kpis(frame, episode_steps)
+        self.vehicles.extend(rows)
+        self.episodes.append({"episode": episode, "seed": seed, **self.meta, "vehicles": len(rows),
+                              "steps": episode_steps, **kpis, **(extra or {})})
+        self.write()
+        return kpis
+
+    def write(self) -> None:
+        """Rewrite the three tables and then the manifest; SIGINT / SIGTERM wait until all four are done."""
+        texts = {
+            "vehicles.csv": pd.DataFrame(self.vehicles, columns=list(VEHICLE_COLUMNS)).to_csv(index=False),
+            "episodes.csv": pd.DataFrame(self.episodes).to_csv(index=False),
+            "summary.csv": self.summary().to_csv(index=False),
+        }
+        manifest = {**self.identity, "episodes_finished": len(self.episodes),
+                    "sha256": {name: _sha256(text) for name, text in texts.items()}}
+        with _signals_deferred():
+            for name, text in texts.items():
+                atomic_write_text(self.out_dir / name, text)
+            atomic_write_text(self.out_dir / MANIFEST, json.dumps(manifest, indent=2, sort_keys=True) + "\n")
+
+    def summary(self) -> pd.DataFrame:
+        return summarise(pd.DataFrame(self.episodes))
+
+    def _load(self) -> None:
+        """Take over the finished episodes of the run in `out_dir` (--resume)."""
+        try:
+            manifest = json.loads((self.out_dir / MANIFEST).read_text())
+            vehicles = pd.read_csv(self.out_dir / "vehicles.csv", keep_default_na=False, na_values=[""])
+            episodes = pd.read_csv(self.out_dir / "episodes.csv")
+        except (OSError, ValueError) as error:
+            raise ConfigError(f"--resume: {self.out_dir} holds no readable run ({error})") from None
+        for key, value in self.identity.items():
+            if manifest.get(key) != value:
+                raise ConfigError(f"--resume: {self.out_dir} holds another run ({key} was {manifest.get(key)!r}, "
+                                  f"now {value!r}); use another --out or --overwrite")
+        done = int(manifest.get("episodes_finished", 0))
+        episodes = episodes[episodes["episode"] < done]
+        vehicles = vehicles[vehicles["episode"] < done]
+        if len(episodes) != done:
+            raise ConfigError(f"--resume: {self.out_dir}/episodes.csv lacks episodes its {MANIFEST} counts")
+        self.episodes = episodes.to_dict("records")
+        self.vehicles = [{k: ("" if k.startswith("collided_with") and pd.isna(v) else v) for k, v in row.items()}
+                         for row in vehicles.to_dict("records")]
+
+
+def _sha256(text: str) -> str:
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+@contextlib.contextmanager
+def _signals_deferred():
+    """Hold SIGINT and SIGTERM back (they arrive when the block ends); a no-op outside the main thread."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    held = {signal.SIGINT, signal.SIGTERM}
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
