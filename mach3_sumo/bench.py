@@ -18,37 +18,64 @@ import numpy as np
 from .config import Config, SimConfig
 from .cosim import CoSimulation
 from .policy.scripted import TrackPolicy
-from .sim.bridge import MOVE_KEEP_ROUTE, MOVE_MATCH_THRESHOLD, SumoBridge
+from .sim.bridge import _POSE_VARS, MOVE_KEEP_ROUTE, MOVE_MATCH_THRESHOLD, SumoBridge
 
 
 class _RecordingBridge(SumoBridge):
-    """A libsumo bridge that also logs the SUMO calls of every step, for the bare replay."""
+    """A libsumo bridge that can log the SUMO calls of every step (writes and reads), for the bare replay.
+    Logging is switched on for an untimed recording run and off for the timed run."""
 
     def __init__(self):
         super().__init__("libsumo")
+        self.recording = False
         self.log: list[list[tuple]] = [[]]
 
     def add_vehicle(self, *args):
-        self.log[-1].append(("add", args))
+        if self.recording:
+            self.log[-1].append(("add", args))
         super().add_vehicle(*args)
 
     def remove_vehicle(self, vehicle_id):
-        self.log[-1].append(("remove", (vehicle_id,)))
+        if self.recording:
+            self.log[-1].append(("remove", (vehicle_id, vehicle_id in self._subscribed)))
         super().remove_vehicle(vehicle_id)
 
     def move_to_xy(self, vehicle_ids, edge_ids, lane_indices, front_xy, angle_deg):
-        self.log[-1].append(("move", (list(vehicle_ids), list(edge_ids), lane_indices.tolist(),
-                                      front_xy.tolist(), angle_deg.tolist())))
+        if self.recording:
+            self.log[-1].append(("move", (list(vehicle_ids), list(edge_ids), lane_indices.tolist(),
+                                          front_xy.tolist(), angle_deg.tolist())))
         super().move_to_xy(vehicle_ids, edge_ids, lane_indices, front_xy, angle_deg)
+
+    def subscribe_pose(self, vehicle_id):
+        if self.recording:
+            self.log[-1].append(("subscribe", (vehicle_id,)))
+        return super().subscribe_pose(vehicle_id)
+
+    def pose(self, vehicle_id):
+        if self.recording:
+            self.log[-1].append(("pose", (vehicle_id,)))
+        return super().pose(vehicle_id)
+
+    def poses(self):
+        if self.recording:
+            self.log[-1].append(("poses", ()))
+        return super().poses()
+
+    def collisions(self):
+        if self.recording:
+            self.log[-1].append(("collisions", ()))
+        return super().collisions()
 
     def step(self):
         super().step()
-        self.log.append([])
+        if self.recording:
+            self.log.append([])
 
 
-def _run_cosim(sim: CoSimulation, policy: TrackPolicy, seed: int, steps: int) -> tuple[float, float]:
-    """Seconds spent in sim.step and in policy.act over `steps` steps after a reset; the bridge's log
-    then holds the reset's insertions first, then each step's SUMO calls."""
+def _run_cosim(sim: CoSimulation, policy: TrackPolicy, seed: int, steps: int, record: bool) -> tuple[float, float]:
+    """Seconds spent in sim.step and in policy.act over `steps` steps after a reset. With `record`, the
+    bridge's log then holds the reset's calls first, then each step's SUMO calls (writes and reads)."""
+    sim.bridge.recording = record
     sim.bridge.log = [[]]
     sim.reset(seed)
     step_time = act_time = 0.0
@@ -60,22 +87,36 @@ def _run_cosim(sim: CoSimulation, policy: TrackPolicy, seed: int, steps: int) ->
         t2 = time.perf_counter()
         act_time += t1 - t0
         step_time += t2 - t1
+    sim.bridge.recording = False
     return step_time, act_time
 
 
 def _replay_bare(sim: CoSimulation, log: list[list[tuple]], seed: int) -> float:
-    """Seconds to replay the logged per-step SUMO calls straight through the SUMO API."""
+    """Seconds to replay the logged per-step SUMO calls, the reads included, straight through the SUMO API
+    (with SUMO's own step and its departed / arrived lists)."""
     api = sim.bridge.api
-    add, remove, move, step = api.vehicle.add, api.vehicle.remove, api.vehicle.moveToXY, api.simulationStep
+    vehicle, simulation = api.vehicle, api.simulation
+    add, remove, move, step = vehicle.add, vehicle.remove, vehicle.moveToXY, api.simulationStep
 
     def call(kind, args):
         if kind == "move":
             for vid, edge, lane, (x, y), angle in zip(*args):
                 move(vid, edge, lane, x, y, angle, MOVE_KEEP_ROUTE, MOVE_MATCH_THRESHOLD)
+        elif kind == "poses":
+            vehicle.getAllSubscriptionResults()
+        elif kind == "collisions":
+            simulation.getCollisions()
+        elif kind == "pose":
+            vehicle.getPosition(args[0]), vehicle.getAngle(args[0]), vehicle.getSpeed(args[0])
+        elif kind == "subscribe":
+            vehicle.subscribe(args[0], _POSE_VARS)
+            vehicle.getLength(args[0]), vehicle.getWidth(args[0])
         elif kind == "add":
             vid, route, type_id, lane, pos, speed = args
             add(vid, route, typeID=type_id, departLane=str(lane), departPos=str(pos), departSpeed=str(speed))
         else:
+            if args[1]:
+                vehicle.unsubscribe(args[0])
             remove(args[0], 2)
 
     # The same start as the co-simulation's reset, untimed: reload, queue the placements, one step.
@@ -83,11 +124,15 @@ def _replay_bare(sim: CoSimulation, log: list[list[tuple]], seed: int) -> float:
     for kind, args in log[0]:
         call(kind, args)
     step()
+    simulation.getDepartedIDList(), simulation.getArrivedIDList()
     t0 = time.perf_counter()
-    for calls in log[1:-1]:  # the last entry holds what came after the final step
+    for calls in log[1:-1]:
         for kind, args in calls:
             call(kind, args)
         step()
+        simulation.getDepartedIDList(), simulation.getArrivedIDList()
+    for kind, args in log[-1]:  # the reads after the final step
+        call(kind, args)
     return time.perf_counter() - t0
 
 
@@ -97,11 +142,14 @@ def bench_cosim(net: str = "roundabout", agents: int = 40, steps: int = 1000, re
     policy = TrackPolicy()
     cosim, acts, bare = [], [], []
     try:
+        _run_cosim(sim, policy, repeats, 50, record=False)  # warm-up: numba loads its cache
         for seed in range(repeats):
-            step_time, act_time = _run_cosim(sim, policy, seed, steps)
+            _run_cosim(sim, policy, seed, steps, record=True)  # untimed: the calls to replay
+            log = sim.bridge.log
+            step_time, act_time = _run_cosim(sim, policy, seed, steps, record=False)
             cosim.append(step_time)
             acts.append(act_time)
-            bare.append(_replay_bare(sim, sim.bridge.log, seed))
+            bare.append(_replay_bare(sim, log, seed))
     finally:
         sim.close()
     result = {
@@ -110,11 +158,13 @@ def bench_cosim(net: str = "roundabout", agents: int = 40, steps: int = 1000, re
         "bare_steps_per_s": steps / float(np.median(bare)),
     }
     result["ratio"] = result["bare_steps_per_s"] / result["cosim_steps_per_s"]
-    print(f"co-simulation on {net}, {agents} AVs (track policy), {steps} steps x {repeats}, median:")
+    print(f"co-simulation on {net}, {agents} AVs (track policy), {steps} steps x {repeats}, median; timed: "
+          "sim.step (our model, moveToXY, SUMO's step, reads, our checks, insertion) against the same SUMO "
+          "calls and reads replayed bare, recorded in an untimed run of the same seed:")
     print(f"  co-simulation (model, moveToXY, SUMO step, our checks): {result['cosim_steps_per_s']:8.0f} steps/s")
     print(f"  ... plus the track policy:                             {result['cosim_with_policy_steps_per_s']:8.0f} steps/s")
-    print(f"  bare libsumo replay (same add, remove, moveToXY, step): {result['bare_steps_per_s']:8.0f} steps/s")
-    print(f"  ratio co-simulation time / bare time: {result['ratio']:.2f} (target <= 2)")
+    print(f"  bare libsumo replay (same writes and reads, SUMO step): {result['bare_steps_per_s']:8.0f} steps/s")
+    print(f"  ratio co-simulation time / bare time: {result['ratio']:.2f} (target <= 1.5)")
     return result
 
 
@@ -137,20 +187,105 @@ class _LayerTimer:
             self.calls.append((agents, time.perf_counter() - t0))
             return result
 
+        self.original = original
         setattr(target, method, timed)
+
+    def remove(self) -> None:
+        """Unwrap the method."""
+        setattr(self.target, self.method, self.original)
+
+    def agent_calls(self) -> int:
+        """Agents summed over the calls so far."""
+        return sum(n for n, _ in self.calls)
 
     def per_agent_us(self) -> np.ndarray:
         """Microseconds per agent of every call with at least one agent."""
         return np.array([1e6 * t / n for n, t in self.calls if n])
 
 
-def _time_dlqr(repeats: int = 200) -> float:
-    """Median seconds of python-control's dlqr on the tracker's linearised 4-state, 9-output problem."""
+def _straight_reference(tracker) -> tuple[np.ndarray, np.ndarray]:
+    """A state 0.2 m beside and slightly askew of a straight plan at 8 m/s, and that plan's N^P + 1 samples."""
+    from .planning.lattice import HEADING, SPEED, TRAJECTORY_FIELDS, X, Y
+
+    samples = tracker.config.horizon_steps + 1
+    reference = np.zeros((samples, TRAJECTORY_FIELDS))
+    reference[:, X] = 8.0 * tracker.step_length * np.arange(samples)
+    reference[:, Y], reference[:, HEADING], reference[:, SPEED] = 0.2, 0.0, 8.0
+    return np.array([0.0, 0.0, 0.05, 7.5]), reference
+
+
+def _numpy_track(tracker, state: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """The tracker's finite-horizon problem (LqrTracker.track: same cost, horizon and iLQR passes) for one
+    AV, written the textbook way: numpy matrices, np.linalg.solve at every stage. Returns (steer, accel)."""
+    from .control.lqr import linearise, reference_outputs
+    from .vehicle import advance
+
+    params, v = tracker._params, tracker.vehicle
+    y_ref, u_ref = (a[0] for a in reference_outputs(reference[None], v.wheelbase))
+    N, Q, R = len(reference) - 1, tracker.Q, tracker.R
+
+    def clip(u):
+        return np.array([np.clip(u[0], -v.max_steer, v.max_steer), np.clip(u[1], -v.max_decel, v.max_accel)])
+
+    def rollout(u_of):
+        z, u = [state.astype(float)], []
+        for n in range(N):
+            u.append(clip(u_of(n, z[n])))
+            z.append(np.array(advance(*z[n], u[n][0], u[n][1], params[0], params[1], params[5])))
+        return z, u
+
+    def outputs(z, u):
+        omega = z[3] * np.tan(u[0]) / v.wheelbase
+        c, s = np.cos(z[2]), np.sin(z[2])
+        return np.array([z[0], z[1], z[2], z[3] * c, z[3] * s, omega, u[1] * c - z[3] * omega * s,
+                         u[1] * s + z[3] * omega * c, u[1] * np.tan(u[0]) / v.wheelbase])
+
+    z, u = rollout(lambda n, _: u_ref[n])
+    for _ in range(tracker.config.iterations):
+        stages = [linearise(z[n], u[n] if n < N else u_ref[N], params) for n in range(N + 1)]
+        e = [outputs(z[n], u[n] if n < N else u_ref[N]) - y_ref[n] for n in range(N + 1)]
+        for err in e:
+            err[2] = (err[2] + np.pi) % (2 * np.pi) - np.pi
+        _, _, C, _ = stages[N]
+        Vzz, Vz = C.T @ Q @ C, C.T @ Q @ e[N]
+        gains = [None] * N
+        for n in range(N - 1, -1, -1):
+            A, B, C, D = stages[n]
+            Qz = C.T @ Q @ e[n] + A.T @ Vz
+            Qu = D.T @ Q @ e[n] + R @ (u[n] - u_ref[n]) + B.T @ Vz
+            Qzz = C.T @ Q @ C + A.T @ Vzz @ A
+            Quu = D.T @ Q @ D + R + B.T @ Vzz @ B
+            Quz = D.T @ Q @ C + B.T @ Vzz @ A
+            K, k = -np.linalg.solve(Quu, Quz), -np.linalg.solve(Quu, Qu)
+            Vz = Qz + K.T @ Quu @ k + K.T @ Qu + Quz.T @ k
+            Vzz = Qzz + K.T @ Quu @ K + K.T @ Quz + Quz.T @ K
+            Vzz = 0.5 * (Vzz + Vzz.T)
+            gains[n] = (K, k)
+        z_new, u_new = rollout(lambda n, zn: u[n] + gains[n][1] + gains[n][0] @ (zn - z[n]))
+        change = max(np.abs(a - b).max() for a, b in zip(u_new, u))
+        z, u = z_new, u_new
+        if change < tracker.config.tolerance:
+            break
+    return u[0]
+
+
+def _time_lll_baselines(repeats: int = 200) -> dict:
+    """Median seconds of (a) the tracker's finite-horizon problem solved for one AV in plain numpy, and
+    (b) python-control's dlqr on the linearised 4-state, 9-output problem (infinite horizon: a different
+    problem, context only); and the largest difference between (a)'s controls and ours."""
     import control
 
     from .control.lqr import LqrTracker, linearise
 
     tracker = LqrTracker()
+    state, reference = _straight_reference(tracker)
+    ours = tracker.track(state[None], reference[None])
+    difference = float(np.abs(_numpy_track(tracker, state, reference) - [ours.steer[0], ours.accel[0]]).max())
+    numpy_times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        _numpy_track(tracker, state, reference)
+        numpy_times.append(time.perf_counter() - t0)
     A, B, C, D = linearise(np.array([0.0, 0.0, 0.3, 8.0]), np.array([0.05, 0.5]), tracker._params)
     Q, R = tracker.Q, tracker.R
     Qz = C.T @ Q @ C
@@ -161,7 +296,33 @@ def _time_dlqr(repeats: int = 200) -> float:
         t0 = time.perf_counter()
         control.dlqr(*args)
         times.append(time.perf_counter() - t0)
-    return float(np.median(times))
+    return {"numpy": float(np.median(numpy_times)), "dlqr": float(np.median(times)), "difference": difference}
+
+
+def _time_our_planner_one_agent(net: str, repeats: int = 200) -> dict:
+    """Median seconds of our lattice planner called for one AV, as FRENETIX is timed (same route, start
+    and lattice size): with the early exit (`plan`, cost order, stop at the first feasible) and with every
+    candidate evaluated (`evaluate_all`)."""
+    from .config import PlannerConfig
+    from .planning.lattice import FrenetState, LatticePlanner
+    from .sim.network import Network, resolve_net
+
+    network = Network(resolve_net(net))
+    planner = LatticePlanner(network.paths, network.corridor, network.CORRIDOR_SPACING, PlannerConfig(),
+                             SimConfig().vehicle, 0.1)
+    path = np.zeros(1, dtype=np.int64)
+    state = FrenetState(*(np.array([value]) for value in (20.0, 8.0, 0.0, 0.0, 0.0, 0.0)))
+    target_d, target_v = np.zeros(1), np.array([SimConfig().vehicle.max_speed])
+    result = {}
+    for name, method in (("early_exit", planner.plan), ("all_candidates", planner.evaluate_all)):
+        method(path, state, target_d, target_v)
+        times = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            method(path, state, target_d, target_v)
+            times.append(time.perf_counter() - t0)
+        result[name] = float(np.median(times))
+    return result
 
 
 def bench_stack(net: str = "roundabout", agents: int = 40, steps: int = 1000, hll: str = "cruise") -> dict:
@@ -182,22 +343,35 @@ def bench_stack(net: str = "roundabout", agents: int = 40, steps: int = 1000, hl
                                  sim.view(slots))
         return env.step(scatter(u, env.n_slots, slots))[1]
 
+    def run(intervals: int | None = None, counted: _LayerTimer | None = None) -> int:
+        """Planning intervals of episode seed 0: `intervals` of them, or (counting) until at least `steps`
+        primitive steps and MIN_INTERVALS agent plans, or the episode's end."""
+        decision, done = env.reset(0), 0
+        while not decision.done:
+            if intervals is not None and done >= intervals:
+                break
+            if counted is not None and sim.step_count >= steps and counted.agent_calls() >= MIN_INTERVALS:
+                break
+            decision = interval(decision)
+            done += 1
+        return done
+
     try:
         decision = env.reset(1)  # warm-up: numba compiles (or loads its cache) on first use
         for _ in range(5):
             decision = interval(decision)
-        sim.bridge.log = [[]]
-        decision = env.reset(0)
+        sim.bridge.recording, sim.bridge.log = True, [[]]  # untimed: the SUMO calls to replay
+        counting = _LayerTimer(env.driver.planner, "plan")
+        intervals = run(counted=counting)
+        counting.remove()
+        sim.bridge.recording, log = False, sim.bridge.log
         timers = {"HLL": _LayerTimer(policy, "macro_actions"), "MLL": _LayerTimer(env.driver.planner, "plan"),
                   "LLL": _LayerTimer(env.driver.tracker, "track")}
         t0 = time.perf_counter()
-        # at least `steps` primitive steps and 10,000 planning intervals, or until the episode ends
-        while not decision.done and (sim.step_count < steps
-                                     or sum(n for n, _ in timers["MLL"].calls) < MIN_INTERVALS):
-            decision = interval(decision)
+        run(intervals=intervals)
         stack_time = time.perf_counter() - t0
         steps = sim.step_count
-        bare_time = _replay_bare(sim, sim.bridge.log, 0)
+        bare_time = _replay_bare(sim, log, 0)
     finally:
         env.close()
     result = {"stack_steps_per_s": steps / stack_time, "bare_steps_per_s": steps / bare_time}
@@ -212,17 +386,26 @@ def bench_stack(net: str = "roundabout", agents: int = 40, steps: int = 1000, hl
               f"{per_agent.max():9.1f}")
     print(f"  whole stack: {result['stack_steps_per_s']:.0f} primitive steps/s (target >= 200); bare SUMO replay "
           f"of the same calls: {result['bare_steps_per_s']:.0f} steps/s, ratio {result['bare_steps_per_s'] / result['stack_steps_per_s']:.2f}")
-    dlqr = _time_dlqr()
-    result["dlqr_us"] = 1e6 * dlqr
-    print(f"  LLL vs python-control dlqr (one 4-state, 9-output solve): {1e6 * dlqr:.0f} us per call, "
-          f"{dlqr * 1e6 / result['LLL_mean_us']:.0f}x our time per agent per step (target LLL <= 20 us)")
+    lll = _time_lll_baselines()
+    result["lll_numpy_us"], result["dlqr_us"] = 1e6 * lll["numpy"], 1e6 * lll["dlqr"]
+    print(f"  LLL vs the same finite-horizon problem solved for one AV in plain numpy (same controls within "
+          f"{lll['difference']:.1e}): {result['lll_numpy_us']:.0f} us per solve, "
+          f"{result['lll_numpy_us'] / result['LLL_mean_us']:.0f}x our time per agent per step (target LLL <= 20 us); "
+          f"python-control dlqr, the infinite-horizon problem (context only): {result['dlqr_us']:.0f} us")
+    ours = _time_our_planner_one_agent(net)
+    early, every = 1e6 * ours["early_exit"], 1e6 * ours["all_candidates"]
+    result["MLL_one_agent_us"], result["MLL_one_agent_all_candidates_us"] = early, every
     frenetix_us = _time_frenetix(net)
+    print(f"  MLL one AV per call (as FRENETIX is timed): {early:.0f} us with the early exit, {every:.0f} us with "
+          f"all 289 candidates evaluated; batched: {result['MLL_mean_us']:.1f} us per agent")
     if frenetix_us is None:
         print("  MLL vs FRENETIX: frenetix not installed (pip install frenetix==0.4.0 to compare)")
     else:
         result["frenetix_us"] = frenetix_us
-        print(f"  MLL vs FRENETIX 0.4.0 (289 candidates, 31 points, one agent): {frenetix_us:.0f} us per call, "
-              f"{frenetix_us / result['MLL_mean_us']:.1f}x our time per agent (target MLL <= 150 us, >= 10x)")
+        print(f"  MLL vs FRENETIX 0.4.0 (289 candidates, 31 points, one agent): {frenetix_us:.0f} us per call: "
+              f"{frenetix_us / early:.1f}x ours one AV per call with the early exit, {frenetix_us / every:.1f}x "
+              f"with every candidate evaluated, {frenetix_us / result['MLL_mean_us']:.1f}x ours batched per agent "
+              "(target MLL <= 150 us, >= 10x)")
     return result
 
 

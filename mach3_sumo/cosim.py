@@ -26,15 +26,17 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
+import numba
 import numpy as np
+import shapely
 
 from .config import ConfigError, SimConfig
-from .geometry.collision import box_corners, overlapping_pairs
+from .geometry.collision import _sweep
 from .kpi import VehicleRecord
 from .sim.bridge import SumoBridge
-from .sim.network import Network, resolve_net
+from .sim.network import ROAD_BORDER, ROAD_CELL, ROAD_INSIDE, Network, resolve_net
 from .sim.traffic import AV_TYPE, Demand, Placement, route_files
-from .vehicle import bicycle_step, from_sumo_angle, offset_along, to_sumo_angle, wrap_angle
+from .vehicle import advance, from_sumo_angle, offset_along, to_sumo_angle, wrap_angle
 
 PARK_XY = (1e6, 1e6)
 """Where inactive slots wait, far outside any network [m]."""
@@ -89,6 +91,8 @@ class CoSimulation:
         self._success_s = self.network.paths.length - config.success_distance
         """Arc length at which an AV on each route succeeds [m]."""
         self._park(np.arange(n))
+        self._unparked: list[int] = []
+        """Slots whose AV ended in the last step: they keep its final pose until the next step parks them."""
         self.step_count = 0
         self.sumo_collision_reports = 0
         """Collisions SUMO itself reported with an AV involved this episode (a second opinion)."""
@@ -113,6 +117,7 @@ class CoSimulation:
         self.bridge.start(self.network.path, self.route_files, seed, self.config.step_length)
         self.active[:] = False
         self._park(np.arange(self.n_agents))
+        self._unparked = []
         self.vehicle_id[:] = ""
         self.background.clear()
         self.background_pose = np.zeros((0, 4))
@@ -157,7 +162,9 @@ class CoSimulation:
         """One primitive step with per-slot steering [rad] and acceleration [m/s^2] (ignored for
         SUMO-driven AVs and for inactive slots); returns the records of the AVs that finished in it."""
         moved = self.active.copy()
-        self._park(np.flatnonzero(~moved))  # AVs that finished last step kept their pose until now
+        if self._unparked:  # AVs that finished last step kept their pose until now
+            self._park(np.array(self._unparked))
+            self._unparked = []
         if not self.sumo_driven and moved.any():
             self._drive(moved, steer, accel)
         if self._entry_at(self.step_count + 1):
@@ -165,11 +172,12 @@ class CoSimulation:
         self.bridge.step()
         self.step_count += 1
         self._sync_with_sumo(moved)
-        self._withdraw()
+        if self._offered:
+            self._withdraw()
         self._check()
-        if not self._entry_at(self._next_decision_step()):
+        if self._waiting and not self._entry_at(self._next_decision_step()):
             self._drop_waiting()
-        if self.done and self.active.any():
+        if self.step_count >= self.config.horizon and self.active.any() and self.done:
             cut = not self.config.drain and self.step_count < self.config.episode_cap
             self._end_all("cut" if cut else "timeout")
         finished, self._finished = self._finished, []
@@ -214,19 +222,19 @@ class CoSimulation:
         self.speed[k] = 0.0
 
     def _drive(self, active: np.ndarray, steer: np.ndarray, accel: np.ndarray) -> None:
-        """Our vehicle model moves the AVs; SUMO is told where they are."""
-        prev_steer, prev_accel = self.steer, self.accel
-        new = bicycle_step(self.x, self.y, self.heading, self.speed, steer, np.where(active, accel, 0.0),
-                           self.config.step_length, self.vehicle)
-        self.x, self.y, self.heading, self.speed = new.x, new.y, new.heading, new.speed  # parked: speed 0
-        self._record_controls(active, new.steer, new.accel, prev_steer, prev_accel)
-        idx = np.flatnonzero(active)
+        """Our vehicle model moves the AVs (one compiled pass: model, control records, moveToXY's inputs);
+        SUMO is told where they are."""
+        v = self.vehicle
+        idx, lane, front = _drive_kernel(
+            self.x, self.y, self.heading, self.speed, np.ascontiguousarray(steer, dtype=np.float64),
+            np.ascontiguousarray(accel, dtype=np.float64), active, self.config.step_length, v.wheelbase,
+            v.max_speed, v.max_accel, v.max_decel, v.max_steer, self.steer, self.accel, self.steps,
+            self._sum_steer_rate, self._sum_accel, self._sum_jerk, self.s, self.route, self.network.lane_start,
+            v.rear_to_front)
         route = self.route[idx]
         # The lane under the front bumper hints moveToXY's map matching onto the route.
-        lane = self.network.lane_on_path(route, self.s[idx] + self.vehicle.rear_to_front)
-        self.bridge.move_to_xy(self.vehicle_id[idx], self.network.hint_edge[route, lane],
-                               self.network.hint_lane[route, lane], self.front_bumpers()[idx],
-                               to_sumo_angle(new.heading[idx]))
+        self.bridge.move_to_xy(self.vehicle_id[idx].tolist(), self.network.hint_edge[route, lane].tolist(),
+                               self.network.hint_lane[route, lane], front, to_sumo_angle(self.heading[idx]))
 
     def _record_controls(self, active, steer, accel, prev_steer, prev_accel) -> None:
         """Store the applied controls of the active slots and add them to the comfort KPI sums."""
@@ -264,9 +272,7 @@ class CoSimulation:
             self.background_pose = np.zeros((0, 4))
         if self.sumo_driven and moved is not None:
             self._read_sumo_driven(np.flatnonzero(moved & self.active), poses)
-        xy = np.empty((len(self.x), 2))
-        xy[:, 0], xy[:, 1] = self.x, self.y
-        self.s, self.d, self.segment = self.network.paths.to_frenet(self.route, xy, self.segment)
+        self.s, self.d, self.segment = self.network.paths.project(self.route, self.x, self.y, self.segment)
 
     def _read_sumo_driven(self, idx: np.ndarray, poses: dict) -> None:
         """Pose, speed and acceleration from SUMO; steering estimated from the yaw change."""
@@ -314,28 +320,26 @@ class CoSimulation:
             return
         v = self.vehicle
         n = len(active)
-        centre = self.box_centres()
-        if len(self.background):
-            half = np.array(list(self.background.values()))
-            pairs = overlapping_pairs(np.concatenate([centre, self.background_pose[:, :2]]),
-                                      np.concatenate([self.heading, self.background_pose[:, 2]]),
-                                      np.concatenate([self._half_length, half[:, 0]]),
-                                      np.concatenate([self._half_width, half[:, 1]]))
-        else:
-            pairs = overlapping_pairs(centre, self.heading, self._half_length, self._half_width)
-        partner = np.full(n + len(self.background), -1)  # parked slots are never in a pair
-        partner[pairs[:, 0]], partner[pairs[:, 1]] = pairs[:, 1], pairs[:, 0]
+        area, grid = self.network.road_area(self.config.offroad_tolerance)
+        bg = self.background_pose
+        bg_half = np.array(list(self.background.values())).reshape(-1, 2)
+        partner, corners, kinds = _check_kernel(
+            self.x, self.y, self.heading, active, v.rear_to_centre, 0.5 * v.length, 0.5 * v.width,
+            np.ascontiguousarray(bg[:, 0]), np.ascontiguousarray(bg[:, 1]), np.ascontiguousarray(bg[:, 2]),
+            np.ascontiguousarray(bg_half[:, 0]), np.ascontiguousarray(bg_half[:, 1]), grid.kinds, grid.x0,
+            grid.y0, 1.0 / ROAD_CELL)
+        border = kinds == ROAD_BORDER
+        on_road = kinds == ROAD_INSIDE
+        if border.any():  # the few corners near the road's edge get shapely's exact answer
+            points = corners[border]
+            on_road[border] = shapely.contains_xy(area, points[:, 0], points[:, 1])
+        on_road = on_road.all(axis=1)
         collided = partner >= 0
-        corners = box_corners(centre, self.heading, 0.5 * v.length, 0.5 * v.width)
-        offroad = ~self.network.on_road(corners, self.config.offroad_tolerance).all(axis=1)
-        success = self.s >= self._success_s[self.route]
-        timeout = self.steps >= self.config.av_max_steps
         reports = self.bridge.collisions()
         if reports:
             self.sumo_collision_reports += sum(a in self._slot_of or b in self._slot_of for a, b in reports)
-        # 1 collision, 2 off-road, 3 success, 4 timeout, 0 still driving
-        code = np.where(collided[:n], 1, np.where(offroad, 2, np.where(success, 3, np.where(timeout, 4, 0))))
-        code *= active
+        code = _outcome_codes(collided, on_road, active, self.s, self._success_s, self.route, self.steps,
+                              self.config.av_max_steps)
         ended = np.flatnonzero(code)
         hit = {int(k): self._vehicle_at(int(partner[k]), n) for k in ended if code[k] == 1}
         for k in ended.tolist():
@@ -352,6 +356,7 @@ class CoSimulation:
         AV out of SUMO and queue a replacement."""
         self._finished.append(self._record(k, outcome, hit))
         self._finished_slots[str(self.vehicle_id[k])] = k
+        self._unparked.append(k)
         self.active[k] = False  # the slot keeps the final pose (for a last observation) until the next step
         vid = self.vehicle_id[k]
         if in_sumo:
@@ -365,6 +370,7 @@ class CoSimulation:
         for k in np.flatnonzero(self.active).tolist():
             self._finished.append(self._record(k, outcome))
             self._finished_slots[str(self.vehicle_id[k])] = k
+            self._unparked.append(k)
         self.active[:] = False
 
     def _record(self, k: int, outcome: str, hit: tuple[str, str] = ("", "")) -> VehicleRecord:
@@ -455,3 +461,110 @@ def _read_only(array: np.ndarray) -> np.ndarray:
     view = array.view()
     view.flags.writeable = False
     return view
+
+
+@numba.njit(cache=True)
+def _drive_kernel(x, y, heading, speed, steer, accel, active, dt, wheelbase, max_speed, max_accel, max_decel,
+                  max_steer, steer_state, accel_state, steps, sum_steer_rate, sum_accel, sum_jerk, s, route,
+                  lane_start, rear_to_front):
+    """One step of every slot's kinematic bicycle (inputs clipped; inactive slots get no acceleration), in
+    place; for the active slots, the applied controls and the comfort KPI sums (`_record_controls`), the
+    route lane under the front bumper (from `s` before the step) and the front-bumper position after it.
+    Returns (active slots, their lane index on the route, (M, 2) front bumpers)."""
+    n = len(x)
+    count = 0
+    for i in range(n):
+        count += active[i]
+    idx = np.empty(count, dtype=np.int64)
+    lane = np.empty(count, dtype=np.int64)
+    front = np.empty((count, 2))
+    j = 0
+    for i in range(n):
+        delta = min(max(steer[i], -max_steer), max_steer)
+        a = min(max(accel[i] if active[i] else 0.0, -max_decel), max_accel)
+        nx, ny, nh, nv = advance(x[i], y[i], heading[i], speed[i], delta, a, dt, wheelbase, max_speed)
+        realised = (nv - speed[i]) / dt
+        x[i], y[i], heading[i], speed[i] = nx, ny, (nh + np.pi) % (2.0 * np.pi) - np.pi, nv
+        if not active[i]:
+            continue
+        previous_steer, previous_accel = steer_state[i], accel_state[i]
+        steer_state[i], accel_state[i] = delta, realised
+        steps[i] += 1
+        sum_accel[i] += abs(realised)
+        if steps[i] >= 2:
+            sum_steer_rate[i] += abs(delta - previous_steer) / dt
+            sum_jerk[i] += abs(realised - previous_accel) / dt
+        ahead = s[i] + rear_to_front
+        k = -1
+        for start in lane_start[route[i]]:
+            k += start <= ahead
+        idx[j], lane[j] = i, k
+        front[j, 0] = x[i] + rear_to_front * np.cos(heading[i])
+        front[j, 1] = y[i] + rear_to_front * np.sin(heading[i])
+        j += 1
+    return idx, lane, front
+
+
+@numba.njit(cache=True)
+def _outcome_codes(collided, on_road, active, s, success_s, route, steps, max_steps):
+    """Per slot, the first outcome that applies: 1 collision, 2 off-road, 3 success (s past the route's
+    success arc length), 4 timeout (past `max_steps`); 0 still driving or inactive."""
+    code = np.zeros(len(active), dtype=np.int64)
+    for i in range(len(active)):
+        if not active[i]:
+            continue
+        if collided[i]:
+            code[i] = 1
+        elif not on_road[i]:
+            code[i] = 2
+        elif s[i] >= success_s[route[i]]:
+            code[i] = 3
+        elif steps[i] >= max_steps:
+            code[i] = 4
+    return code
+
+
+@numba.njit(cache=True)
+def _check_kernel(x, y, heading, active, rear_to_centre, half_length, half_width, bg_x, bg_y, bg_heading,
+                  bg_half_length, bg_half_width, kinds, x0, y0, inverse_cell):
+    """Our collision and off-road checks in one compiled pass. Boxes: every slot's body (centre
+    `rear_to_centre` ahead of the rear axle; parked slots are far away), then the background vehicles.
+    Returns, per box, the index of a box it overlaps (-1 if none; `geometry.collision` sort and sweep),
+    and for the active slots the four corners (as `box_corners`) with the kind of road-grid cell under each
+    (`sim.network`; 0 for inactive slots)."""
+    n, m = len(x), len(bg_x)
+    cx, cy = np.empty(n + m), np.empty(n + m)
+    box_heading, box_length, box_width = np.empty(n + m), np.empty(n + m), np.empty(n + m)
+    for i in range(n):
+        cx[i] = x[i] + rear_to_centre * np.cos(heading[i])
+        cy[i] = y[i] + rear_to_centre * np.sin(heading[i])
+        box_heading[i], box_length[i], box_width[i] = heading[i], half_length, half_width
+    for j in range(m):
+        cx[n + j], cy[n + j] = bg_x[j], bg_y[j]
+        box_heading[n + j], box_length[n + j], box_width[n + j] = bg_heading[j], bg_half_length[j], bg_half_width[j]
+    partner = np.full(n + m, -1, dtype=np.int64)
+    pairs = _sweep(cx, cy, box_heading, box_length, box_width)
+    for k in range(len(pairs)):  # as numpy's partner[a] = b, then partner[b] = a: the last pair wins
+        partner[pairs[k, 0]] = pairs[k, 1]
+    for k in range(len(pairs)):
+        partner[pairs[k, 1]] = pairs[k, 0]
+    corners = np.zeros((n, 4, 2))
+    cell = np.zeros((n, 4), dtype=np.int8)
+    rows, columns = kinds.shape
+    along_sign = (1.0, 1.0, -1.0, -1.0)
+    side_sign = (1.0, -1.0, -1.0, 1.0)
+    for i in range(n):
+        if not active[i]:
+            continue
+        cos, sin = np.cos(heading[i]), np.sin(heading[i])
+        along_x, along_y = cos * half_length, sin * half_length
+        side_x, side_y = -sin * half_width, cos * half_width
+        for c in range(4):
+            px = cx[i] + along_sign[c] * along_x + side_sign[c] * side_x
+            py = cy[i] + along_sign[c] * along_y + side_sign[c] * side_y
+            corners[i, c, 0], corners[i, c, 1] = px, py
+            column = np.floor((px - x0) * inverse_cell)
+            row = np.floor((py - y0) * inverse_cell)
+            if 0 <= column < columns and 0 <= row < rows:
+                cell[i, c] = kinds[int(row), int(column)]
+    return partner, corners, cell

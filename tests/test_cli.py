@@ -251,3 +251,9 @@ def test_ctrl_c_during_start_up_is_one_line(tmp_path, delay, default_sigint):
     _, stderr = process.communicate(timeout=60)
     assert process.returncode == 130, stderr
     assert "Traceback" not in stderr and len(stderr.strip().splitlines()) == 1
+
+
+def test_stack_benchmark_ends_for_few_agents_and_steps():
+    result = cli("bench", "--part", "stack", "--agents", "3", "--steps", "100")
+    assert result.returncode == 0, result.stderr
+    assert "whole stack" in result.stdout and "numpy" in result.stdout

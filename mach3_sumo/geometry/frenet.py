@@ -116,6 +116,15 @@ class PathSet:
                                  np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]), first, window)
         return FrenetPoint(s, d, segment)
 
+    def project(self, path: np.ndarray, x: np.ndarray, y: np.ndarray, hint: np.ndarray,
+                window: int = 16) -> FrenetPoint:
+        """`to_frenet` for points given as contiguous float64 x and y arrays [m], with a segment hint (the
+        co-simulation's per-step call, without the copies)."""
+        first = np.asarray(hint, dtype=np.int64) - 2
+        s, d, segment = _project(self._table, self.seg_len.shape[1], self.n_segments,
+                                 np.ascontiguousarray(path, dtype=np.int64), x, y, first, window)
+        return FrenetPoint(s, d, segment)
+
     def segment_at(self, path: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Index of the segment that holds arc length s on each path (clamped to the ends)."""
         return _segment_at(self.seg_start, self.n_segments, np.ascontiguousarray(path, dtype=np.int64),

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 
+import numba
 import numpy as np
 import shapely
 import sumolib
@@ -22,6 +23,10 @@ DEFAULT_AGENTS = {"roundabout": 40, "intersection": 30}
 """Paper defaults for the AVs kept active on each bundled network."""
 FALLBACK_AGENTS = 30
 """AVs kept active on a user's network when --agents is not given."""
+ROAD_CELL = 1.0
+"""Cell size of the grid that answers most on-road queries without shapely [m]."""
+ROAD_OUTSIDE, ROAD_INSIDE, ROAD_BORDER = 0, 1, 2
+"""Kinds of road-grid cell: wholly outside the drivable area, within its interior, on its border."""
 
 
 class NetworkError(ValueError):
@@ -218,18 +223,69 @@ class Network:
         return area
 
     def on_road(self, xy: np.ndarray, tolerance: float = 0.0) -> np.ndarray:
-        """True for each (…, 2) point [m] that lies on the drivable area grown by `tolerance` [m]."""
-        area = self.drivable if tolerance == 0 else self._grown(tolerance)
-        xy = np.asarray(xy, dtype=np.float64)
-        return shapely.contains_xy(area, xy[..., 0], xy[..., 1])
+        """True for each (…, 2) point [m] that lies on the drivable area grown by `tolerance` [m].
 
-    def _grown(self, tolerance: float) -> shapely.Geometry:
-        cache = self.__dict__.setdefault("_grown_cache", {})
+        Exact (shapely's contains): a grid of ROAD_CELL cells, each wholly inside the area's interior,
+        wholly outside it, or on its border, answers every point in the first two kinds; only points in
+        border cells are handed to shapely."""
+        area, grid = self.road_area(tolerance)
+        xy = np.asarray(xy, dtype=np.float64)
+        flat = xy.reshape(-1, 2)
+        px, py = np.ascontiguousarray(flat[:, 0]), np.ascontiguousarray(flat[:, 1])
+        cells = _cell_kinds(grid.kinds, grid.x0, grid.y0, 1.0 / ROAD_CELL, px, py)
+        inside = cells == ROAD_INSIDE
+        border = np.flatnonzero(cells == ROAD_BORDER)
+        if len(border):
+            inside[border] = shapely.contains_xy(area, px[border], py[border])
+        return inside.reshape(xy.shape[:-1])
+
+    def road_area(self, tolerance: float) -> tuple[shapely.Geometry, "_RoadGrid"]:
+        """The drivable area grown by `tolerance` [m] (prepared) and its cell grid, made once each."""
+        cache = self.__dict__.setdefault("_area_cache", {})
         if tolerance not in cache:
-            area = shapely.buffer(self.drivable, tolerance)
+            area = self.drivable if tolerance == 0 else shapely.buffer(self.drivable, tolerance)
             shapely.prepare(area)
-            cache[tolerance] = area
+            cache[tolerance] = (area, _RoadGrid.of(area))
         return cache[tolerance]
+
+
+@dataclass(frozen=True)
+class _RoadGrid:
+    """Square cells over an area's bounds, each ROAD_INSIDE (within its interior), ROAD_OUTSIDE or
+    ROAD_BORDER."""
+
+    kinds: np.ndarray
+    """(rows, columns) int8, row = y."""
+    x0: float
+    y0: float
+
+    @staticmethod
+    def of(area: shapely.Geometry) -> "_RoadGrid":
+        x_min, y_min, x_max, y_max = area.bounds
+        x0, y0 = x_min - ROAD_CELL, y_min - ROAD_CELL
+        columns = int(np.ceil((x_max - x0) / ROAD_CELL)) + 1
+        rows = int(np.ceil((y_max - y0) / ROAD_CELL)) + 1
+        gx, gy = np.meshgrid(x0 + ROAD_CELL * np.arange(columns), y0 + ROAD_CELL * np.arange(rows))
+        cells = shapely.box(gx, gy, gx + ROAD_CELL, gy + ROAD_CELL)
+        kinds = np.full((rows, columns), ROAD_BORDER, dtype=np.int8)
+        kinds[shapely.contains_properly(area, cells)] = ROAD_INSIDE
+        kinds[~shapely.intersects(area, cells)] = ROAD_OUTSIDE
+        return _RoadGrid(kinds, float(x0), float(y0))
+
+
+@numba.njit(cache=True)
+def _cell_kinds(kinds, x0, y0, inverse_cell, px, py):
+    """Kind of the grid cell under each point (ROAD_OUTSIDE beyond the grid)."""
+    rows, columns = kinds.shape
+    out = np.empty(len(px), dtype=np.int8)
+    for i in range(len(px)):
+        column = np.floor((px[i] - x0) * inverse_cell)
+        row = np.floor((py[i] - y0) * inverse_cell)
+        if 0 <= column < columns and 0 <= row < rows:
+            out[i] = kinds[int(row), int(column)]
+        else:
+            out[i] = ROAD_OUTSIDE
+    return out
 
 
 def _read_net(path: Path) -> sumolib.net.Net:

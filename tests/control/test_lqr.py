@@ -87,3 +87,17 @@ def test_tracking_error_during_a_lane_change_stays_under_30_cm():
     assert errors.max() < 0.30  # [m], the lattice's fastest lane change is abrupt
     assert errors.mean() < 0.02
     assert final.d[0] == pytest.approx(3.5, abs=0.05)
+
+
+def test_tracker_equals_a_textbook_numpy_solve_of_the_same_problem():
+    """The benchmark's baseline (one AV, numpy matrices, np.linalg.solve per stage) and the batched
+    compiled tracker solve the same finite-horizon problem: same controls."""
+    from mach3_sumo.bench import _numpy_track, _straight_reference
+
+    tracker = LqrTracker()
+    state, reference = _straight_reference(tracker)
+    for offset in (0.0, 0.2, -0.5):
+        start = state + np.array([0.0, offset, 0.0, 0.0])
+        ours = tracker.track(start[None], reference[None])
+        np.testing.assert_allclose(_numpy_track(tracker, start, reference), [ours.steer[0], ours.accel[0]],
+                                   atol=1e-10)

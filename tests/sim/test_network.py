@@ -136,3 +136,16 @@ def test_bundled_networks_ship_with_an_installed_package(tmp_path):
     count, routes = out.stdout.split()
     assert count == "12"
     assert routes.startswith(str(tmp_path / "site")) and (Path(routes) / "roundabout.rou.xml").exists()
+
+
+def test_road_grid_answers_exactly_as_shapely(network):
+    """The cell grid behind `on_road` must not change a single answer: random points over the whole area
+    (many near lane edges) against shapely's contains on the same grown area."""
+    import shapely
+
+    area, _ = network.road_area(0.1)
+    x_min, y_min, x_max, y_max = area.bounds
+    points = np.random.default_rng(0).uniform([x_min - 5, y_min - 5], [x_max + 5, y_max + 5], (100_000, 2))
+    exact = shapely.contains_xy(area, points[:, 0], points[:, 1])
+    assert exact.any() and not exact.all()
+    np.testing.assert_array_equal(network.on_road(points.reshape(-1, 4, 2), 0.1).reshape(-1), exact)
