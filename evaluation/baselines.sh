@@ -6,6 +6,6 @@ cd "$(dirname "$0")/.."
 for net in roundabout intersection; do
   for policy in cruise yield sumo track; do
     .venv/bin/mach3-sumo evaluate --net "$net" --policy "$policy" --episodes 5 --seed 0 --quiet \
-      --out "evaluation/baselines/$net-$policy"
+      --overwrite --out "evaluation/baselines/$net-$policy"
   done
 done

@@ -66,8 +66,9 @@ class Agent(nn.Module):
     def __init__(self):
         super().__init__()
         self.critic = nn.Sequential(layer(OBSERVATION_SIZE, 64), nn.Tanh(), layer(64, 64), nn.Tanh(), layer(64, 1, 1.0))
-        self.actor_mean = nn.Sequential(layer(OBSERVATION_SIZE, 64), nn.Tanh(), layer(64, 64), nn.Tanh(),
-                                        layer(64, 2, 0.01))
+        self.actor_mean = nn.Sequential(
+            layer(OBSERVATION_SIZE, 64), nn.Tanh(), layer(64, 64), nn.Tanh(), layer(64, 2, 0.01)
+        )
         nn.init.constant_(self.actor_mean[-1].bias, 0.5)  # start in the middle of [0, 1]^2
         self.actor_logstd = nn.Parameter(torch.full((1, 2), -1.0))
 
@@ -83,10 +84,10 @@ class Agent(nn.Module):
 
 
 def vector_env(args: Args, horizon: int, drain: bool):
-    env = Mach3ParallelEnv(SimConfig(net=args.net, agents=args.agents, horizon=horizon, drain=drain),
-                           agent_ids="slot")
-    return supersuit.concat_vec_envs_v1(supersuit.pettingzoo_env_to_vec_env_v1(env), 1, num_cpus=0,
-                                        base_class="gymnasium")
+    env = Mach3ParallelEnv(SimConfig(net=args.net, agents=args.agents, horizon=horizon, drain=drain), agent_ids="slot")
+    return supersuit.concat_vec_envs_v1(
+        supersuit.pettingzoo_env_to_vec_env_v1(env), 1, num_cpus=0, base_class="gymnasium"
+    )
 
 
 def evaluate(vec, choose, episodes: int) -> dict:
@@ -106,9 +107,13 @@ def evaluate(vec, choose, episodes: int) -> dict:
             if np.all(terminations | truncations):
                 break
     outcomes = np.array(outcomes)
-    return {"AVs": len(outcomes), "SR": 100.0 * np.mean(outcomes == "success"),
-            "WR": 100.0 * np.mean(outcomes == "no_trajectory"), "CR": 100.0 * np.mean(outcomes == "collision"),
-            "return": float(np.mean(returns))}
+    return {
+        "AVs": len(outcomes),
+        "SR": 100.0 * np.mean(outcomes == "success"),
+        "WR": 100.0 * np.mean(outcomes == "no_trajectory"),
+        "CR": 100.0 * np.mean(outcomes == "collision"),
+        "return": float(np.mean(returns)),
+    }
 
 
 def main(args: Args = Args()) -> None:
@@ -121,7 +126,10 @@ def main(args: Args = Args()) -> None:
     optimizer = torch.optim.Adam(agent.parameters(), lr=args.learning_rate, eps=1e-5)
     shape = (args.num_steps, n)
     obs_buf = torch.zeros(shape + (OBSERVATION_SIZE,))
-    actions, logprobs, rewards, dones, values, valid = (torch.zeros(shape + (2,)), *(torch.zeros(shape) for _ in range(5)))
+    actions, logprobs, rewards, dones, values, valid = (
+        torch.zeros(shape + (2,)),
+        *(torch.zeros(shape) for _ in range(5)),
+    )
     obs, infos = vec.reset(seed=args.seed)
     next_obs = torch.tensor(obs)
     next_done = torch.zeros(n)
@@ -176,14 +184,18 @@ def main(args: Args = Args()) -> None:
                 loss.backward()
                 nn.utils.clip_grad_norm_(agent.parameters(), args.max_grad_norm)
                 optimizer.step()
-        print(f"iteration {iteration + 1}/{args.iterations}: {intervals} intervals, {intervals * n} slot "
-              f"transitions, {time.time() - start:.0f} s, mean reward {rewards[valid > 0].mean():.3f}", flush=True)
+        print(
+            f"iteration {iteration + 1}/{args.iterations}: {intervals} intervals, {intervals * n} slot "
+            f"transitions, {time.time() - start:.0f} s, mean reward {rewards[valid > 0].mean():.3f}",
+            flush=True,
+        )
     vec.close()
 
     evaluation = vector_env(args, 1000, drain=True)  # libsumo: one simulation per process, so one at a time
     try:
-        random = evaluate(evaluation, lambda obs: rng.uniform(0.0, 1.0, (len(obs), 2)).astype(np.float32),
-                          args.eval_episodes)
+        random = evaluate(
+            evaluation, lambda obs: rng.uniform(0.0, 1.0, (len(obs), 2)).astype(np.float32), args.eval_episodes
+        )
         with torch.no_grad():
             mean = evaluate(evaluation, lambda obs: agent.actor_mean(torch.tensor(obs)).numpy(), args.eval_episodes)
             sampled = evaluate(evaluation, lambda obs: agent.act(torch.tensor(obs))[0].numpy(), args.eval_episodes)
@@ -191,8 +203,10 @@ def main(args: Args = Args()) -> None:
         evaluation.close()
     print(f"evaluation on {args.net}, {args.agents} slots, seeds 0-{args.eval_episodes - 1}, drained episodes:")
     for name, result in (("random macro-actions", random), ("PPO (mean action)", mean), ("PPO (sampled)", sampled)):
-        print(f"  {name:<22} {result['AVs']:4d} AVs  SR {result['SR']:5.1f} %  WR {result['WR']:5.1f} %  "
-              f"CR {result['CR']:5.1f} %  mean return per AV {result['return']:7.2f}")
+        print(
+            f"  {name:<22} {result['AVs']:4d} AVs  SR {result['SR']:5.1f} %  WR {result['WR']:5.1f} %  "
+            f"CR {result['CR']:5.1f} %  mean return per AV {result['return']:7.2f}"
+        )
 
 
 if __name__ == "__main__":

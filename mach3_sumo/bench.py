@@ -42,8 +42,12 @@ class _RecordingBridge(SumoBridge):
 
     def move_to_xy(self, vehicle_ids, edge_ids, lane_indices, front_xy, angle_deg):
         if self.recording:
-            self.log[-1].append(("move", (list(vehicle_ids), list(edge_ids), lane_indices.tolist(),
-                                          front_xy.tolist(), angle_deg.tolist())))
+            self.log[-1].append(
+                (
+                    "move",
+                    (list(vehicle_ids), list(edge_ids), lane_indices.tolist(), front_xy.tolist(), angle_deg.tolist()),
+                )
+            )
         super().move_to_xy(vehicle_ids, edge_ids, lane_indices, front_xy, angle_deg)
 
     def subscribe_pose(self, vehicle_id):
@@ -100,7 +104,7 @@ def _replay_bare(sim: CoSimulation, log: list[list[tuple]], seed: int) -> float:
 
     def call(kind, args):
         if kind == "move":
-            for vid, edge, lane, (x, y), angle in zip(*args):
+            for vid, edge, lane, (x, y), angle in zip(*args, strict=True):
                 move(vid, edge, lane, x, y, angle, MOVE_KEEP_ROUTE, MOVE_MATCH_THRESHOLD)
         elif kind == "poses":
             vehicle.getAllSubscriptionResults()
@@ -158,11 +162,14 @@ def bench_cosim(net: str = "roundabout", agents: int = 40, steps: int = 1000, re
         "bare_steps_per_s": steps / float(np.median(bare)),
     }
     result["ratio"] = result["bare_steps_per_s"] / result["cosim_steps_per_s"]
-    print(f"co-simulation on {net}, {agents} AVs (track policy), {steps} steps x {repeats}, median; timed: "
-          "sim.step (our model, moveToXY, SUMO's step, reads, our checks, insertion) against the same SUMO "
-          "calls and reads replayed bare, recorded in an untimed run of the same seed:")
+    print(
+        f"co-simulation on {net}, {agents} AVs (track policy), {steps} steps x {repeats}, median; timed: "
+        "sim.step (our model, moveToXY, SUMO's step, reads, our checks, insertion) against the same SUMO "
+        "calls and reads replayed bare, recorded in an untimed run of the same seed:"
+    )
     print(f"  co-simulation (model, moveToXY, SUMO step, our checks): {result['cosim_steps_per_s']:8.0f} steps/s")
-    print(f"  ... plus the track policy:                             {result['cosim_with_policy_steps_per_s']:8.0f} steps/s")
+    with_policy = result["cosim_with_policy_steps_per_s"]
+    print(f"  ... plus the track policy:                             {with_policy:8.0f} steps/s")
     print(f"  bare libsumo replay (same writes and reads, SUMO step): {result['bare_steps_per_s']:8.0f} steps/s")
     print(f"  ratio co-simulation time / bare time: {result['ratio']:.2f} (target <= 1.5)")
     return result
@@ -237,8 +244,19 @@ def _numpy_track(tracker, state: np.ndarray, reference: np.ndarray) -> np.ndarra
     def outputs(z, u):
         omega = z[3] * np.tan(u[0]) / v.wheelbase
         c, s = np.cos(z[2]), np.sin(z[2])
-        return np.array([z[0], z[1], z[2], z[3] * c, z[3] * s, omega, u[1] * c - z[3] * omega * s,
-                         u[1] * s + z[3] * omega * c, u[1] * np.tan(u[0]) / v.wheelbase])
+        return np.array(
+            [
+                z[0],
+                z[1],
+                z[2],
+                z[3] * c,
+                z[3] * s,
+                omega,
+                u[1] * c - z[3] * omega * s,
+                u[1] * s + z[3] * omega * c,
+                u[1] * np.tan(u[0]) / v.wheelbase,
+            ]
+        )
 
     z, u = rollout(lambda n, _: u_ref[n])
     for _ in range(tracker.config.iterations):
@@ -262,7 +280,7 @@ def _numpy_track(tracker, state: np.ndarray, reference: np.ndarray) -> np.ndarra
             Vzz = 0.5 * (Vzz + Vzz.T)
             gains[n] = (K, k)
         z_new, u_new = rollout(lambda n, zn: u[n] + gains[n][1] + gains[n][0] @ (zn - z[n]))
-        change = max(np.abs(a - b).max() for a, b in zip(u_new, u))
+        change = max(np.abs(a - b).max() for a, b in zip(u_new, u, strict=True))
         z, u = z_new, u_new
         if change < tracker.config.tolerance:
             break
@@ -308,8 +326,9 @@ def _time_our_planner_one_agent(net: str, repeats: int = 200) -> dict:
     from .sim.network import Network, resolve_net
 
     network = Network(resolve_net(net))
-    planner = LatticePlanner(network.paths, network.corridor, network.CORRIDOR_SPACING, PlannerConfig(),
-                             SimConfig().vehicle, 0.1)
+    planner = LatticePlanner(
+        network.paths, network.corridor, network.CORRIDOR_SPACING, PlannerConfig(), SimConfig().vehicle, 0.1
+    )
     path = np.zeros(1, dtype=np.int64)
     state = FrenetState(*(np.array([value]) for value in (20.0, 8.0, 0.0, 0.0, 0.0, 0.0)))
     target_d, target_v = np.zeros(1), np.array([SimConfig().vehicle.max_speed])
@@ -339,8 +358,7 @@ def bench_stack(net: str = "roundabout", agents: int = 40, steps: int = 1000, hl
 
     def interval(decision):
         slots = decision.mask.nonzero()[0]
-        u = policy.macro_actions(decision.observation[slots], decision.previous_macro_action[slots],
-                                 sim.view(slots))
+        u = policy.macro_actions(decision.observation[slots], decision.previous_macro_action[slots], sim.view(slots))
         return env.step(scatter(u, env.n_slots, slots))[1]
 
     def run(intervals: int | None = None, counted: _LayerTimer | None = None) -> int:
@@ -365,8 +383,11 @@ def bench_stack(net: str = "roundabout", agents: int = 40, steps: int = 1000, hl
         intervals = run(counted=counting)
         counting.remove()
         sim.bridge.recording, log = False, sim.bridge.log
-        timers = {"HLL": _LayerTimer(policy, "macro_actions"), "MLL": _LayerTimer(env.driver.planner, "plan"),
-                  "LLL": _LayerTimer(env.driver.tracker, "track")}
+        timers = {
+            "HLL": _LayerTimer(policy, "macro_actions"),
+            "MLL": _LayerTimer(env.driver.planner, "plan"),
+            "LLL": _LayerTimer(env.driver.tracker, "track"),
+        }
         t0 = time.perf_counter()
         run(intervals=intervals)
         stack_time = time.perf_counter() - t0
@@ -375,37 +396,52 @@ def bench_stack(net: str = "roundabout", agents: int = 40, steps: int = 1000, hl
     finally:
         env.close()
     result = {"stack_steps_per_s": steps / stack_time, "bare_steps_per_s": steps / bare_time}
-    print(f"hierarchical stack ({hll} HLL -> lattice MLL -> LQR LLL, observations and rewards included) on "
-          f"{net}, {agents} AVs, {steps} steps")
-    print(f"  {'layer':<5} {'calls':>7} {'agent-calls':>12} {'mean':>9} {'min':>9} {'max':>9}   [us per agent per call]")
+    print(
+        f"hierarchical stack ({hll} HLL -> lattice MLL -> LQR LLL, observations and rewards included) on "
+        f"{net}, {agents} AVs, {steps} steps"
+    )
+    print(
+        f"  {'layer':<5} {'calls':>7} {'agent-calls':>12} {'mean':>9} {'min':>9} {'max':>9}   [us per agent per call]"
+    )
     for name, timer in timers.items():
         per_agent = timer.per_agent_us()
         agent_calls = sum(n for n, _ in timer.calls)
         result[f"{name}_mean_us"] = float(per_agent.mean())
-        print(f"  {name:<5} {len(per_agent):>7} {agent_calls:>12} {per_agent.mean():9.1f} {per_agent.min():9.1f} "
-              f"{per_agent.max():9.1f}")
-    print(f"  whole stack: {result['stack_steps_per_s']:.0f} primitive steps/s (target >= 200); bare SUMO replay "
-          f"of the same calls: {result['bare_steps_per_s']:.0f} steps/s, ratio {result['bare_steps_per_s'] / result['stack_steps_per_s']:.2f}")
+        print(
+            f"  {name:<5} {len(per_agent):>7} {agent_calls:>12} {per_agent.mean():9.1f} {per_agent.min():9.1f} "
+            f"{per_agent.max():9.1f}"
+        )
+    print(
+        f"  whole stack: {result['stack_steps_per_s']:.0f} primitive steps/s (target >= 200); bare SUMO replay "
+        f"of the same calls: {result['bare_steps_per_s']:.0f} steps/s, "
+        f"ratio {result['bare_steps_per_s'] / result['stack_steps_per_s']:.2f}"
+    )
     lll = _time_lll_baselines()
     result["lll_numpy_us"], result["dlqr_us"] = 1e6 * lll["numpy"], 1e6 * lll["dlqr"]
-    print(f"  LLL vs the same finite-horizon problem solved for one AV in plain numpy (same controls within "
-          f"{lll['difference']:.1e}): {result['lll_numpy_us']:.0f} us per solve, "
-          f"{result['lll_numpy_us'] / result['LLL_mean_us']:.0f}x our time per agent per step (target LLL <= 20 us); "
-          f"python-control dlqr, the infinite-horizon problem (context only): {result['dlqr_us']:.0f} us")
+    print(
+        f"  LLL vs the same finite-horizon problem solved for one AV in plain numpy (same controls within "
+        f"{lll['difference']:.1e}): {result['lll_numpy_us']:.0f} us per solve, "
+        f"{result['lll_numpy_us'] / result['LLL_mean_us']:.0f}x our time per agent per step (target LLL <= 20 us); "
+        f"python-control dlqr, the infinite-horizon problem (context only): {result['dlqr_us']:.0f} us"
+    )
     ours = _time_our_planner_one_agent(net)
     early, every = 1e6 * ours["early_exit"], 1e6 * ours["all_candidates"]
     result["MLL_one_agent_us"], result["MLL_one_agent_all_candidates_us"] = early, every
     frenetix_us = _time_frenetix(net)
-    print(f"  MLL one AV per call (as FRENETIX is timed): {early:.0f} us with the early exit, {every:.0f} us with "
-          f"all 289 candidates evaluated; batched: {result['MLL_mean_us']:.1f} us per agent")
+    print(
+        f"  MLL one AV per call (as FRENETIX is timed): {early:.0f} us with the early exit, {every:.0f} us with "
+        f"all 289 candidates evaluated; batched: {result['MLL_mean_us']:.1f} us per agent"
+    )
     if frenetix_us is None:
         print("  MLL vs FRENETIX: frenetix not installed (pip install frenetix==0.4.0 to compare)")
     else:
         result["frenetix_us"] = frenetix_us
-        print(f"  MLL vs FRENETIX 0.4.0 (289 candidates, 31 points, one agent): {frenetix_us:.0f} us per call: "
-              f"{frenetix_us / early:.1f}x ours one AV per call with the early exit, {frenetix_us / every:.1f}x "
-              f"with every candidate evaluated, {frenetix_us / result['MLL_mean_us']:.1f}x ours batched per agent "
-              "(target MLL <= 150 us, >= 10x)")
+        print(
+            f"  MLL vs FRENETIX 0.4.0 (289 candidates, 31 points, one agent): {frenetix_us:.0f} us per call: "
+            f"{frenetix_us / early:.1f}x ours one AV per call with the early exit, {frenetix_us / every:.1f}x "
+            f"with every candidate evaluated, {frenetix_us / result['MLL_mean_us']:.1f}x ours batched per agent "
+            "(target MLL <= 150 us, >= 10x)"
+        )
     return result
 
 
@@ -433,13 +469,19 @@ def _time_frenetix(net: str, repeats: int = 200) -> float | None:
     handler.add_function(functions.FillCoordinates(False, 0.0, coordinates, float(times[-1])))
     handler.add_feasability_function(checks.CheckAccelerationConstraint(4.0, vehicle.max_accel, True))
     handler.add_feasability_function(checks.CheckCurvatureConstraint(vehicle.max_steer, vehicle.wheelbase, True))
-    handler.add_cost_function(costs.CalculateVelocityOffsetCost("velocity_offset", 1.0, vehicle.max_speed, dt,
-                                                                0.4, False, 2))
+    handler.add_cost_function(
+        costs.CalculateVelocityOffsetCost("velocity_offset", 1.0, vehicle.max_speed, dt, 0.4, False, 2)
+    )
     handler.add_cost_function(costs.CalculateDistanceToReferencePathCost("distance_to_reference_path", 1.0))
     s0, v0 = 20.0, 8.0
     # columns: t0, t1, s0, s'0, s''0, s'1, s''1, d0, d'0, d''0, d1, d'1, d''1
-    samples = np.array([[0.0, t, s0, v0, 0.0, v1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-                        for t in times for v1 in np.linspace(0.0, vehicle.max_speed, 17)])
+    samples = np.array(
+        [
+            [0.0, t, s0, v0, 0.0, v1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+            for t in times
+            for v1 in np.linspace(0.0, vehicle.max_speed, 17)
+        ]
+    )
     elapsed = []
     for _ in range(repeats):
         t0 = time.perf_counter()

@@ -52,27 +52,41 @@ def _rate(text: str) -> float:
 
 
 def _add_scenario_options(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--net", help="bundled network (roundabout, intersection) or a .net.xml path "
-                                      "[default: roundabout]")
-    parser.add_argument("--agents", type=_positive_int, help="AVs kept active at once "
-                                                            "[default: roundabout 40, intersection 30]")
-    parser.add_argument("--horizon", type=_positive_int, help="insertion horizon in 0.1 s steps: AVs enter only "
-                                                              "before it, then the episode drains [default: 1000]")
-    parser.add_argument("--av-max-steps", type=_positive_int, dest="av_max_steps",
-                        help="steps an AV may drive before it times out [default: 1000]")
-    parser.add_argument("--background", type=_rate, metavar="VEH_PER_HOUR",
-                        help="SUMO-driven background traffic per entry [default: 0]")
+    parser.add_argument(
+        "--net", help="bundled network (roundabout, intersection) or a .net.xml path [default: roundabout]"
+    )
+    parser.add_argument(
+        "--agents", type=_positive_int, help="AVs kept active at once [default: roundabout 40, intersection 30]"
+    )
+    parser.add_argument(
+        "--horizon",
+        type=_positive_int,
+        help="insertion horizon in 0.1 s steps: AVs enter only before it, then the episode drains [default: 1000]",
+    )
+    parser.add_argument(
+        "--av-max-steps",
+        type=_positive_int,
+        dest="av_max_steps",
+        help="steps an AV may drive before it times out [default: 1000]",
+    )
+    parser.add_argument(
+        "--background", type=_rate, metavar="VEH_PER_HOUR", help="SUMO-driven background traffic per entry [default: 0]"
+    )
     parser.add_argument("--backend", choices=("libsumo", "traci"), help="SUMO API [default: libsumo]")
     parser.add_argument("--gui", action="store_true", default=None, help="show sumo-gui (TraCI; needs a display)")
-    parser.add_argument("--config", type=Path, help="TOML file with [sim], [planner], [tracker] and [reward] "
-                                                    "tables (options given here win)")
+    parser.add_argument(
+        "--config",
+        type=Path,
+        help="TOML file with [sim], [planner], [tracker] and [reward] tables (options given here win)",
+    )
 
 
 def _config(args: argparse.Namespace):
     from .config import Config, load_config
 
-    overrides = {k: getattr(args, k) for k in ("net", "agents", "horizon", "av_max_steps", "background",
-                                               "backend", "gui")}
+    overrides = {
+        k: getattr(args, k) for k in ("net", "agents", "horizon", "av_max_steps", "background", "backend", "gui")
+    }
     if args.config is not None:
         return load_config(args.config, **overrides)
     config = Config()
@@ -89,32 +103,48 @@ def build_parser() -> argparse.ArgumentParser:
 
     evaluate = commands.add_parser("evaluate", help="run episodes and write the ten KPIs to CSV")
     _add_scenario_options(evaluate)
-    evaluate.add_argument("--policy", default=DEFAULT_POLICY,
-                          help=f"one of {', '.join(names())} [default: {DEFAULT_POLICY}]")
+    evaluate.add_argument(
+        "--policy", default=DEFAULT_POLICY, help=f"one of {', '.join(names())} [default: {DEFAULT_POLICY}]"
+    )
     evaluate.add_argument("--checkpoint", type=Path, help="weights of a learned policy (a file written by train)")
     evaluate.add_argument("--episodes", type=_positive_int, default=5, help="episodes to run [default: 5]")
-    evaluate.add_argument("--seed", type=_int, default=0, help="seed of the first episode; episode k uses "
-                                                              "seed + k [default: 0]")
-    evaluate.add_argument("--out", type=Path, default=Path("results"),
-                          help="folder for vehicles.csv, episodes.csv, summary.csv [default: results]")
+    evaluate.add_argument(
+        "--seed", type=_int, default=0, help="seed of the first episode; episode k uses seed + k [default: 0]"
+    )
+    evaluate.add_argument(
+        "--out",
+        type=Path,
+        default=Path("results"),
+        help="folder for vehicles.csv, episodes.csv, summary.csv [default: results]",
+    )
     evaluate.add_argument("--quiet", action="store_true", help="no progress bar")
     again = evaluate.add_mutually_exclusive_group()
     again.add_argument("--overwrite", action="store_true", help="replace the results already in --out")
-    again.add_argument("--resume", action="store_true", help="continue the run in --out after its last finished "
-                                                            "episode (same tables as an uninterrupted run)")
+    again.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue the run in --out after its last finished episode (same tables as an uninterrupted run)",
+    )
 
     net = commands.add_parser("net", help="bundled networks")
     net_commands = net.add_subparsers(dest="net_command", required=True, parser_class=_Parser)
     build = net_commands.add_parser("build", help="rebuild the bundled networks and AV routes with netconvert")
-    build.add_argument("--out", type=Path, help="write NAME.net.xml and NAME.rou.xml here instead of the "
-                                                "bundled networks/ and routes/ folders")
+    build.add_argument(
+        "--out",
+        type=Path,
+        help="write NAME.net.xml and NAME.rou.xml here instead of the bundled networks/ and routes/ folders",
+    )
     info = net_commands.add_parser("info", help="list a network's entry->exit routes")
     info.add_argument("--net", default="roundabout", help="bundled network or .net.xml path")
 
     bench = commands.add_parser("bench", help="measure speed against baselines run alongside")
-    bench.add_argument("--part", choices=("cosim", "stack", "all"), default="all",
-                       help="cosim: co-simulation vs bare SUMO; stack: HLL/MLL/LLL latency and the whole "
-                            "stack; all: both [default: all]")
+    bench.add_argument(
+        "--part",
+        choices=("cosim", "stack", "all"),
+        default="all",
+        help="cosim: co-simulation vs bare SUMO; stack: HLL/MLL/LLL latency and the whole "
+        "stack; all: both [default: all]",
+    )
     bench.add_argument("--hll", choices=("cruise", "yield"), default="cruise", help="HLL for --part stack")
     bench.add_argument("--net", default="roundabout", help="network [default: roundabout]")
     bench.add_argument("--agents", type=_positive_int, default=40, help="AVs [default: 40]")
@@ -124,22 +154,24 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
+    from .config import ConfigError
+    from .env.arrays import SEED_LIMIT
     from .evaluate import evaluate
     from .kpi import format_summary
     from .policy.registry import make_policy
 
-    from .config import ConfigError
-    from .env.arrays import SEED_LIMIT
-
     if not 0 <= args.seed or args.seed + args.episodes - 1 >= SEED_LIMIT:
-        raise ConfigError(f"--seed {args.seed}: episode seeds seed .. seed + episodes - 1 must lie in 0 .. "
-                          f"{SEED_LIMIT - 1} (SUMO's range)")
+        raise ConfigError(
+            f"--seed {args.seed}: episode seeds seed .. seed + episodes - 1 must lie in 0 .. "
+            f"{SEED_LIMIT - 1} (SUMO's range)"
+        )
     policy = make_policy(args.policy, args.checkpoint)
     config = _config(args)
     mode = "resume" if args.resume else "overwrite" if args.overwrite else "new"
     checkpoint = str(args.checkpoint.resolve()) if args.checkpoint is not None else None
-    summary = evaluate(config, policy, args.episodes, args.seed, args.out, progress=not args.quiet, mode=mode,
-                       policy_file=checkpoint)
+    summary = evaluate(
+        config, policy, args.episodes, args.seed, args.out, progress=not args.quiet, mode=mode, policy_file=checkpoint
+    )
     print(summary.attrs["title"])
     print(format_summary(summary))
     print(f"wrote {args.out / 'vehicles.csv'}, {args.out / 'episodes.csv'}, {args.out / 'summary.csv'}")
@@ -158,8 +190,7 @@ def cmd_net(args: argparse.Namespace) -> int:
     network = Network(resolve_net(args.net))
     print(f"{network.path}: {len(network.routes)} routes, default {network.default_agents} AVs")
     for i, route in enumerate(network.routes):
-        print(f"  {route.id:<24} turn {route.turn:<6} entry lane {route.entry_lane}  "
-              f"{network.paths.length[i]:7.1f} m")
+        print(f"  {route.id:<24} turn {route.turn:<6} entry lane {route.entry_lane}  {network.paths.length[i]:7.1f} m")
     return 0
 
 

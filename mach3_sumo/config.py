@@ -49,18 +49,32 @@ class VehicleConfig:
 
     def validate(self) -> "VehicleConfig":
         """Raise ConfigError naming the first impossible value; return self."""
-        _check([
-            (_finite(self.length, self.width, self.wheelbase, self.max_speed, self.max_accel, self.max_decel,
-                     self.max_steer_deg), "vehicle: every value must be a finite number"),
-            (self.length > 0, f"vehicle.length = {self.length} m must be positive"),
-            (self.width > 0, f"vehicle.width = {self.width} m must be positive"),
-            (0 < self.wheelbase < self.length, f"vehicle.wheelbase = {self.wheelbase} m must lie between 0 and the "
-                                               f"length ({self.length} m)"),
-            (self.max_speed > 0, f"vehicle.max_speed = {self.max_speed} m/s must be positive"),
-            (self.max_accel > 0, f"vehicle.max_accel = {self.max_accel} m/s^2 must be positive"),
-            (self.max_decel > 0, f"vehicle.max_decel = {self.max_decel} m/s^2 must be positive"),
-            (0 < self.max_steer_deg < 90, f"vehicle.max_steer_deg = {self.max_steer_deg} must lie in (0, 90) deg"),
-        ])
+        _check(
+            [
+                (
+                    _finite(
+                        self.length,
+                        self.width,
+                        self.wheelbase,
+                        self.max_speed,
+                        self.max_accel,
+                        self.max_decel,
+                        self.max_steer_deg,
+                    ),
+                    "vehicle: every value must be a finite number",
+                ),
+                (self.length > 0, f"vehicle.length = {self.length} m must be positive"),
+                (self.width > 0, f"vehicle.width = {self.width} m must be positive"),
+                (
+                    0 < self.wheelbase < self.length,
+                    f"vehicle.wheelbase = {self.wheelbase} m must lie between 0 and the length ({self.length} m)",
+                ),
+                (self.max_speed > 0, f"vehicle.max_speed = {self.max_speed} m/s must be positive"),
+                (self.max_accel > 0, f"vehicle.max_accel = {self.max_accel} m/s^2 must be positive"),
+                (self.max_decel > 0, f"vehicle.max_decel = {self.max_decel} m/s^2 must be positive"),
+                (0 < self.max_steer_deg < 90, f"vehicle.max_steer_deg = {self.max_steer_deg} must lie in (0, 90) deg"),
+            ]
+        )
         return self
 
     @property
@@ -104,15 +118,22 @@ class PlannerConfig:
 
     def validate(self) -> "PlannerConfig":
         """Raise ConfigError naming the first unusable value; return self."""
-        _check([
-            (_finite(self.t_min, self.t_max, self.lane_width), "planner: t_min, t_max, lane_width must be finite"),
-            (self.horizon_steps >= 1, f"planner.horizon_steps = {self.horizon_steps} must be at least 1"),
-            (self.n_terminal_times >= 1, f"planner.n_terminal_times = {self.n_terminal_times} must be at least 1"),
-            (self.n_terminal_positions >= 1,
-             f"planner.n_terminal_positions = {self.n_terminal_positions} must be at least 1"),
-            (0 < self.t_min <= self.t_max, f"planner: need 0 < t_min <= t_max, not {self.t_min} and {self.t_max} s"),
-            (self.lane_width > 0, f"planner.lane_width = {self.lane_width} m must be positive"),
-        ])
+        _check(
+            [
+                (_finite(self.t_min, self.t_max, self.lane_width), "planner: t_min, t_max, lane_width must be finite"),
+                (self.horizon_steps >= 1, f"planner.horizon_steps = {self.horizon_steps} must be at least 1"),
+                (self.n_terminal_times >= 1, f"planner.n_terminal_times = {self.n_terminal_times} must be at least 1"),
+                (
+                    self.n_terminal_positions >= 1,
+                    f"planner.n_terminal_positions = {self.n_terminal_positions} must be at least 1",
+                ),
+                (
+                    0 < self.t_min <= self.t_max,
+                    f"planner: need 0 < t_min <= t_max, not {self.t_min} and {self.t_max} s",
+                ),
+                (self.lane_width > 0, f"planner.lane_width = {self.lane_width} m must be positive"),
+            ]
+        )
         return self
 
 
@@ -135,15 +156,19 @@ class TrackerConfig:
 
     def validate(self) -> "TrackerConfig":
         """Raise ConfigError naming the first unusable value; return self."""
-        _check([
-            (_finite(self.position_weight, self.other_weight, self.input_weight, self.tolerance),
-             "tracker: weights and tolerance must be finite"),
-            (self.position_weight >= 0 and self.other_weight >= 0, "tracker: Q weights must be >= 0"),
-            (self.input_weight > 0, f"tracker.input_weight = {self.input_weight} must be positive (R > 0)"),
-            (self.horizon_steps >= 1, f"tracker.horizon_steps = {self.horizon_steps} must be at least 1"),
-            (self.iterations >= 1, f"tracker.iterations = {self.iterations} must be at least 1"),
-            (self.tolerance >= 0, f"tracker.tolerance = {self.tolerance} must be >= 0"),
-        ])
+        _check(
+            [
+                (
+                    _finite(self.position_weight, self.other_weight, self.input_weight, self.tolerance),
+                    "tracker: weights and tolerance must be finite",
+                ),
+                (self.position_weight >= 0 and self.other_weight >= 0, "tracker: Q weights must be >= 0"),
+                (self.input_weight > 0, f"tracker.input_weight = {self.input_weight} must be positive (R > 0)"),
+                (self.horizon_steps >= 1, f"tracker.horizon_steps = {self.horizon_steps} must be at least 1"),
+                (self.iterations >= 1, f"tracker.iterations = {self.iterations} must be at least 1"),
+                (self.tolerance >= 0, f"tracker.tolerance = {self.tolerance} must be >= 0"),
+            ]
+        )
         return self
 
 
@@ -193,25 +218,41 @@ class SimConfig:
     def validate(self) -> "SimConfig":
         """Raise ConfigError naming the first unusable value (by its field name); return self."""
         self.vehicle.validate()
-        _check([
-            (self.agents is None or self.agents >= 1, f"agents = {self.agents} must be at least 1"),
-            (self.horizon >= 1, f"horizon = {self.horizon} must be at least 1 step"),
-            (_finite(self.step_length) and self.step_length > 0, f"step_length = {self.step_length} must be positive"),
-            (_finite(self.background) and self.background >= 0, f"background = {self.background} must be >= 0 veh/h"),
-            (self.av_max_steps >= 1, f"av_max_steps = {self.av_max_steps} must be at least 1 step"),
-            (self.max_episode_steps is None or self.max_episode_steps >= self.horizon,
-             f"max_episode_steps = {self.max_episode_steps} must be at least the horizon ({self.horizon})"),
-            (self.decision_interval >= 1, f"decision_interval = {self.decision_interval} must be at least 1 step"),
-            (self.backend in ("libsumo", "traci"), f"backend must be libsumo or traci, not {self.backend!r}"),
-            (_finite(self.success_distance, self.offroad_tolerance, self.spawn_start, self.spawn_gap),
-             "success_distance, offroad_tolerance, spawn_start, spawn_gap must be finite"),
-            (self.success_distance >= 0, f"success_distance = {self.success_distance} m must be >= 0"),
-            (self.offroad_tolerance >= 0, f"offroad_tolerance = {self.offroad_tolerance} m must be >= 0"),
-            (self.spawn_start >= self.vehicle.length,
-             f"spawn_start = {self.spawn_start} m must be at least the vehicle length ({self.vehicle.length} m)"),
-            (self.spawn_gap > self.vehicle.length,
-             f"spawn_gap = {self.spawn_gap} m must exceed the vehicle length ({self.vehicle.length} m)"),
-        ])
+        _check(
+            [
+                (self.agents is None or self.agents >= 1, f"agents = {self.agents} must be at least 1"),
+                (self.horizon >= 1, f"horizon = {self.horizon} must be at least 1 step"),
+                (
+                    _finite(self.step_length) and self.step_length > 0,
+                    f"step_length = {self.step_length} must be positive",
+                ),
+                (
+                    _finite(self.background) and self.background >= 0,
+                    f"background = {self.background} must be >= 0 veh/h",
+                ),
+                (self.av_max_steps >= 1, f"av_max_steps = {self.av_max_steps} must be at least 1 step"),
+                (
+                    self.max_episode_steps is None or self.max_episode_steps >= self.horizon,
+                    f"max_episode_steps = {self.max_episode_steps} must be at least the horizon ({self.horizon})",
+                ),
+                (self.decision_interval >= 1, f"decision_interval = {self.decision_interval} must be at least 1 step"),
+                (self.backend in ("libsumo", "traci"), f"backend must be libsumo or traci, not {self.backend!r}"),
+                (
+                    _finite(self.success_distance, self.offroad_tolerance, self.spawn_start, self.spawn_gap),
+                    "success_distance, offroad_tolerance, spawn_start, spawn_gap must be finite",
+                ),
+                (self.success_distance >= 0, f"success_distance = {self.success_distance} m must be >= 0"),
+                (self.offroad_tolerance >= 0, f"offroad_tolerance = {self.offroad_tolerance} m must be >= 0"),
+                (
+                    self.spawn_start >= self.vehicle.length,
+                    f"spawn_start = {self.spawn_start} m must be at least the vehicle length ({self.vehicle.length} m)",
+                ),
+                (
+                    self.spawn_gap > self.vehicle.length,
+                    f"spawn_gap = {self.spawn_gap} m must exceed the vehicle length ({self.vehicle.length} m)",
+                ),
+            ]
+        )
         return self
 
     @property
@@ -243,8 +284,12 @@ class RewardConfig:
 
     def validate(self) -> "RewardConfig":
         """Raise ConfigError when a value is not a finite number; return self."""
-        _check([(_finite(getattr(self, f.name)), f"reward.{f.name} = {getattr(self, f.name)} must be finite")
-                for f in dataclasses.fields(self)])
+        _check(
+            [
+                (_finite(getattr(self, f.name)), f"reward.{f.name} = {getattr(self, f.name)} must be finite")
+                for f in dataclasses.fields(self)
+            ]
+        )
         return self
 
 

@@ -54,8 +54,13 @@ class CoSimulation:
         bridge: the SUMO bridge to use (else one for `config.backend` and `config.gui`).
     """
 
-    def __init__(self, config: SimConfig, sumo_driven: bool = False, network: Network | None = None,
-                 bridge: SumoBridge | None = None):
+    def __init__(
+        self,
+        config: SimConfig,
+        sumo_driven: bool = False,
+        network: Network | None = None,
+        bridge: SumoBridge | None = None,
+    ):
         self.config = config.validate()
         self.network = network or Network(resolve_net(config.net))
         self.sumo_driven = sumo_driven
@@ -63,8 +68,10 @@ class CoSimulation:
         self.demand = Demand(self.network, config.spawn_start, config.spawn_gap, config.vehicle.length)
         capacity = self.demand.capacity
         if config.agents is not None and config.agents > capacity:
-            raise ConfigError(f"agents = {config.agents} (--agents): the entry lanes of {self.network.name} hold at "
-                              f"most {capacity} AVs")
+            raise ConfigError(
+                f"agents = {config.agents} (--agents): the entry lanes of {self.network.name} hold at "
+                f"most {capacity} AVs"
+            )
         self.n_agents = config.agents or min(self.network.default_agents, capacity)
         self._workdir = tempfile.TemporaryDirectory(prefix="mach3-sumo-")
         self.route_files = route_files(self.network, self.vehicle, config.background, Path(self._workdir.name))
@@ -226,15 +233,39 @@ class CoSimulation:
         SUMO is told where they are."""
         v = self.vehicle
         idx, lane, front = _drive_kernel(
-            self.x, self.y, self.heading, self.speed, np.ascontiguousarray(steer, dtype=np.float64),
-            np.ascontiguousarray(accel, dtype=np.float64), active, self.config.step_length, v.wheelbase,
-            v.max_speed, v.max_accel, v.max_decel, v.max_steer, self.steer, self.accel, self.steps,
-            self._sum_steer_rate, self._sum_accel, self._sum_jerk, self.s, self.route, self.network.lane_start,
-            v.rear_to_front)
+            self.x,
+            self.y,
+            self.heading,
+            self.speed,
+            np.ascontiguousarray(steer, dtype=np.float64),
+            np.ascontiguousarray(accel, dtype=np.float64),
+            active,
+            self.config.step_length,
+            v.wheelbase,
+            v.max_speed,
+            v.max_accel,
+            v.max_decel,
+            v.max_steer,
+            self.steer,
+            self.accel,
+            self.steps,
+            self._sum_steer_rate,
+            self._sum_accel,
+            self._sum_jerk,
+            self.s,
+            self.route,
+            self.network.lane_start,
+            v.rear_to_front,
+        )
         route = self.route[idx]
         # The lane under the front bumper hints moveToXY's map matching onto the route.
-        self.bridge.move_to_xy(self.vehicle_id[idx].tolist(), self.network.hint_edge[route, lane].tolist(),
-                               self.network.hint_lane[route, lane], front, to_sumo_angle(self.heading[idx]))
+        self.bridge.move_to_xy(
+            self.vehicle_id[idx].tolist(),
+            self.network.hint_edge[route, lane].tolist(),
+            self.network.hint_lane[route, lane],
+            front,
+            to_sumo_angle(self.heading[idx]),
+        )
 
     def _record_controls(self, active, steer, accel, prev_steer, prev_accel) -> None:
         """Store the applied controls of the active slots and add them to the comfort KPI sums."""
@@ -285,8 +316,9 @@ class CoSimulation:
         yaw = wrap_angle(heading - self.heading[idx])
         steer = np.full(len(self.x), 0.0)
         accel = np.full(len(self.x), 0.0)
-        steer[idx] = np.where(distance > 1e-3, np.arctan2(self.vehicle.wheelbase * yaw, np.maximum(distance, 1e-3)),
-                              self.steer[idx])
+        steer[idx] = np.where(
+            distance > 1e-3, np.arctan2(self.vehicle.wheelbase * yaw, np.maximum(distance, 1e-3)), self.steer[idx]
+        )
         accel[idx] = rows[:, 4]
         self.x[idx], self.y[idx], self.heading[idx], self.speed[idx] = rear[:, 0], rear[:, 1], heading, rows[:, 3]
         mask = np.zeros(len(self.x), dtype=bool)
@@ -324,10 +356,23 @@ class CoSimulation:
         bg = self.background_pose
         bg_half = np.array(list(self.background.values())).reshape(-1, 2)
         partner, corners, kinds = _check_kernel(
-            self.x, self.y, self.heading, active, v.rear_to_centre, 0.5 * v.length, 0.5 * v.width,
-            np.ascontiguousarray(bg[:, 0]), np.ascontiguousarray(bg[:, 1]), np.ascontiguousarray(bg[:, 2]),
-            np.ascontiguousarray(bg_half[:, 0]), np.ascontiguousarray(bg_half[:, 1]), grid.kinds, grid.x0,
-            grid.y0, 1.0 / ROAD_CELL)
+            self.x,
+            self.y,
+            self.heading,
+            active,
+            v.rear_to_centre,
+            0.5 * v.length,
+            0.5 * v.width,
+            np.ascontiguousarray(bg[:, 0]),
+            np.ascontiguousarray(bg[:, 1]),
+            np.ascontiguousarray(bg[:, 2]),
+            np.ascontiguousarray(bg_half[:, 0]),
+            np.ascontiguousarray(bg_half[:, 1]),
+            grid.kinds,
+            grid.x0,
+            grid.y0,
+            1.0 / ROAD_CELL,
+        )
         border = kinds == ROAD_BORDER
         on_road = kinds == ROAD_INSIDE
         if border.any():  # the few corners near the road's edge get shapely's exact answer
@@ -338,8 +383,9 @@ class CoSimulation:
         reports = self.bridge.collisions()
         if reports:
             self.sumo_collision_reports += sum(a in self._slot_of or b in self._slot_of for a, b in reports)
-        code = _outcome_codes(collided, on_road, active, self.s, self._success_s, self.route, self.steps,
-                              self.config.av_max_steps)
+        code = _outcome_codes(
+            collided, on_road, active, self.s, self._success_s, self.route, self.steps, self.config.av_max_steps
+        )
         ended = np.flatnonzero(code)
         hit = {int(k): self._vehicle_at(int(partner[k]), n) for k in ended if code[k] == 1}
         for k in ended.tolist():
@@ -376,13 +422,18 @@ class CoSimulation:
     def _record(self, k: int, outcome: str, hit: tuple[str, str] = ("", "")) -> VehicleRecord:
         steps = int(self.steps[k])
         return VehicleRecord(
-            vehicle_id=str(self.vehicle_id[k]), route=self.network.routes[self.route[k]].id,
-            entry_step=int(self.entry_step[k]), end_step=self.step_count, outcome=outcome,
-            steps=self.step_count - int(self.entry_step[k]), distance=float(self.s[k]),
+            vehicle_id=str(self.vehicle_id[k]),
+            route=self.network.routes[self.route[k]].id,
+            entry_step=int(self.entry_step[k]),
+            end_step=self.step_count,
+            outcome=outcome,
+            steps=self.step_count - int(self.entry_step[k]),
+            distance=float(self.s[k]),
             mean_abs_steer_rate=float(self._sum_steer_rate[k] / (steps - 1)) if steps > 1 else 0.0,
             mean_abs_accel=float(self._sum_accel[k] / steps) if steps else 0.0,
             mean_abs_jerk=float(self._sum_jerk[k] / (steps - 1)) if steps > 1 else 0.0,
-            collided_with=hit[0], collided_with_kind=hit[1],
+            collided_with=hit[0],
+            collided_with_kind=hit[1],
         )
 
     def _queue(self, placement: Placement, slot: int | None = None) -> None:
@@ -408,8 +459,9 @@ class CoSimulation:
     def _offer(self) -> None:
         """Hand every waiting AV to SUMO's insertion for the coming step."""
         for vid, placement in self._waiting.items():
-            self.bridge.add_vehicle(vid, self.network.routes[placement.route].id, AV_TYPE, placement.lane,
-                                    placement.pos, placement.speed)
+            self.bridge.add_vehicle(
+                vid, self.network.routes[placement.route].id, AV_TYPE, placement.lane, placement.pos, placement.speed
+            )
         self._offered = list(self._waiting)
 
     def _withdraw(self) -> None:
@@ -464,9 +516,31 @@ def _read_only(array: np.ndarray) -> np.ndarray:
 
 
 @numba.njit(cache=True)
-def _drive_kernel(x, y, heading, speed, steer, accel, active, dt, wheelbase, max_speed, max_accel, max_decel,
-                  max_steer, steer_state, accel_state, steps, sum_steer_rate, sum_accel, sum_jerk, s, route,
-                  lane_start, rear_to_front):
+def _drive_kernel(
+    x,
+    y,
+    heading,
+    speed,
+    steer,
+    accel,
+    active,
+    dt,
+    wheelbase,
+    max_speed,
+    max_accel,
+    max_decel,
+    max_steer,
+    steer_state,
+    accel_state,
+    steps,
+    sum_steer_rate,
+    sum_accel,
+    sum_jerk,
+    s,
+    route,
+    lane_start,
+    rear_to_front,
+):
     """One step of every slot's kinematic bicycle (inputs clipped; inactive slots get no acceleration), in
     place; for the active slots, the applied controls and the comfort KPI sums (`_record_controls`), the
     route lane under the front bumper (from `s` before the step) and the front-bumper position after it.
@@ -525,8 +599,24 @@ def _outcome_codes(collided, on_road, active, s, success_s, route, steps, max_st
 
 
 @numba.njit(cache=True)
-def _check_kernel(x, y, heading, active, rear_to_centre, half_length, half_width, bg_x, bg_y, bg_heading,
-                  bg_half_length, bg_half_width, kinds, x0, y0, inverse_cell):
+def _check_kernel(
+    x,
+    y,
+    heading,
+    active,
+    rear_to_centre,
+    half_length,
+    half_width,
+    bg_x,
+    bg_y,
+    bg_heading,
+    bg_half_length,
+    bg_half_width,
+    kinds,
+    x0,
+    y0,
+    inverse_cell,
+):
     """Our collision and off-road checks in one compiled pass. Boxes: every slot's body (centre
     `rear_to_centre` ahead of the rear axle; parked slots are far away), then the background vehicles.
     Returns, per box, the index of a box it overlaps (-1 if none; `geometry.collision` sort and sweep),

@@ -70,8 +70,9 @@ def run_hll_episode(env: Mach3ArrayEnv, hll, seed: int, progress: _Progress | No
     records: list[VehicleRecord] = []
     while not decision.done:
         slots = decision.mask.nonzero()[0]
-        choice = hll.macro_actions(decision.observation[slots], decision.previous_macro_action[slots],
-                                   env.sim.view(slots))
+        choice = hll.macro_actions(
+            decision.observation[slots], decision.previous_macro_action[slots], env.sim.view(slots)
+        )
         u = scatter(choice, env.n_slots, slots)
         interval, decision = env.step(u)
         records += interval.records
@@ -92,8 +93,16 @@ def kernels_compiled() -> bool:
     return any(Path(__file__).parent.rglob("*.nbi"))
 
 
-def evaluate(config: Config, policy, episodes: int, seed: int, out_dir: str | Path, progress: bool = True,
-             mode: str = "new", policy_file: str | None = None) -> pd.DataFrame:
+def evaluate(
+    config: Config,
+    policy,
+    episodes: int,
+    seed: int,
+    out_dir: str | Path,
+    progress: bool = True,
+    mode: str = "new",
+    policy_file: str | None = None,
+) -> pd.DataFrame:
     """Run `episodes` episodes (episode k with seed + k) of `policy` (an object from `policy.registry`); the
     tables in `out_dir` are rewritten after every episode (`results`). `mode` is `new`, `overwrite` or
     `resume` (go on after the last finished episode of the same run). Returns the summary table, whose
@@ -103,26 +112,50 @@ def evaluate(config: Config, policy, episodes: int, seed: int, out_dir: str | Pa
     env = Mach3ArrayEnv(config) if hierarchical else None
     sim = env.sim if hierarchical else CoSimulation(config.sim, sumo_driven=policy.sumo_driven)
     try:
-        identity = {"package_version": __version__, "policy": policy.name, "checkpoint": policy_file,
-                    "network": str(sim.network.path.resolve()), "seed": seed, "agents": sim.n_agents,
-                    "config": dataclasses.asdict(config)}
-        writer = ResultWriter(out_dir, {"network": sim.network.name, "policy": policy.name, "agents": sim.n_agents,
-                                        "background": config.sim.background}, identity, mode)
+        identity = {
+            "package_version": __version__,
+            "policy": policy.name,
+            "checkpoint": policy_file,
+            "network": str(sim.network.path.resolve()),
+            "seed": seed,
+            "agents": sim.n_agents,
+            "config": dataclasses.asdict(config),
+        }
+        writer = ResultWriter(
+            out_dir,
+            {
+                "network": sim.network.name,
+                "policy": policy.name,
+                "agents": sim.n_agents,
+                "background": config.sim.background,
+            },
+            identity,
+            mode,
+        )
     except BaseException:
         sim.close()
         raise
     label = f"{policy.name} on {sim.network.name}"
-    title = (f"{policy.name} on {sim.network.name}, {sim.n_agents} AVs: {episodes} episodes, "
-             f"seeds {seed}-{seed + episodes - 1}")
+    title = (
+        f"{policy.name} on {sim.network.name}, {sim.n_agents} AVs: {episodes} episodes, "
+        f"seeds {seed}-{seed + episodes - 1}"
+    )
     if progress and not kernels_compiled():
         print("compiling kernels (once, about a minute)", file=sys.stderr, flush=True)
     if writer.finished > episodes:
         sim.close()
-        raise ConfigError(f"--resume: {out_dir} holds {writer.finished} finished episodes, more than --episodes "
-                          f"{episodes}")
+        raise ConfigError(
+            f"--resume: {out_dir} holds {writer.finished} finished episodes, more than --episodes {episodes}"
+        )
     start = writer.finished
-    bar = tqdm(total=episodes * config.sim.horizon, initial=start * config.sim.horizon, unit="step", desc=label,
-               disable=not progress, leave=False)
+    bar = tqdm(
+        total=episodes * config.sim.horizon,
+        initial=start * config.sim.horizon,
+        unit="step",
+        desc=label,
+        disable=not progress,
+        leave=False,
+    )
     tracker = _Progress(bar if progress else None, config.sim.horizon, label)
     try:
         for episode in range(start, episodes):
@@ -131,8 +164,9 @@ def evaluate(config: Config, policy, episodes: int, seed: int, out_dir: str | Pa
             else:
                 records = run_episode(sim, policy, seed + episode, tracker)
             tracker.episode_done()
-            kpis = writer.add_episode(episode, seed + episode, records, sim.step_count,
-                                      {"sumo_collision_reports": sim.sumo_collision_reports})
+            kpis = writer.add_episode(
+                episode, seed + episode, records, sim.step_count, {"sumo_collision_reports": sim.sumo_collision_reports}
+            )
             bar.set_postfix(episode=episode, SR=f"{kpis['SR']:.1f}%", CR=f"{kpis['CR']:.1f}%")
     finally:
         bar.close()

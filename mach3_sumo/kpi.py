@@ -16,19 +16,28 @@ and SR + OR + WR + TR + CR = 100 %. Definitions (DESIGN.md):
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields
+from dataclasses import dataclass, fields
 
 import numpy as np
 import pandas as pd
-
 
 OUTCOMES = ("success", "offroad", "no_trajectory", "timeout", "collision")
 """The five ways an AV's run ends, in the order of the rate KPIs."""
 RATE_KPIS = ("SR", "OR", "WR", "TR", "CR")
 KPIS = (*RATE_KPIS, "EFF", "ATS", "Avg SCR", "Avg Acc", "Avg ACR")
 """The ten KPIs in the paper's Table 1 order."""
-KPI_UNITS = {"SR": "%", "OR": "%", "WR": "%", "TR": "%", "CR": "%", "EFF": "1/1000 steps", "ATS": "steps",
-             "Avg SCR": "rad/s", "Avg Acc": "m/s^2", "Avg ACR": "m/s^3"}
+KPI_UNITS = {
+    "SR": "%",
+    "OR": "%",
+    "WR": "%",
+    "TR": "%",
+    "CR": "%",
+    "EFF": "1/1000 steps",
+    "ATS": "steps",
+    "Avg SCR": "rad/s",
+    "Avg Acc": "m/s^2",
+    "Avg ACR": "m/s^3",
+}
 
 
 @dataclass(frozen=True)
@@ -66,8 +75,10 @@ def episode_kpis(records: pd.DataFrame, episode_steps: int) -> dict[str, float]:
     """The ten KPIs of one episode from its vehicle records and its real length [primitive steps] (NaN where
     no AV qualifies)."""
     count = len(records)
-    shares = {kpi: 100.0 * float(np.sum(records["outcome"] == outcome)) / count if count else np.nan
-              for kpi, outcome in zip(RATE_KPIS, OUTCOMES)}
+    shares = {
+        kpi: 100.0 * float(np.sum(records["outcome"] == outcome)) / count if count else np.nan
+        for kpi, outcome in zip(RATE_KPIS, OUTCOMES, strict=True)
+    }
     successes = records["outcome"] == "success"
     n_succ = int(successes.sum())
     return {
@@ -83,12 +94,14 @@ def episode_kpis(records: pd.DataFrame, episode_steps: int) -> dict[str, float]:
 def summarise(episodes: pd.DataFrame) -> pd.DataFrame:
     """Average and standard deviation (over episodes, ddof 0 for one episode) per KPI, Table 1 order."""
     ddof = 1 if len(episodes) > 1 else 0
-    return pd.DataFrame({
-        "kpi": list(KPIS),
-        "unit": [KPI_UNITS[k] for k in KPIS],
-        "avg": [episodes[k].mean() for k in KPIS],
-        "std": [episodes[k].std(ddof=ddof) for k in KPIS],
-    })
+    return pd.DataFrame(
+        {
+            "kpi": list(KPIS),
+            "unit": [KPI_UNITS[k] for k in KPIS],
+            "avg": [episodes[k].mean() for k in KPIS],
+            "std": [episodes[k].std(ddof=ddof) for k in KPIS],
+        }
+    )
 
 
 def format_summary(summary: pd.DataFrame) -> str:

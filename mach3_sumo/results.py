@@ -59,8 +59,9 @@ class ResultWriter:
         mode: `new` (refuse a folder with results), `overwrite`, or `resume`.
     """
 
-    def __init__(self, out_dir: str | Path, meta: dict[str, object], identity: dict[str, object] | None = None,
-                 mode: str = "new"):
+    def __init__(
+        self, out_dir: str | Path, meta: dict[str, object], identity: dict[str, object] | None = None, mode: str = "new"
+    ):
         self.out_dir = Path(out_dir)
         check_out_dir(self.out_dir)
         self.meta = meta
@@ -71,8 +72,10 @@ class ResultWriter:
             stray.unlink()
         if holds_results(self.out_dir):
             if mode == "new":
-                raise ConfigError(f"--out {self.out_dir}: holds results already (give --overwrite to replace them "
-                                  "or --resume to continue that run)")
+                raise ConfigError(
+                    f"--out {self.out_dir}: holds results already (give --overwrite to replace them "
+                    "or --resume to continue that run)"
+                )
             if mode == "resume":
                 self._load()
 
@@ -81,16 +84,31 @@ class ResultWriter:
         """Episodes finished (and on disk)."""
         return len(self.episodes)
 
-    def add_episode(self, episode: int, seed: int, records: list[VehicleRecord], episode_steps: int,
-                    extra: dict[str, object] | None = None) -> dict:
+    def add_episode(
+        self,
+        episode: int,
+        seed: int,
+        records: list[VehicleRecord],
+        episode_steps: int,
+        extra: dict[str, object] | None = None,
+    ) -> dict:
         """Append one episode's records (and `extra` columns), rewrite the tables, return its KPIs.
         `episode_steps` is the episode's real length [primitive steps]."""
         rows = [{"episode": episode, **asdict(r)} for r in records]
         frame = pd.DataFrame(rows, columns=list(VEHICLE_COLUMNS))
         kpis = episode_kpis(frame, episode_steps)
         self.vehicles.extend(rows)
-        self.episodes.append({"episode": episode, "seed": seed, **self.meta, "vehicles": len(rows),
-                              "steps": episode_steps, **kpis, **(extra or {})})
+        self.episodes.append(
+            {
+                "episode": episode,
+                "seed": seed,
+                **self.meta,
+                "vehicles": len(rows),
+                "steps": episode_steps,
+                **kpis,
+                **(extra or {}),
+            }
+        )
         self.write()
         return kpis
 
@@ -101,8 +119,11 @@ class ResultWriter:
             "episodes.csv": pd.DataFrame(self.episodes).to_csv(index=False),
             "summary.csv": self.summary().to_csv(index=False),
         }
-        manifest = {**self.identity, "episodes_finished": len(self.episodes),
-                    "sha256": {name: _sha256(text) for name, text in texts.items()}}
+        manifest = {
+            **self.identity,
+            "episodes_finished": len(self.episodes),
+            "sha256": {name: _sha256(text) for name, text in texts.items()},
+        }
         with _signals_deferred():
             for name, text in texts.items():
                 atomic_write_text(self.out_dir / name, text)
@@ -121,16 +142,20 @@ class ResultWriter:
             raise ConfigError(f"--resume: {self.out_dir} holds no readable run ({error})") from None
         for key, value in self.identity.items():
             if manifest.get(key) != value:
-                raise ConfigError(f"--resume: {self.out_dir} holds another run ({key} was {manifest.get(key)!r}, "
-                                  f"now {value!r}); use another --out or --overwrite")
+                raise ConfigError(
+                    f"--resume: {self.out_dir} holds another run ({key} was {manifest.get(key)!r}, "
+                    f"now {value!r}); use another --out or --overwrite"
+                )
         done = int(manifest.get("episodes_finished", 0))
         episodes = episodes[episodes["episode"] < done]
         vehicles = vehicles[vehicles["episode"] < done]
         if len(episodes) != done:
             raise ConfigError(f"--resume: {self.out_dir}/episodes.csv lacks episodes its {MANIFEST} counts")
         self.episodes = episodes.to_dict("records")
-        self.vehicles = [{k: ("" if k.startswith("collided_with") and pd.isna(v) else v) for k, v in row.items()}
-                         for row in vehicles.to_dict("records")]
+        self.vehicles = [
+            {k: ("" if k.startswith("collided_with") and pd.isna(v) else v) for k, v in row.items()}
+            for row in vehicles.to_dict("records")
+        ]
 
 
 def _sha256(text: str) -> str:

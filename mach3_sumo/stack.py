@@ -19,7 +19,7 @@ import numpy as np
 from .config import PlannerConfig, TrackerConfig
 from .control.lqr import LqrTracker
 from .cosim import CoSimulation
-from .planning.lattice import D_DDOT, D_DOT, TRAJECTORY_FIELDS, X, Y, FrenetState, LatticePlanner, frenet_state
+from .planning.lattice import D_DDOT, D_DOT, TRAJECTORY_FIELDS, FrenetState, LatticePlanner, X, Y, frenet_state
 
 REPLAN_TOLERANCE = 0.3
 """Largest distance from the current plan [m] at which a new plan continues its lateral motion."""
@@ -41,14 +41,16 @@ class HierarchicalDriver:
         planner, tracker: configurations of the MLL and the LLL.
     """
 
-    def __init__(self, sim: CoSimulation, planner: PlannerConfig = PlannerConfig(),
-                 tracker: TrackerConfig = TrackerConfig()):
+    def __init__(
+        self, sim: CoSimulation, planner: PlannerConfig = PlannerConfig(), tracker: TrackerConfig = TrackerConfig()
+    ):
         network = sim.network
         self.sim = sim
         self.planner_config = planner
         self.tracker_config = tracker
-        self.planner = LatticePlanner(network.paths, network.corridor, network.CORRIDOR_SPACING, planner,
-                                      sim.vehicle, sim.config.step_length)
+        self.planner = LatticePlanner(
+            network.paths, network.corridor, network.CORRIDOR_SPACING, planner, sim.vehicle, sim.config.step_length
+        )
         self.tracker = LqrTracker(tracker, sim.vehicle, sim.config.step_length)
         n, h = sim.n_agents, planner.horizon_steps
         self.plan = np.full((n, h + 1, TRAJECTORY_FIELDS), np.nan)
@@ -95,13 +97,22 @@ class HierarchicalDriver:
         previous trajectory). Measured lateral rates lag in curves whose bend reverses, and a plan that
         starts from them drifts; the longitudinal ones stay measured, since starting from the plan's speed
         left cruise without feasible waypoints at roundabout entries."""
-        measured = frenet_state(sim.network.paths, sim.route[slots], sim.s[slots], sim.d[slots],
-                                sim.heading[slots], sim.speed[slots], sim.accel[slots])
+        measured = frenet_state(
+            sim.network.paths,
+            sim.route[slots],
+            sim.s[slots],
+            sim.d[slots],
+            sim.heading[slots],
+            sim.speed[slots],
+            sim.accel[slots],
+        )
         step = np.minimum(self.plan_step[slots], self.planner_config.horizon_steps)
         planned = self.plan[slots, step]
         near = np.hypot(planned[:, X] - sim.x[slots], planned[:, Y] - sim.y[slots]) < REPLAN_TOLERANCE
-        return measured._replace(d_dot=np.where(near, planned[:, D_DOT], measured.d_dot),
-                                 d_ddot=np.where(near, planned[:, D_DDOT], measured.d_ddot))
+        return measured._replace(
+            d_dot=np.where(near, planned[:, D_DOT], measured.d_dot),
+            d_ddot=np.where(near, planned[:, D_DDOT], measured.d_ddot),
+        )
 
     def act(self) -> tuple[np.ndarray, np.ndarray]:
         """Steering [rad] and acceleration [m/s^2] for every slot tracking its plan (zero where inactive)."""

@@ -38,12 +38,23 @@ class BicycleStep(NamedTuple):
     """Realised acceleration (speed change / dt, after saturation) [m/s^2]."""
 
 
-def bicycle_step(x: np.ndarray, y: np.ndarray, heading: np.ndarray, speed: np.ndarray, steer: np.ndarray,
-                 accel: np.ndarray, dt: float, vehicle: VehicleConfig) -> BicycleStep:
+def bicycle_step(
+    x: np.ndarray,
+    y: np.ndarray,
+    heading: np.ndarray,
+    speed: np.ndarray,
+    steer: np.ndarray,
+    accel: np.ndarray,
+    dt: float,
+    vehicle: VehicleConfig,
+) -> BicycleStep:
     """Advance the kinematic bicycle by `dt` [s] with inputs clipped to the vehicle's limits."""
     arrays = [np.ascontiguousarray(a, dtype=np.float64) for a in (x, y, heading, speed, steer, accel)]
-    return BicycleStep(*_bicycle(*arrays, dt, vehicle.wheelbase, vehicle.max_speed, vehicle.max_accel,
-                                 vehicle.max_decel, vehicle.max_steer))
+    return BicycleStep(
+        *_bicycle(
+            *arrays, dt, vehicle.wheelbase, vehicle.max_speed, vehicle.max_accel, vehicle.max_decel, vehicle.max_steer
+        )
+    )
 
 
 @numba.njit(cache=True)

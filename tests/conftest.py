@@ -25,9 +25,26 @@ def roundabout() -> Network:
 def grid_net(tmp_path_factory) -> str:
     """A user's network: a 2x2 grid with fringe arms, made by netgenerate."""
     path = tmp_path_factory.mktemp("grid") / "grid.net.xml"
-    subprocess.run([sumo_binary("netgenerate"), "--grid", "--grid.number", "2", "--grid.length", "120",
-                    "--grid.attach-length", "100", "--default.lanenumber", "2", "--no-turnarounds", "true",
-                    "-o", str(path)], check=True, capture_output=True)
+    subprocess.run(
+        [
+            sumo_binary("netgenerate"),
+            "--grid",
+            "--grid.number",
+            "2",
+            "--grid.length",
+            "120",
+            "--grid.attach-length",
+            "100",
+            "--default.lanenumber",
+            "2",
+            "--no-turnarounds",
+            "true",
+            "-o",
+            str(path),
+        ],
+        check=True,
+        capture_output=True,
+    )
     return str(path)
 
 
@@ -38,8 +55,12 @@ def dead_end_net(tmp_path_factory) -> str:
     (folder / "n.nod.xml").write_text('<nodes><node id="a" x="0" y="0"/><node id="b" x="100" y="0"/></nodes>')
     (folder / "n.edg.xml").write_text('<edges><edge id="ab" from="a" to="b" numLanes="1"/></edges>')
     path = folder / "dead.net.xml"
-    subprocess.run([sumo_binary("netconvert"), "-n", "n.nod.xml", "-e", "n.edg.xml", "-o", path.name],
-                   cwd=folder, check=True, capture_output=True)
+    subprocess.run(
+        [sumo_binary("netconvert"), "-n", "n.nod.xml", "-e", "n.edg.xml", "-o", path.name],
+        cwd=folder,
+        check=True,
+        capture_output=True,
+    )
     return str(path)
 
 

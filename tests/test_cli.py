@@ -15,8 +15,9 @@ from mach3_sumo.kpi import KPIS, VEHICLE_COLUMNS, episode_kpis
 
 
 def cli(*args: str, cwd: Path | None = None, env: dict | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "mach3_sumo.cli", *args], capture_output=True, text=True,
-                          cwd=cwd, env=env)
+    return subprocess.run(
+        [sys.executable, "-m", "mach3_sumo.cli", *args], capture_output=True, text=True, cwd=cwd, env=env
+    )
 
 
 def evaluate(out: Path, *args: str) -> subprocess.CompletedProcess:
@@ -60,8 +61,21 @@ def test_same_seed_gives_identical_csvs_and_another_seed_does_not(tmp_path):
 
 @pytest.mark.parametrize("policy", ["track", "cruise", "yield"])
 def test_user_network_from_another_directory(tmp_path, grid_net, policy):
-    result = cli("evaluate", "--net", grid_net, "--policy", policy, "--episodes", "1", "--horizon", "300",
-                 "--quiet", "--out", "out", cwd=tmp_path)
+    result = cli(
+        "evaluate",
+        "--net",
+        grid_net,
+        "--policy",
+        policy,
+        "--episodes",
+        "1",
+        "--horizon",
+        "300",
+        "--quiet",
+        "--out",
+        "out",
+        cwd=tmp_path,
+    )
     assert result.returncode == 0, result.stderr
     vehicles = pd.read_csv(tmp_path / "out" / "vehicles.csv")
     assert len(vehicles) > 0 and (vehicles["outcome"] == "success").any()
@@ -85,8 +99,9 @@ def assert_one_line_error(result: subprocess.CompletedProcess, *fragments: str) 
 
 
 def test_missing_network_file(tmp_path):
-    assert_one_line_error(cli("evaluate", "--net", str(tmp_path / "nope.net.xml")), "nope.net.xml",
-                          "no such network file")
+    assert_one_line_error(
+        cli("evaluate", "--net", str(tmp_path / "nope.net.xml")), "nope.net.xml", "no such network file"
+    )
 
 
 def test_network_that_is_not_xml(tmp_path):
@@ -99,15 +114,18 @@ def test_network_without_usable_route(dead_end_net):
     assert_one_line_error(cli("evaluate", "--net", dead_end_net), "dead.net.xml", "no connected entry->exit route")
 
 
-@pytest.mark.parametrize("args,fragment", [
-    (("--policy", "fly"), "--policy"),
-    (("--agents", "0"), "--agents"),
-    (("--agents", "many"), "--agents"),
-    (("--horizon", "-5"), "--horizon"),
-    (("--background", "-1"), "--background"),
-    (("--backend", "carla"), "--backend"),
-    (("--config", "/nonexistent.toml"), "nonexistent.toml"),
-])
+@pytest.mark.parametrize(
+    "args,fragment",
+    [
+        (("--policy", "fly"), "--policy"),
+        (("--agents", "0"), "--agents"),
+        (("--agents", "many"), "--agents"),
+        (("--horizon", "-5"), "--horizon"),
+        (("--background", "-1"), "--background"),
+        (("--backend", "carla"), "--backend"),
+        (("--config", "/nonexistent.toml"), "nonexistent.toml"),
+    ],
+)
 def test_bad_option_values(args, fragment):
     assert_one_line_error(cli("evaluate", *args), fragment)
 
@@ -120,24 +138,37 @@ def test_gui_without_a_display_is_a_clear_error():
 def test_toml_config_fills_the_scenario(tmp_path):
     config = tmp_path / "scenario.toml"
     config.write_text('[sim]\nnet = "intersection"\nagents = 4\nhorizon = 120\n')
-    result = cli("evaluate", "--config", str(config), "--policy", "track", "--episodes", "1", "--quiet",
-                 "--out", str(tmp_path / "out"))
+    result = cli(
+        "evaluate",
+        "--config",
+        str(config),
+        "--policy",
+        "track",
+        "--episodes",
+        "1",
+        "--quiet",
+        "--out",
+        str(tmp_path / "out"),
+    )
     assert result.returncode == 0, result.stderr
     episodes = pd.read_csv(tmp_path / "out" / "episodes.csv")
     assert episodes.loc[0, "network"] == "intersection" and episodes.loc[0, "agents"] == 4
     bad = tmp_path / "bad.toml"
-    bad.write_text('[sim]\nlanes = 3\n')
+    bad.write_text("[sim]\nlanes = 3\n")
     assert_one_line_error(cli("evaluate", "--config", str(bad)), "bad.toml", "lanes")
 
 
-@pytest.mark.parametrize("text,fragments", [
-    ('[simulation]\nagents = 3\n', ("[simulation]", "unknown table")),
-    ('net = "intersection"\n', ("net", "unknown table")),
-    ('sim = 5\n', ("sim", "must be a table")),
-    ('[planner]\nt_minimum = 1.0\n', ("[planner]", "t_minimum")),
-    ('[reward]\nsuccess = "lots"\n', ("[reward]", "success")),
-    ('[tracker]\nposition_weight = true\n', ("[tracker]", "position_weight")),
-])
+@pytest.mark.parametrize(
+    "text,fragments",
+    [
+        ("[simulation]\nagents = 3\n", ("[simulation]", "unknown table")),
+        ('net = "intersection"\n', ("net", "unknown table")),
+        ("sim = 5\n", ("sim", "must be a table")),
+        ("[planner]\nt_minimum = 1.0\n", ("[planner]", "t_minimum")),
+        ('[reward]\nsuccess = "lots"\n', ("[reward]", "success")),
+        ("[tracker]\nposition_weight = true\n", ("[tracker]", "position_weight")),
+    ],
+)
 def test_bad_config_tables_and_keys_are_errors_not_ignored(tmp_path, text, fragments):
     path = tmp_path / "c.toml"
     path.write_text(text)
@@ -156,8 +187,10 @@ def test_config_tables_reach_the_run(tmp_path):
     net = Path(__file__).parents[1] / "networks" / "intersection.net.xml"
     (tmp_path / "nets" / "x.net.xml").write_bytes(net.read_bytes())
     config = tmp_path / "run.toml"
-    config.write_text('[sim]\nnet = "nets/x.net.xml"\nagents = 3\nhorizon = 60\nav_max_steps = 40\n'
-                      '[planner]\nn_terminal_times = 9\n[reward]\nsuccess = 20.0\n')
+    config.write_text(
+        '[sim]\nnet = "nets/x.net.xml"\nagents = 3\nhorizon = 60\nav_max_steps = 40\n'
+        "[planner]\nn_terminal_times = 9\n[reward]\nsuccess = 20.0\n"
+    )
     result = cli("evaluate", "--config", str(config), "--episodes", "1", "--quiet", "--out", str(tmp_path / "o"))
     assert result.returncode == 0, result.stderr
     vehicles = pd.read_csv(tmp_path / "o" / "vehicles.csv")
@@ -178,8 +211,11 @@ def test_net_info_lists_routes():
 
 def test_interrupted_evaluation_keeps_finished_episodes(tmp_path):
     """Kill the run during episode 2: the tables of episode 1 are complete and readable."""
-    process = subprocess.Popen([sys.executable, "-m", "mach3_sumo.cli", "evaluate", "--episodes", "50",
-                                "--quiet", "--out", str(tmp_path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "mach3_sumo.cli", "evaluate", "--episodes", "50", "--quiet", "--out", str(tmp_path)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
     try:
         for _ in range(600):
             if (tmp_path / "episodes.csv").exists():
@@ -197,22 +233,28 @@ def test_interrupted_evaluation_keeps_finished_episodes(tmp_path):
     assert not list(tmp_path.glob(".*.tmp"))
 
 
-@pytest.mark.parametrize("args,fragment", [
-    (("--seed", "-1"), "--seed -1"),
-    (("--seed", "99999999999"), "--seed 99999999999"),
-    (("--seed", "2147483647", "--episodes", "2"), "--seed 2147483647"),
-    (("--agents", "100000"), "--agents"),
-])
+@pytest.mark.parametrize(
+    "args,fragment",
+    [
+        (("--seed", "-1"), "--seed -1"),
+        (("--seed", "99999999999"), "--seed 99999999999"),
+        (("--seed", "2147483647", "--episodes", "2"), "--seed 2147483647"),
+        (("--agents", "100000"), "--agents"),
+    ],
+)
 def test_bad_values_found_up_front(tmp_path, args, fragment):
     assert_one_line_error(cli("evaluate", "--out", str(tmp_path / "o"), *args), fragment)
     assert not (tmp_path / "o" / "episodes.csv").exists()
 
 
-@pytest.mark.parametrize("table,fragment", [
-    ("[sim.vehicle]\nwheelbase = 9.0\n", "wheelbase"),
-    ("[sim.vehicle]\nlength = -4.5\n", "length"),
-    ("[sim]\nspawn_gap = 1.0\n", "spawn_gap"),
-])
+@pytest.mark.parametrize(
+    "table,fragment",
+    [
+        ("[sim.vehicle]\nwheelbase = 9.0\n", "wheelbase"),
+        ("[sim.vehicle]\nlength = -4.5\n", "length"),
+        ("[sim]\nspawn_gap = 1.0\n", "spawn_gap"),
+    ],
+)
 def test_impossible_vehicle_geometry_names_the_file_and_key(tmp_path, table, fragment):
     path = tmp_path / "geometry.toml"
     path.write_text(table)
@@ -243,9 +285,13 @@ def test_ctrl_c_during_start_up_is_one_line(tmp_path, delay, default_sigint):
     import signal
     import time
 
-    process = subprocess.Popen([sys.executable, "-m", "mach3_sumo.cli", "evaluate", "--quiet", "--out",
-                                str(tmp_path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                               preexec_fn=default_sigint)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "mach3_sumo.cli", "evaluate", "--quiet", "--out", str(tmp_path)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=default_sigint,
+    )
     time.sleep(delay)
     process.send_signal(signal.SIGINT)
     _, stderr = process.communicate(timeout=60)

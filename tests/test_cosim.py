@@ -31,8 +31,9 @@ def test_every_av_that_entered_ends_with_exactly_one_outcome(net, policy):
     assert {r.outcome for r in records} <= set(OUTCOMES)
     # Every AV handed out a slot got an outcome: reset placements and re-insertions alike.
     assert len(records) >= sim.n_agents
-    assert all(0 <= r.entry_step <= r.end_step <= sim.step_count and r.steps == r.end_step - r.entry_step
-               for r in records)
+    assert all(
+        0 <= r.entry_step <= r.end_step <= sim.step_count and r.steps == r.end_step - r.entry_step for r in records
+    )
     counts = collections.Counter(r.outcome for r in records)
     assert counts["success"] > 0
     if policy.name == "track":
@@ -104,11 +105,11 @@ def test_background_traffic_is_present_and_moving():
         previous = {}
         while not sim.done:
             sim.step()
-            for vid, row in zip(sim.background, sim.background_pose):
+            for vid, row in zip(sim.background, sim.background_pose, strict=True):
                 seen.add(vid)
                 if vid in previous:
                     moved += np.hypot(*(row[:2] - previous[vid]))
-            previous = {vid: row[:2].copy() for vid, row in zip(sim.background, sim.background_pose)}
+            previous = {vid: row[:2].copy() for vid, row in zip(sim.background, sim.background_pose, strict=True)}
     finally:
         sim.close()
     assert len(seen) > 20  # 900 veh/h x 4 entries over 40 s: about 40 cars

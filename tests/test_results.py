@@ -36,8 +36,7 @@ def agree(folder) -> bool:
             return False
     episodes = pd.read_csv(folder / "episodes.csv")
     vehicles = pd.read_csv(folder / "vehicles.csv")
-    return (len(episodes) == manifest["episodes_finished"]
-            and set(vehicles["episode"]) == set(episodes["episode"]))
+    return len(episodes) == manifest["episodes_finished"] and set(vehicles["episode"]) == set(episodes["episode"])
 
 
 def test_a_folder_with_results_is_refused_then_overwritten_or_resumed(tmp_path):
@@ -72,9 +71,12 @@ def test_tables_agree_after_a_kill_at_any_moment(tmp_path, kill, default_sigint)
     rng = np.random.default_rng(0)
     for attempt in range(3):
         out = tmp_path / str(attempt)
-        process = subprocess.Popen([sys.executable, "-m", "mach3_sumo.cli", *RUN, "--episodes", "40", "--out",
-                                    str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                   preexec_fn=default_sigint)
+        process = subprocess.Popen(
+            [sys.executable, "-m", "mach3_sumo.cli", *RUN, "--episodes", "40", "--out", str(out)],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            preexec_fn=default_sigint,
+        )
         while not (out / "run.json").exists() and process.poll() is None:
             time.sleep(0.02)
         time.sleep(float(rng.uniform(0.0, 1.5)))

@@ -39,7 +39,7 @@ def test_constant_steering_follows_a_circle_of_radius_wheelbase_over_tan_delta()
 def test_braking_from_v_max_stops_after_v_squared_over_2b():
     out = run(20, speed=CAR.max_speed, accel=-CAR.max_decel)
     assert out.speed[0] == 0.0
-    assert out.x[0] == pytest.approx(CAR.max_speed ** 2 / (2 * CAR.max_decel), abs=1e-12)  # 3.4445 m
+    assert out.x[0] == pytest.approx(CAR.max_speed**2 / (2 * CAR.max_decel), abs=1e-12)  # 3.4445 m
 
 
 def test_acceleration_saturates_at_v_max():
@@ -47,7 +47,7 @@ def test_acceleration_saturates_at_v_max():
     assert out.speed[0] == pytest.approx(CAR.max_speed)
     # 0 -> 8.3 m/s at 3.06 m/s^2 takes 2.712 s and covers 11.257 m, then 1.288 s at 8.3 m/s.
     ramp = CAR.max_speed / CAR.max_accel
-    assert out.x[0] == pytest.approx(0.5 * CAR.max_accel * ramp ** 2 + CAR.max_speed * (4.0 - ramp))
+    assert out.x[0] == pytest.approx(0.5 * CAR.max_accel * ramp**2 + CAR.max_speed * (4.0 - ramp))
 
 
 def test_inputs_are_clipped_to_the_limits():
@@ -59,8 +59,9 @@ def test_inputs_are_clipped_to_the_limits():
 def test_sumo_angle_conventions():
     headings = np.array([0.0, np.pi / 2, np.pi, -np.pi / 2])  # east, north, west, south
     np.testing.assert_allclose(to_sumo_angle(headings), [90.0, 0.0, 270.0, 180.0])
-    np.testing.assert_allclose(from_sumo_angle(to_sumo_angle(headings + 0.3)), np.array(headings) + 0.3 -
-                               2 * np.pi * (headings + 0.3 >= np.pi))
+    np.testing.assert_allclose(
+        from_sumo_angle(to_sumo_angle(headings + 0.3)), np.array(headings) + 0.3 - 2 * np.pi * (headings + 0.3 >= np.pi)
+    )
 
 
 def test_front_bumper_is_length_minus_rear_overhang_ahead_of_the_rear_axle():

@@ -55,15 +55,20 @@ class Controls(NamedTuple):
 class LqrTracker:
     """Batched output-tracking LQR; see the module docstring for the cost."""
 
-    def __init__(self, config: TrackerConfig = TrackerConfig(), vehicle: VehicleConfig = VehicleConfig(),
-                 step_length: float = 0.1):
+    def __init__(
+        self,
+        config: TrackerConfig = TrackerConfig(),
+        vehicle: VehicleConfig = VehicleConfig(),
+        step_length: float = 0.1,
+    ):
         self.config = config
         self.vehicle = vehicle
         self.step_length = step_length
         self.Q = np.diag([config.position_weight] * 2 + [config.other_weight] * 7)
         self.R = np.diag([config.input_weight] * 2)
-        self._params = np.array([step_length, vehicle.wheelbase, vehicle.max_steer, vehicle.max_accel,
-                                 vehicle.max_decel, vehicle.max_speed])
+        self._params = np.array(
+            [step_length, vehicle.wheelbase, vehicle.max_steer, vehicle.max_accel, vehicle.max_decel, vehicle.max_speed]
+        )
 
     def track(self, state: np.ndarray, reference: np.ndarray) -> Controls:
         """Controls for the current step.
@@ -73,9 +78,16 @@ class LqrTracker:
             reference: (N, N^P + 1, TRAJECTORY_FIELDS) the planned trajectory from this step on.
         """
         y_ref, u_ref = reference_outputs(reference, self.vehicle.wheelbase)
-        steer, accel, iterations = _track_batch(np.ascontiguousarray(state, dtype=np.float64), y_ref, u_ref,
-                                                np.diag(self.Q).copy(), np.diag(self.R).copy(), self._params,
-                                                self.config.iterations, self.config.tolerance)
+        steer, accel, iterations = _track_batch(
+            np.ascontiguousarray(state, dtype=np.float64),
+            y_ref,
+            u_ref,
+            np.diag(self.Q).copy(),
+            np.diag(self.R).copy(),
+            self._params,
+            self.config.iterations,
+            self.config.tolerance,
+        )
         throttle = np.where(accel >= 0, accel / self.vehicle.max_accel, accel / self.vehicle.max_decel)
         return Controls(steer, accel, throttle, iterations)
 
@@ -86,8 +98,20 @@ def reference_outputs(reference: np.ndarray, wheelbase: float) -> tuple[np.ndarr
     speed, accel, kappa = reference[..., SPEED], reference[..., ACCEL], reference[..., CURVATURE]
     omega = speed * kappa
     cos, sin = np.cos(heading), np.sin(heading)
-    outputs = np.stack([x, y, heading, speed * cos, speed * sin, omega, accel * cos - speed * omega * sin,
-                        accel * sin + speed * omega * cos, accel * kappa], axis=-1)
+    outputs = np.stack(
+        [
+            x,
+            y,
+            heading,
+            speed * cos,
+            speed * sin,
+            omega,
+            accel * cos - speed * omega * sin,
+            accel * sin + speed * omega * cos,
+            accel * kappa,
+        ],
+        axis=-1,
+    )
     inputs = np.stack([np.arctan(wheelbase * kappa), accel], axis=-1)
     return np.ascontiguousarray(outputs), np.ascontiguousarray(inputs)
 
@@ -108,8 +132,7 @@ def riccati_gains(A, B, C, D, Q, R, horizon: int) -> np.ndarray:
     Ds = np.repeat(D[None], horizon + 1, 0)
     zeros_e = np.zeros((horizon + 1, N_OUTPUT))
     zeros_u = np.zeros((horizon, N_INPUT))
-    K, _ = _backward(As, Bs, Cs, Ds, zeros_e, zeros_u, np.diag(Q).astype(np.float64),
-                     np.diag(R).astype(np.float64))
+    K, _ = _backward(As, Bs, Cs, Ds, zeros_e, zeros_u, np.diag(Q).astype(np.float64), np.diag(R).astype(np.float64))
     return K
 
 
@@ -302,13 +325,23 @@ def _backward_into(A, B, C, D, e, du, q, r, K, k):
         quu_k0 = Quu[0, 0] * kn[0] + Quu[0, 1] * kn[1]
         quu_k1 = Quu[1, 0] * kn[0] + Quu[1, 1] * kn[1]
         for i in range(4):
-            Vz[i] = (Qz[i] + Kn[0, i] * (quu_k0 + Qu[0]) + Kn[1, i] * (quu_k1 + Qu[1])
-                     + Quz[0, i] * kn[0] + Quz[1, i] * kn[1])
+            Vz[i] = (
+                Qz[i]
+                + Kn[0, i] * (quu_k0 + Qu[0])
+                + Kn[1, i] * (quu_k1 + Qu[1])
+                + Quz[0, i] * kn[0]
+                + Quz[1, i] * kn[1]
+            )
             quu_K0 = Quu[0, 0] * Kn[0, i] + Quu[0, 1] * Kn[1, i]
             quu_K1 = Quu[1, 0] * Kn[0, i] + Quu[1, 1] * Kn[1, i]
             for j in range(4):
-                Vzz_new[j, i] = (Qzz[j, i] + Kn[0, j] * (quu_K0 + Quz[0, i]) + Kn[1, j] * (quu_K1 + Quz[1, i])
-                                 + Quz[0, j] * Kn[0, i] + Quz[1, j] * Kn[1, i])
+                Vzz_new[j, i] = (
+                    Qzz[j, i]
+                    + Kn[0, j] * (quu_K0 + Quz[0, i])
+                    + Kn[1, j] * (quu_K1 + Quz[1, i])
+                    + Quz[0, j] * Kn[0, i]
+                    + Quz[1, j] * Kn[1, i]
+                )
         for i in range(4):
             for j in range(4):
                 Vzz[i, j] = 0.5 * (Vzz_new[i, j] + Vzz_new[j, i])

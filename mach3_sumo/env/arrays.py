@@ -101,9 +101,11 @@ class Mach3ArrayEnv:
             sim_config = dataclasses.replace(sim_config, decision_interval=1)
         spare = config.planner.horizon_steps - config.tracker.horizon_steps
         if not end_to_end and sim_config.decision_interval > spare:
-            raise ConfigError(f"decision_interval = {sim_config.decision_interval} steps is longer than a plan "
-                              f"can be tracked ({config.planner.horizon_steps} planned - "
-                              f"{config.tracker.horizon_steps} tracker steps)")
+            raise ConfigError(
+                f"decision_interval = {sim_config.decision_interval} steps is longer than a plan "
+                f"can be tracked ({config.planner.horizon_steps} planned - "
+                f"{config.tracker.horizon_steps} tracker steps)"
+            )
         self._arguments = (config, end_to_end)
         self.config = dataclasses.replace(config, sim=sim_config)
         self.end_to_end = end_to_end
@@ -216,10 +218,19 @@ class Mach3ArrayEnv:
         outcome = interval.outcome
         vehicle = np.where(acted, decision.vehicle, "")
         result = Interval(
-            acted=acted, vehicle=vehicle, macro_action=macro_action.astype(np.float32),
-            reward=interval.reward, global_reward=interval.global_reward, steps=interval.steps, outcome=outcome,
-            terminated=np.isin(outcome, _TERMINAL_CODES), truncated=np.isin(outcome, _TRUNCATION_CODES),
-            final_observation=interval.final_observation, final_state=interval.final_state, records=records)
+            acted=acted,
+            vehicle=vehicle,
+            macro_action=macro_action.astype(np.float32),
+            reward=interval.reward,
+            global_reward=interval.global_reward,
+            steps=interval.steps,
+            outcome=outcome,
+            terminated=np.isin(outcome, _TERMINAL_CODES),
+            truncated=np.isin(outcome, _TRUNCATION_CODES),
+            final_observation=interval.final_observation,
+            final_state=interval.final_state,
+            records=records,
+        )
         return result, self._decision
 
     def close(self) -> None:
@@ -235,8 +246,7 @@ class Mach3ArrayEnv:
     def _checked(self, u, slots: np.ndarray, vehicle: np.ndarray) -> np.ndarray:
         u = np.asarray(u, dtype=np.float64)
         n = self.n_slots
-        if not (u.shape == (n, 2) or (not self.end_to_end and u.ndim == 3 and u.shape[0] == n
-                                      and u.shape[2] == 2)):
+        if not (u.shape == (n, 2) or (not self.end_to_end and u.ndim == 3 and u.shape[0] == n and u.shape[2] == 2)):
             raise ValueError(f"actions must have shape ({n}, 2), one row per slot, not {u.shape}")
         rows = u[slots].reshape(len(slots), -1)
         bad = ~np.isfinite(rows).all(axis=1)
@@ -245,15 +255,20 @@ class Mach3ArrayEnv:
             raise ValueError(f"action of slot {k} (agent {vehicle[k]}) is not finite: {u[k].tolist()}")
         return np.clip(u, self.action_low, 1.0)
 
-    def _step_rewards(self, drove: np.ndarray, prev_s: np.ndarray, prev_d: np.ndarray,
-                      code: np.ndarray) -> np.ndarray:
+    def _step_rewards(self, drove: np.ndarray, prev_s: np.ndarray, prev_d: np.ndarray, code: np.ndarray) -> np.ndarray:
         """Individual rewards of one primitive step for every slot (dense terms only where the AV drove)."""
         sim = self.sim
         ds = np.where(drove, sim.s - prev_s, 0.0)
         kappa = sim.network.paths.curvature_at(sim.route, np.where(drove, 0.5 * (sim.s + prev_s), 0.0))
         progress = lane_progress(ds, sim.d, kappa, self.config.planner.lane_width)
-        return step_rewards(self.config.reward, progress, np.where(drove, sim.speed, 0.0),
-                            np.where(drove, sim.d - prev_d, 0.0), code, sim.vehicle.max_speed)
+        return step_rewards(
+            self.config.reward,
+            progress,
+            np.where(drove, sim.speed, 0.0),
+            np.where(drove, sim.d - prev_d, 0.0),
+            code,
+            sim.vehicle.max_speed,
+        )
 
     def _next_decision(self, continuing) -> Decision:
         """Observe the AVs that decide now. With nobody to decide (every AV ended and the next are still

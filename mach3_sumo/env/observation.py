@@ -116,8 +116,9 @@ class Observer:
         if len(others):
             where = np.minimum(np.searchsorted(others, slots), len(others) - 1)  # others is sorted
             own = np.where(others[where] == slots, where, -1)
-        return lidar_scan(centres[slots], sim.heading[slots], own, centre, heading, half_length, half_width,
-                          N_RAYS, LIDAR_RANGE)
+        return lidar_scan(
+            centres[slots], sim.heading[slots], own, centre, heading, half_length, half_width, N_RAYS, LIDAR_RANGE
+        )
 
 
 STATE_SIZE = 9
@@ -132,9 +133,20 @@ def agent_states(sim: CoSimulation) -> np.ndarray:
     cos, sin = np.cos(sim.heading), np.sin(sim.heading)
     tan = np.tan(sim.steer)
     omega = sim.speed * tan / v.wheelbase
-    state = np.stack([sim.x, sim.y, sim.heading, sim.speed * cos, sim.speed * sin, omega,
-                      sim.accel * cos - sim.speed * omega * sin, sim.accel * sin + sim.speed * omega * cos,
-                      sim.accel * tan / v.wheelbase], axis=1)
+    state = np.stack(
+        [
+            sim.x,
+            sim.y,
+            sim.heading,
+            sim.speed * cos,
+            sim.speed * sin,
+            omega,
+            sim.accel * cos - sim.speed * omega * sin,
+            sim.accel * sin + sim.speed * omega * cos,
+            sim.accel * tan / v.wheelbase,
+        ],
+        axis=1,
+    )
     return state.astype(np.float32)
 
 

@@ -93,12 +93,16 @@ class Mach3ParallelEnv(ParallelEnv):
         if self.slot_mode:
             self.agents = list(self.possible_agents)
             self._slot = {agent: k for k, agent in enumerate(self.agents)}
-            return ({a: decision.observation[k] for a, k in self._slot.items()},
-                    {a: self._slot_info(decision, k) for a, k in self._slot.items()})
+            return (
+                {a: decision.observation[k] for a, k in self._slot.items()},
+                {a: self._slot_info(decision, k) for a, k in self._slot.items()},
+            )
         self._slot = self._av_slots(decision)
         self.agents = list(self._slot)
-        return ({a: decision.observation[k] for a, k in self._slot.items()},
-                {a: {"slot": k} for a, k in self._slot.items()})
+        return (
+            {a: decision.observation[k] for a, k in self._slot.items()},
+            {a: {"slot": k} for a, k in self._slot.items()},
+        )
 
     def step(self, actions: dict):
         u = np.zeros((self.core.n_slots, 2))
@@ -170,12 +174,20 @@ class Mach3ParallelEnv(ParallelEnv):
             rewards[agent] = float(interval.reward[k])
             terminations[agent] = over and drained
             truncations[agent] = over and not drained
-            info = {**self._slot_info(decision, k), "av_ended": False, "global_reward": float(interval.global_reward[k])}
+            info = {
+                **self._slot_info(decision, k),
+                "av_ended": False,
+                "global_reward": float(interval.global_reward[k]),
+            }
             if interval.outcome[k]:
-                info.update(av_ended=True, ended_av=str(interval.vehicle[k]),
-                            outcome=OUTCOME_NAMES[int(interval.outcome[k])],
-                            av_terminated=bool(interval.terminated[k]), av_truncated=bool(interval.truncated[k]),
-                            final_observation=interval.final_observation[k])
+                info.update(
+                    av_ended=True,
+                    ended_av=str(interval.vehicle[k]),
+                    outcome=OUTCOME_NAMES[int(interval.outcome[k])],
+                    av_terminated=bool(interval.terminated[k]),
+                    av_truncated=bool(interval.truncated[k]),
+                    final_observation=interval.final_observation[k],
+                )
             infos[agent] = info
         if over:
             self.agents = []

@@ -46,8 +46,14 @@ def lane_progress(ds: np.ndarray, d: np.ndarray, curvature: np.ndarray, lane_wid
     return ds * (1.0 - curvature * lane_offset)
 
 
-def step_rewards(config: RewardConfig, progress: np.ndarray, speed: np.ndarray, lateral_move: np.ndarray,
-                 outcome: np.ndarray, max_speed: float) -> np.ndarray:
+def step_rewards(
+    config: RewardConfig,
+    progress: np.ndarray,
+    speed: np.ndarray,
+    lateral_move: np.ndarray,
+    outcome: np.ndarray,
+    max_speed: float,
+) -> np.ndarray:
     """Individual rewards r^I of one primitive step.
 
     Args:
@@ -57,8 +63,12 @@ def step_rewards(config: RewardConfig, progress: np.ndarray, speed: np.ndarray, 
         outcome: outcome code of the AVs that ended in the step, 0 for the others.
         max_speed: v_max [m/s].
     """
-    return (config.drive_weight * progress + config.speed_weight * np.abs(speed) / max_speed
-            - config.lateral_weight * np.abs(lateral_move) + terminal_rewards(config)[outcome])
+    return (
+        config.drive_weight * progress
+        + config.speed_weight * np.abs(speed) / max_speed
+        - config.lateral_weight * np.abs(lateral_move)
+        + terminal_rewards(config)[outcome]
+    )
 
 
 def global_step_reward(rewards: np.ndarray, counted: np.ndarray) -> float:

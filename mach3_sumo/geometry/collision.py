@@ -12,13 +12,11 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-
 _ALONG_SIGN = np.array([1.0, 1.0, -1.0, -1.0])[None, :, None]
 _SIDE_SIGN = np.array([1.0, -1.0, -1.0, 1.0])[None, :, None]
 
 
-def box_corners(centre: np.ndarray, heading: np.ndarray, half_length: np.ndarray,
-                half_width: np.ndarray) -> np.ndarray:
+def box_corners(centre: np.ndarray, heading: np.ndarray, half_length: np.ndarray, half_width: np.ndarray) -> np.ndarray:
     """(N, 4, 2) corners [m]: front-left, front-right, rear-right, rear-left."""
     cos, sin = np.cos(heading), np.sin(heading)
     along = np.empty((len(cos), 1, 2))
@@ -28,8 +26,9 @@ def box_corners(centre: np.ndarray, heading: np.ndarray, half_length: np.ndarray
     return centre[:, None, :] + _ALONG_SIGN * along + _SIDE_SIGN * side
 
 
-def boxes_overlap(centre_a, heading_a, half_length_a, half_width_a,
-                  centre_b, heading_b, half_length_b, half_width_b) -> np.ndarray:
+def boxes_overlap(
+    centre_a, heading_a, half_length_a, half_width_a, centre_b, heading_b, half_length_b, half_width_b
+) -> np.ndarray:
     """Element-wise: do box a[k] and box b[k] overlap? (P,) bool. Scalars broadcast.
 
     Separating-axis test on the four box axes. With T the centre offset, u/v a box's along/side unit
@@ -39,14 +38,25 @@ def boxes_overlap(centre_a, heading_a, half_length_a, half_width_a,
     holds (l, w the half length and half width).
     """
     centre_a, centre_b = np.asarray(centre_a, dtype=np.float64), np.asarray(centre_b, dtype=np.float64)
-    parts = np.broadcast_arrays(centre_a[..., 0], centre_a[..., 1], heading_a, half_length_a, half_width_a,
-                                centre_b[..., 0], centre_b[..., 1], heading_b, half_length_b, half_width_b)
+    parts = np.broadcast_arrays(
+        centre_a[..., 0],
+        centre_a[..., 1],
+        heading_a,
+        half_length_a,
+        half_width_a,
+        centre_b[..., 0],
+        centre_b[..., 1],
+        heading_b,
+        half_length_b,
+        half_width_b,
+    )
     flat = [np.array(p, dtype=np.float64).ravel() for p in parts]  # copies: broadcast views are read-only
     return _overlap_many(*flat).reshape(parts[0].shape)
 
 
-def overlapping_pairs(centre: np.ndarray, heading: np.ndarray, half_length: np.ndarray,
-                      half_width: np.ndarray) -> np.ndarray:
+def overlapping_pairs(
+    centre: np.ndarray, heading: np.ndarray, half_length: np.ndarray, half_width: np.ndarray
+) -> np.ndarray:
     """(K, 2) index pairs (i, j) of overlapping boxes among N boxes, each pair once.
 
     Broad phase by sort and sweep along x: after sorting the centres, box i is tested only against the
@@ -54,10 +64,13 @@ def overlapping_pairs(centre: np.ndarray, heading: np.ndarray, half_length: np.n
     candidates).
     """
     centre = np.asarray(centre, dtype=np.float64)
-    return _sweep(np.ascontiguousarray(centre[:, 0]), np.ascontiguousarray(centre[:, 1]),
-                  np.ascontiguousarray(heading, dtype=np.float64),
-                  np.ascontiguousarray(half_length, dtype=np.float64),
-                  np.ascontiguousarray(half_width, dtype=np.float64))
+    return _sweep(
+        np.ascontiguousarray(centre[:, 0]),
+        np.ascontiguousarray(centre[:, 1]),
+        np.ascontiguousarray(heading, dtype=np.float64),
+        np.ascontiguousarray(half_length, dtype=np.float64),
+        np.ascontiguousarray(half_width, dtype=np.float64),
+    )
 
 
 @numba.njit(cache=True)
@@ -66,10 +79,12 @@ def _overlap(ax, ay, ha, la, wa, bx, by, hb, lb, wb) -> bool:
     ca, sa, cb, sb = np.cos(ha), np.sin(ha), np.cos(hb), np.sin(hb)
     c = abs(ca * cb + sa * sb)
     s = abs(sa * cb - ca * sb)
-    return (abs(tx * ca + ty * sa) < la + lb * c + wb * s
-            and abs(ty * ca - tx * sa) < wa + lb * s + wb * c
-            and abs(tx * cb + ty * sb) < lb + la * c + wa * s
-            and abs(ty * cb - tx * sb) < wb + la * s + wa * c)
+    return (
+        abs(tx * ca + ty * sa) < la + lb * c + wb * s
+        and abs(ty * ca - tx * sa) < wa + lb * s + wb * c
+        and abs(tx * cb + ty * sb) < lb + la * c + wa * s
+        and abs(ty * cb - tx * sb) < wb + la * s + wa * c
+    )
 
 
 @numba.njit(cache=True)
@@ -97,8 +112,18 @@ def _sweep(x, y, heading, half_length, half_width):
             j = order[b]
             if x[j] - x[i] > radius:
                 break
-            if abs(y[j] - y[i]) <= radius and _overlap(x[i], y[i], heading[i], half_length[i], half_width[i],
-                                                       x[j], y[j], heading[j], half_length[j], half_width[j]):
+            if abs(y[j] - y[i]) <= radius and _overlap(
+                x[i],
+                y[i],
+                heading[i],
+                half_length[i],
+                half_width[i],
+                x[j],
+                y[j],
+                heading[j],
+                half_length[j],
+                half_width[j],
+            ):
                 found.append((i, j))
     pairs = np.empty((len(found), 2), dtype=np.int64)
     for k in range(len(found)):

@@ -43,7 +43,7 @@ class PathSet:
     def __init__(self, polylines: Sequence[np.ndarray], curvature: Sequence[np.ndarray] | None = None):
         if curvature is not None:
             polylines = [np.asarray(p, dtype=np.float64) for p in polylines]
-            if any(len(np.atleast_1d(k)) != len(p) for k, p in zip(curvature, polylines)):
+            if any(len(np.atleast_1d(k)) != len(p) for k, p in zip(curvature, polylines, strict=True)):
                 raise ValueError("curvature needs one value per point")
             if any(np.any(np.linalg.norm(np.diff(p, axis=0), axis=1) <= 1e-6) for p in polylines):
                 raise ValueError("points with curvature must be distinct")
@@ -80,9 +80,18 @@ class PathSet:
         index = np.arange(n_seg_max)[None, :]
         low = np.where(index == 0, -np.inf, 0.0)
         high = np.where(index >= (self.n_segments - 1)[:, None], np.inf, self.seg_len)
-        self._table = np.stack([self.points[:, :-1, 0], self.points[:, :-1, 1], self.tangent[..., 0],
-                                self.tangent[..., 1], self.seg_start[:, :-1], np.broadcast_to(low, high.shape),
-                                high], axis=-1).reshape(count * n_seg_max, 7)
+        self._table = np.stack(
+            [
+                self.points[:, :-1, 0],
+                self.points[:, :-1, 1],
+                self.tangent[..., 0],
+                self.tangent[..., 1],
+                self.seg_start[:, :-1],
+                np.broadcast_to(low, high.shape),
+                high,
+            ],
+            axis=-1,
+        ).reshape(count * n_seg_max, 7)
 
     def __len__(self) -> int:
         return len(self.n_segments)
@@ -91,8 +100,9 @@ class PathSet:
         """The (M, 2) points of one path [m], without padding."""
         return self.points[path, : self.n_segments[path] + 1]
 
-    def to_frenet(self, path: np.ndarray, xy: np.ndarray, hint: np.ndarray | None = None,
-                  window: int = 16) -> FrenetPoint:
+    def to_frenet(
+        self, path: np.ndarray, xy: np.ndarray, hint: np.ndarray | None = None, window: int = 16
+    ) -> FrenetPoint:
         """Project points onto their paths.
 
         Args:
@@ -112,23 +122,44 @@ class PathSet:
             first, window = np.zeros(len(path), dtype=np.int64), n_seg_max
         else:
             first = np.asarray(hint, dtype=np.int64) - 2
-        s, d, segment = _project(self._table, n_seg_max, self.n_segments, path,
-                                 np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]), first, window)
+        s, d, segment = _project(
+            self._table,
+            n_seg_max,
+            self.n_segments,
+            path,
+            np.ascontiguousarray(xy[:, 0]),
+            np.ascontiguousarray(xy[:, 1]),
+            first,
+            window,
+        )
         return FrenetPoint(s, d, segment)
 
-    def project(self, path: np.ndarray, x: np.ndarray, y: np.ndarray, hint: np.ndarray,
-                window: int = 16) -> FrenetPoint:
+    def project(
+        self, path: np.ndarray, x: np.ndarray, y: np.ndarray, hint: np.ndarray, window: int = 16
+    ) -> FrenetPoint:
         """`to_frenet` for points given as contiguous float64 x and y arrays [m], with a segment hint (the
         co-simulation's per-step call, without the copies)."""
         first = np.asarray(hint, dtype=np.int64) - 2
-        s, d, segment = _project(self._table, self.seg_len.shape[1], self.n_segments,
-                                 np.ascontiguousarray(path, dtype=np.int64), x, y, first, window)
+        s, d, segment = _project(
+            self._table,
+            self.seg_len.shape[1],
+            self.n_segments,
+            np.ascontiguousarray(path, dtype=np.int64),
+            x,
+            y,
+            first,
+            window,
+        )
         return FrenetPoint(s, d, segment)
 
     def segment_at(self, path: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Index of the segment that holds arc length s on each path (clamped to the ends)."""
-        return _segment_at(self.seg_start, self.n_segments, np.ascontiguousarray(path, dtype=np.int64),
-                           np.ascontiguousarray(s, dtype=np.float64))
+        return _segment_at(
+            self.seg_start,
+            self.n_segments,
+            np.ascontiguousarray(path, dtype=np.int64),
+            np.ascontiguousarray(s, dtype=np.float64),
+        )
 
     def curvature_at(self, path: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Curvature of the path at arc length s [1/m], linear between points, held beyond the ends."""
@@ -206,8 +237,9 @@ def _segment_at(seg_start, n_segments, path, s):
     return out
 
 
-def smooth_polyline(points: np.ndarray, spacing: float = 0.25, rms: float = 0.01,
-                    knot_spacing: float = 0.5) -> tuple[np.ndarray, np.ndarray]:
+def smooth_polyline(
+    points: np.ndarray, spacing: float = 0.25, rms: float = 0.01, knot_spacing: float = 0.5
+) -> tuple[np.ndarray, np.ndarray]:
     """A dense, curvature-continuous version of a polyline.
 
     The polyline is resampled every `knot_spacing` m, fitted with a quintic smoothing spline whose

@@ -12,15 +12,30 @@ import numba
 import numpy as np
 
 
-def lidar_scan(ego_centre: np.ndarray, ego_heading: np.ndarray, ego_index: np.ndarray, centre: np.ndarray,
-               heading: np.ndarray, half_length: np.ndarray, half_width: np.ndarray, n_rays: int = 72,
-               max_range: float = 50.0) -> np.ndarray:
+def lidar_scan(
+    ego_centre: np.ndarray,
+    ego_heading: np.ndarray,
+    ego_index: np.ndarray,
+    centre: np.ndarray,
+    heading: np.ndarray,
+    half_length: np.ndarray,
+    half_width: np.ndarray,
+    n_rays: int = 72,
+    max_range: float = 50.0,
+) -> np.ndarray:
     """(M, n_rays) hit distances [m] for M egos among K boxes; `ego_index` (M,) is each ego's own row in
     the boxes (skipped), -1 if it has none."""
-    return _scan(np.ascontiguousarray(ego_centre, dtype=np.float64), np.ascontiguousarray(ego_heading, dtype=np.float64),
-                 np.ascontiguousarray(ego_index, dtype=np.int64), np.ascontiguousarray(centre, dtype=np.float64),
-                 np.ascontiguousarray(heading, dtype=np.float64), np.ascontiguousarray(half_length, dtype=np.float64),
-                 np.ascontiguousarray(half_width, dtype=np.float64), n_rays, max_range)
+    return _scan(
+        np.ascontiguousarray(ego_centre, dtype=np.float64),
+        np.ascontiguousarray(ego_heading, dtype=np.float64),
+        np.ascontiguousarray(ego_index, dtype=np.int64),
+        np.ascontiguousarray(centre, dtype=np.float64),
+        np.ascontiguousarray(heading, dtype=np.float64),
+        np.ascontiguousarray(half_length, dtype=np.float64),
+        np.ascontiguousarray(half_width, dtype=np.float64),
+        n_rays,
+        max_range,
+    )
 
 
 @numba.njit(cache=True)

@@ -65,8 +65,16 @@ class FrenetState(NamedTuple):
     d_ddot: np.ndarray
 
 
-def frenet_state(paths: PathSet, path: np.ndarray, s: np.ndarray, d: np.ndarray, heading: np.ndarray,
-                 speed: np.ndarray, accel: np.ndarray, curvature: np.ndarray | None = None) -> FrenetState:
+def frenet_state(
+    paths: PathSet,
+    path: np.ndarray,
+    s: np.ndarray,
+    d: np.ndarray,
+    heading: np.ndarray,
+    speed: np.ndarray,
+    accel: np.ndarray,
+    curvature: np.ndarray | None = None,
+) -> FrenetState:
     """Frenet state from the Cartesian state of the rear axle: with dtheta the heading relative to the
     path and kappa_r the path's curvature,
         s' = v cos(dtheta) / (1 - kappa_r d),  d' = v sin(dtheta),  s'' = a cos(dtheta),
@@ -98,9 +106,15 @@ class LatticePlanner:
         config, vehicle, step_length: lattice, limits and sampling step [s].
     """
 
-    def __init__(self, paths: PathSet, corridor: tuple[np.ndarray, np.ndarray], corridor_spacing: float,
-                 config: PlannerConfig = PlannerConfig(), vehicle: VehicleConfig = VehicleConfig(),
-                 step_length: float = 0.1):
+    def __init__(
+        self,
+        paths: PathSet,
+        corridor: tuple[np.ndarray, np.ndarray],
+        corridor_spacing: float,
+        config: PlannerConfig = PlannerConfig(),
+        vehicle: VehicleConfig = VehicleConfig(),
+        step_length: float = 0.1,
+    ):
         self.paths = paths
         self.config = config
         self.vehicle = vehicle
@@ -109,9 +123,18 @@ class LatticePlanner:
         self.corridor_hi = np.ascontiguousarray(corridor[1])
         self.corridor_spacing = corridor_spacing
         self.times = np.linspace(config.t_min, config.t_max, config.n_terminal_times)
-        self._limits = np.array([vehicle.max_speed, vehicle.max_accel, vehicle.max_decel,
-                                 np.tan(vehicle.max_steer) / vehicle.wheelbase, 0.5 * vehicle.width,
-                                 vehicle.rear_to_front, step_length, vehicle.rear_overhang])
+        self._limits = np.array(
+            [
+                vehicle.max_speed,
+                vehicle.max_accel,
+                vehicle.max_decel,
+                np.tan(vehicle.max_steer) / vehicle.wheelbase,
+                0.5 * vehicle.width,
+                vehicle.rear_to_front,
+                step_length,
+                vehicle.rear_overhang,
+            ]
+        )
 
     @property
     def n_candidates(self) -> int:
@@ -120,19 +143,40 @@ class LatticePlanner:
     def plan(self, path: np.ndarray, state: FrenetState, d_target: np.ndarray, v_target: np.ndarray) -> Plan:
         """Plan for each AV; see the module docstring."""
         valid, traj, cost, candidate = _plan_batch(
-            *self._geometry(), self.corridor_lo, self.corridor_hi, self.corridor_spacing,
-            np.ascontiguousarray(path, dtype=np.int64), *(_f64(a) for a in state), _f64(d_target), _f64(v_target),
-            self.times, self.config.n_terminal_positions, self.config.horizon_steps, self._limits)
+            *self._geometry(),
+            self.corridor_lo,
+            self.corridor_hi,
+            self.corridor_spacing,
+            np.ascontiguousarray(path, dtype=np.int64),
+            *(_f64(a) for a in state),
+            _f64(d_target),
+            _f64(v_target),
+            self.times,
+            self.config.n_terminal_positions,
+            self.config.horizon_steps,
+            self._limits,
+        )
         return Plan(valid, traj, cost, candidate)
 
-    def evaluate_all(self, path: np.ndarray, state: FrenetState, d_target: np.ndarray,
-                     v_target: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def evaluate_all(
+        self, path: np.ndarray, state: FrenetState, d_target: np.ndarray, v_target: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Cost and feasibility of every candidate of every AV, (N, candidates) each: the exhaustive
         version of what `plan` does lazily (for tests and benchmarks)."""
         costs, feasible = _evaluate_all(
-            *self._geometry(), self.corridor_lo, self.corridor_hi, self.corridor_spacing,
-            np.ascontiguousarray(path, dtype=np.int64), *(_f64(a) for a in state), _f64(d_target), _f64(v_target),
-            self.times, self.config.n_terminal_positions, self.config.horizon_steps, self._limits)
+            *self._geometry(),
+            self.corridor_lo,
+            self.corridor_hi,
+            self.corridor_spacing,
+            np.ascontiguousarray(path, dtype=np.int64),
+            *(_f64(a) for a in state),
+            _f64(d_target),
+            _f64(v_target),
+            self.times,
+            self.config.n_terminal_positions,
+            self.config.horizon_steps,
+            self._limits,
+        )
         return costs, feasible
 
     def _geometry(self):
@@ -211,10 +255,19 @@ def _corridor(lo_row, hi_row, spacing, s):
 
 
 @numba.njit(cache=True)
-def _feasible(lon, lat, T, s0, s_end, v_f, d_f, H, limits, seg_start, seg_len, curvature, n_seg,
-              lo_row, hi_row, spacing):
+def _feasible(
+    lon, lat, T, s0, s_end, v_f, d_f, H, limits, seg_start, seg_len, curvature, n_seg, lo_row, hi_row, spacing
+):
     v_max, a_max, decel_max, kappa_max, half_width, reach, dt, rear_overhang = (
-        limits[0], limits[1], limits[2], limits[3], limits[4], limits[5], limits[6], limits[7])
+        limits[0],
+        limits[1],
+        limits[2],
+        limits[3],
+        limits[4],
+        limits[5],
+        limits[6],
+        limits[7],
+    )
     eps = 1e-6
     for n in range(1, H + 1):  # the start sample is the AV's current state
         s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, n * dt, s_end, v_f, d_f)
@@ -226,7 +279,7 @@ def _feasible(lon, lat, T, s0, s_end, v_f, d_f, H, limits, seg_start, seg_len, c
         speed2 = sd * sd + dd * dd
         if speed2 > LOW_SPEED * LOW_SPEED:
             # curvature of the (s, d) curve plus the path's own, to first order in kappa_ref d
-            kappa = (sd * ddd - dd * sdd) / speed2 ** 1.5 + kappa_ref / max(1.0 - kappa_ref * d, 0.1)
+            kappa = (sd * ddd - dd * sdd) / speed2**1.5 + kappa_ref / max(1.0 - kappa_ref * d, 0.1)
             if abs(kappa) > kappa_max:
                 return False
             relative = np.arctan2(dd, sd)
@@ -280,8 +333,30 @@ def _candidates(s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, dt):
 
 
 @numba.njit(cache=True)
-def _plan_batch(points, tangent, seg_start, n_segments, curvature, seg_len, corridor_lo, corridor_hi, spacing,
-                path, s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, limits):
+def _plan_batch(
+    points,
+    tangent,
+    seg_start,
+    n_segments,
+    curvature,
+    seg_len,
+    corridor_lo,
+    corridor_hi,
+    spacing,
+    path,
+    s0,
+    v0,
+    a0,
+    d0,
+    dd0,
+    ddd0,
+    d_f,
+    v_f,
+    times,
+    n_pos,
+    H,
+    limits,
+):
     n = len(path)
     dt = limits[6]
     valid = np.zeros(n, dtype=np.bool_)
@@ -290,25 +365,80 @@ def _plan_batch(points, tangent, seg_start, n_segments, curvature, seg_len, corr
     best = np.full(n, -1, dtype=np.int64)
     for i in range(n):
         p = path[i]
-        lon, lat, T_of, s_end, cost = _candidates(s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i],
-                                                  times, n_pos, H, dt)
+        lon, lat, T_of, s_end, cost = _candidates(
+            s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i], times, n_pos, H, dt
+        )
         order = np.argsort(cost, kind="mergesort")  # stable: ties go to the lower index, as argmin
         for c in order:
             j = c // n_pos
-            if _feasible(lon[c], lat[j], T_of[c], s0[i], s_end[c], v_f[i], d_f[i], H, limits, seg_start[p],
-                         seg_len[p], curvature[p], n_segments[p], corridor_lo[p], corridor_hi[p], spacing):
+            if _feasible(
+                lon[c],
+                lat[j],
+                T_of[c],
+                s0[i],
+                s_end[c],
+                v_f[i],
+                d_f[i],
+                H,
+                limits,
+                seg_start[p],
+                seg_len[p],
+                curvature[p],
+                n_segments[p],
+                corridor_lo[p],
+                corridor_hi[p],
+                spacing,
+            ):
                 valid[i] = True
                 best[i] = c
                 best_cost[i] = cost[c]
-                _fill(traj[i], lon[c], lat[j], T_of[c], s0[i], s_end[c], v_f[i], d_f[i], H, dt, points[p],
-                      tangent[p], seg_start[p], seg_len[p], curvature[p], n_segments[p])
+                _fill(
+                    traj[i],
+                    lon[c],
+                    lat[j],
+                    T_of[c],
+                    s0[i],
+                    s_end[c],
+                    v_f[i],
+                    d_f[i],
+                    H,
+                    dt,
+                    points[p],
+                    tangent[p],
+                    seg_start[p],
+                    seg_len[p],
+                    curvature[p],
+                    n_segments[p],
+                )
                 break
     return valid, traj, best_cost, best
 
 
 @numba.njit(cache=True)
-def _evaluate_all(points, tangent, seg_start, n_segments, curvature, seg_len, corridor_lo, corridor_hi, spacing,
-                  path, s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, limits):
+def _evaluate_all(
+    points,
+    tangent,
+    seg_start,
+    n_segments,
+    curvature,
+    seg_len,
+    corridor_lo,
+    corridor_hi,
+    spacing,
+    path,
+    s0,
+    v0,
+    a0,
+    d0,
+    dd0,
+    ddd0,
+    d_f,
+    v_f,
+    times,
+    n_pos,
+    H,
+    limits,
+):
     n = len(path)
     dt = limits[6]
     count = len(times) * n_pos
@@ -316,13 +446,29 @@ def _evaluate_all(points, tangent, seg_start, n_segments, curvature, seg_len, co
     feasible = np.zeros((n, count), dtype=np.bool_)
     for i in range(n):
         p = path[i]
-        lon, lat, T_of, s_end, cost = _candidates(s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i],
-                                                  times, n_pos, H, dt)
+        lon, lat, T_of, s_end, cost = _candidates(
+            s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i], times, n_pos, H, dt
+        )
         costs[i] = cost
         for c in range(count):
-            feasible[i, c] = _feasible(lon[c], lat[c // n_pos], T_of[c], s0[i], s_end[c], v_f[i], d_f[i], H,
-                                       limits, seg_start[p], seg_len[p], curvature[p], n_segments[p],
-                                       corridor_lo[p], corridor_hi[p], spacing)
+            feasible[i, c] = _feasible(
+                lon[c],
+                lat[c // n_pos],
+                T_of[c],
+                s0[i],
+                s_end[c],
+                v_f[i],
+                d_f[i],
+                H,
+                limits,
+                seg_start[p],
+                seg_len[p],
+                curvature[p],
+                n_segments[p],
+                corridor_lo[p],
+                corridor_hi[p],
+                spacing,
+            )
     return costs, feasible
 
 
@@ -351,8 +497,7 @@ def _fill(out, lon, lat, T, s0, s_end, v_f, d_f, H, dt, points, tangent, seg_sta
         out[n, 2] = (np.arctan2(ty, tx) + relative + np.pi) % (2.0 * np.pi) - np.pi
         out[n, 3] = np.sqrt((sd * scale) ** 2 + dd * dd)
         out[n, 4] = sdd * np.cos(relative) + ddd * np.sin(relative)
-        out[n, 5] = ((sd * ddd - dd * sdd) / speed2 ** 1.5 if speed2 > LOW_SPEED * LOW_SPEED else 0.0) \
-            + kappa_ref / scale
+        out[n, 5] = ((sd * ddd - dd * sdd) / speed2**1.5 if speed2 > LOW_SPEED * LOW_SPEED else 0.0) + kappa_ref / scale
         out[n, 6] = s0 + s
         out[n, 7] = d
         out[n, 8] = sd

@@ -64,13 +64,31 @@ def is_hierarchical(policy) -> bool:
 def _register_scripted() -> None:
     from . import scripted
 
-    register(PolicyEntry("yield", "keep the lane, queue behind leaders, give way at junctions first come first "
-                                  "served (best of the scripted HLLs)", lambda _: scripted.YieldHLL()))
+    register(
+        PolicyEntry(
+            "yield",
+            "keep the lane, queue behind leaders, give way at junctions first come first "
+            "served (best of the scripted HLLs)",
+            lambda _: scripted.YieldHLL(),
+        )
+    )
     register(PolicyEntry("cruise", "keep the lane at v_max", lambda _: scripted.CruiseHLL()))
-    register(PolicyEntry("sumo", "SUMO's own car-following and lane-change models drive the AVs",
-                         lambda _: scripted.SumoPolicy(), hierarchical=False))
-    register(PolicyEntry("track", "pure pursuit along the reference path at v_max, blind to others",
-                         lambda _: scripted.TrackPolicy(), hierarchical=False))
+    register(
+        PolicyEntry(
+            "sumo",
+            "SUMO's own car-following and lane-change models drive the AVs",
+            lambda _: scripted.SumoPolicy(),
+            hierarchical=False,
+        )
+    )
+    register(
+        PolicyEntry(
+            "track",
+            "pure pursuit along the reference path at v_max, blind to others",
+            lambda _: scripted.TrackPolicy(),
+            hierarchical=False,
+        )
+    )
 
 
 _register_scripted()

@@ -97,8 +97,16 @@ class YieldHLL:
 
     name = "yield"
 
-    def __init__(self, gap: float = 6.0, headway: float = 1.2, horizon: float = 3.0, clearance: float = 4.0,
-                 probe_speed: float = 4.0, leader_angle: float = 100.0, standing_speed: float = 0.5):
+    def __init__(
+        self,
+        gap: float = 6.0,
+        headway: float = 1.2,
+        horizon: float = 3.0,
+        clearance: float = 4.0,
+        probe_speed: float = 4.0,
+        leader_angle: float = 100.0,
+        standing_speed: float = 0.5,
+    ):
         self.gap = gap
         """Distance kept to a vehicle ahead beyond one length at standstill [m]."""
         self.headway = headway
@@ -143,8 +151,13 @@ class YieldHLL:
         # leaders: queueing behind each other locked AVs that had both entered the junction.
         along = np.cos(heading[None] - sim.heading[slots, None]) > np.cos(np.radians(self.leader_angle))
         standing = speed < self.standing_speed
-        crossing_inside = (~along & (ego_key[:, None] == 0) & (key[None] == 0)
-                           & standing[np.searchsorted(active, slots)][:, None] & standing[None])
+        crossing_inside = (
+            ~along
+            & (ego_key[:, None] == 0)
+            & (key[None] == 0)
+            & standing[np.searchsorted(active, slots)][:, None]
+            & standing[None]
+        )
         blocked = np.any(~same & ~crossing_inside & (ahead > 0) & (ahead < limit) & (np.abs(beside) < 2.0), axis=1)
         # junction conflicts, first come first served
         probe = np.maximum(speed, self.probe_speed)

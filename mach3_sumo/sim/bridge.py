@@ -17,9 +17,8 @@ import shutil
 from pathlib import Path
 from typing import Sequence
 
-import numpy as np
-
 import libsumo
+import numpy as np
 import traci
 import traci.constants as tc
 
@@ -35,13 +34,20 @@ MOVE_MATCH_THRESHOLD = 100.0
 _POSE_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION)
 
 CO_SIMULATION_OPTIONS = (
-    "--time-to-teleport", "-1",
-    "--collision.action", "warn",
-    "--collision.check-junctions", "true",
-    "--collision.mingap-factor", "0",
-    "--no-step-log", "true",
-    "--no-warnings", "true",
-    "--duration-log.disable", "true",
+    "--time-to-teleport",
+    "-1",
+    "--collision.action",
+    "warn",
+    "--collision.check-junctions",
+    "true",
+    "--collision.mingap-factor",
+    "0",
+    "--no-step-log",
+    "true",
+    "--no-warnings",
+    "true",
+    "--duration-log.disable",
+    "true",
 )
 
 
@@ -100,12 +106,21 @@ class SumoBridge:
         """Vehicles that left the simulation during the last step (or were removed since)."""
 
     # -- life cycle -------------------------------------------------------------------------------------
-    def start(self, net_file: str | Path, route_files: Sequence[str | Path], seed: int,
-              step_length: float = 0.1) -> None:
+    def start(
+        self, net_file: str | Path, route_files: Sequence[str | Path], seed: int, step_length: float = 0.1
+    ) -> None:
         """Start SUMO on a network, or reload the running one (much cheaper than a restart)."""
-        options = ["--net-file", str(net_file), "--route-files", ",".join(str(f) for f in route_files),
-                   "--step-length", repr(float(step_length)), "--seed", str(int(seed)),
-                   *CO_SIMULATION_OPTIONS]
+        options = [
+            "--net-file",
+            str(net_file),
+            "--route-files",
+            ",".join(str(f) for f in route_files),
+            "--step-length",
+            repr(float(step_length)),
+            "--seed",
+            str(int(seed)),
+            *CO_SIMULATION_OPTIONS,
+        ]
         if self.gui:
             options += ["--start", "--quit-on-end"]
         global _libsumo_owner
@@ -115,8 +130,10 @@ class SumoBridge:
                 self.api.load(options)
             elif self.backend == "libsumo":
                 if _libsumo_owner is not None:
-                    raise BridgeError("libsumo runs one simulation per process and one is running here: "
-                                      "close it, use backend='traci', or use another process")
+                    raise BridgeError(
+                        "libsumo runs one simulation per process and one is running here: "
+                        "close it, use backend='traci', or use another process"
+                    )
                 self.api.start([sumo_binary("sumo"), *options])
                 _libsumo_owner = self
                 self._running = True
@@ -175,12 +192,14 @@ class SumoBridge:
         return self.api.simulation.getTime()
 
     # -- vehicles ---------------------------------------------------------------------------------------
-    def add_vehicle(self, vehicle_id: str, route_id: str, type_id: str, lane: int | str, pos: float | str,
-                    speed: float | str) -> None:
+    def add_vehicle(
+        self, vehicle_id: str, route_id: str, type_id: str, lane: int | str, pos: float | str, speed: float | str
+    ) -> None:
         """Queue a vehicle for insertion; SUMO inserts it when there is room (it shows in `departed`)."""
         try:
-            self.api.vehicle.add(vehicle_id, route_id, typeID=type_id, departLane=str(lane),
-                                 departPos=str(pos), departSpeed=str(speed))
+            self.api.vehicle.add(
+                vehicle_id, route_id, typeID=type_id, departLane=str(lane), departPos=str(pos), departSpeed=str(speed)
+            )
         except _SUMO_ERRORS as error:
             raise self._refused(f"to add vehicle {vehicle_id}", error) from None
 
@@ -194,15 +213,22 @@ class SumoBridge:
         except _SUMO_ERRORS as error:
             raise self._refused(f"to remove vehicle {vehicle_id}", error) from None
 
-    def move_to_xy(self, vehicle_ids: Sequence[str], edge_ids: Sequence[str], lane_indices: np.ndarray,
-                   front_xy: np.ndarray, angle_deg: np.ndarray) -> None:
+    def move_to_xy(
+        self,
+        vehicle_ids: Sequence[str],
+        edge_ids: Sequence[str],
+        lane_indices: np.ndarray,
+        front_xy: np.ndarray,
+        angle_deg: np.ndarray,
+    ) -> None:
         """Place vehicles for the next step: front bumper at `front_xy` [m], heading `angle_deg`
         [deg, 0 = north, clockwise]; the edge and lane are map-matching hints."""
         move = self.api.vehicle.moveToXY
         vid = ""
         try:
-            for vid, edge, lane, (x, y), angle in zip(vehicle_ids, edge_ids, lane_indices.tolist(),
-                                                      front_xy.tolist(), angle_deg.tolist()):
+            for vid, edge, lane, (x, y), angle in zip(
+                vehicle_ids, edge_ids, lane_indices.tolist(), front_xy.tolist(), angle_deg.tolist(), strict=True
+            ):
                 move(vid, edge, lane, x, y, angle, MOVE_KEEP_ROUTE, MOVE_MATCH_THRESHOLD)
         except _SUMO_ERRORS as error:
             raise self._refused(f"to move vehicle {vid}", error) from None
@@ -220,8 +246,10 @@ class SumoBridge:
         """Subscribed vehicles -> (front x [m], front y [m], angle [deg, north clockwise], speed [m/s],
         acceleration [m/s^2])."""
         results = self.api.vehicle.getAllSubscriptionResults()
-        return {vid: (*r[tc.VAR_POSITION], r[tc.VAR_ANGLE], r[tc.VAR_SPEED], r[tc.VAR_ACCELERATION])
-                for vid, r in results.items()}
+        return {
+            vid: (*r[tc.VAR_POSITION], r[tc.VAR_ANGLE], r[tc.VAR_SPEED], r[tc.VAR_ACCELERATION])
+            for vid, r in results.items()
+        }
 
     def pose(self, vehicle_id: str) -> tuple[float, float, float, float]:
         """(front x [m], front y [m], angle [deg, north clockwise], speed [m/s]) of one vehicle."""
@@ -258,4 +286,3 @@ class SumoBridge:
     def remaining_vehicles(self) -> int:
         """Vehicles running or still to be inserted (SUMO's getMinExpectedNumber)."""
         return self.api.simulation.getMinExpectedNumber()
-

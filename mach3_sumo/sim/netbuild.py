@@ -31,8 +31,9 @@ def build_network(name: str, net_dir: Path, route_dir: Path) -> tuple[Path, Path
     with tempfile.TemporaryDirectory(prefix="mach3-netbuild-") as tmp:
         for suffix in (".nod.xml", ".edg.xml", ".netccfg"):
             shutil.copy(sources / f"{name}{suffix}", tmp)
-        result = subprocess.run([sumo_binary("netconvert"), "-c", f"{name}.netccfg"], cwd=tmp,
-                                capture_output=True, text=True)
+        result = subprocess.run(
+            [sumo_binary("netconvert"), "-c", f"{name}.netccfg"], cwd=tmp, capture_output=True, text=True
+        )
         if result.returncode != 0:
             message = (result.stderr or result.stdout).strip().splitlines()
             raise BridgeError(f"netconvert failed on {name}: {message[-1] if message else result.returncode}")

@@ -9,6 +9,7 @@ import os
 import xml.etree.ElementTree as ElementTree
 from dataclasses import dataclass
 from functools import cached_property
+from itertools import pairwise
 from pathlib import Path
 
 import numba
@@ -106,20 +107,25 @@ class Network:
             edges, lanes, turn = found
             shapes = [np.asarray(self.net.getLane(lane).getShape(), dtype=np.float64) for lane in lanes]
             lane_start = np.concatenate([[0.0], np.cumsum([_poly_length(s) for s in shapes])[:-1]])
-            polyline = np.concatenate([shapes[0]] + [s[1:] if np.allclose(s[0], prev[-1]) else s
-                                                     for prev, s in zip(shapes, shapes[1:])])
-            self.routes.append(Route(
-                id=f"r_{entry.getID()}_{exit_.getID()}",
-                edges=tuple(e.getID() for e in edges),
-                lanes=tuple(lanes),
-                lane_start=tuple(float(x) for x in lane_start),
-                entry_lane=self.net.getLane(lanes[0]).getIndex(),
-                turn=turn,
-            ))
+            polyline = np.concatenate(
+                [shapes[0]] + [s[1:] if np.allclose(s[0], prev[-1]) else s for prev, s in pairwise(shapes)]
+            )
+            self.routes.append(
+                Route(
+                    id=f"r_{entry.getID()}_{exit_.getID()}",
+                    edges=tuple(e.getID() for e in edges),
+                    lanes=tuple(lanes),
+                    lane_start=tuple(float(x) for x in lane_start),
+                    entry_lane=self.net.getLane(lanes[0]).getIndex(),
+                    turn=turn,
+                )
+            )
             polylines.append(polyline)
         if not self.routes:
-            raise NetworkError(f"{self.path}: no connected entry->exit route for passenger cars "
-                               "(needs fringe edges in and out, and connections between them)")
+            raise NetworkError(
+                f"{self.path}: no connected entry->exit route for passenger cars "
+                "(needs fringe edges in and out, and connections between them)"
+            )
         smoothed = [smooth_polyline(p) for p in polylines]
         self.paths = PathSet([p for p, _ in smoothed], [k for _, k in smoothed])
         """Reference paths, one per route: the lane centrelines, smoothed to continuous curvature."""

@@ -34,7 +34,7 @@ def av_routes_xml(network: Network, vehicle: VehicleConfig) -> str:
         f'emergencyDecel="{vehicle.max_decel}" minGap="{MIN_GAP}" color="0,160,255"/>',
     ]
     for route in network.routes:
-        lines.append(f'    <route id={quoteattr(route.id)} edges={quoteattr(" ".join(route.edges))}/>')
+        lines.append(f"    <route id={quoteattr(route.id)} edges={quoteattr(' '.join(route.edges))}/>")
     lines.append("</routes>")
     return "\n".join(lines) + "\n"
 
@@ -55,7 +55,8 @@ def background_xml(network: Network, veh_per_hour: float) -> str:
             lines.append(
                 f'    <flow id={quoteattr("bg_" + route.id)} type="{BACKGROUND_TYPE}" route={quoteattr(route.id)} '
                 f'begin="0" end="{FLOW_END:g}" vehsPerHour="{rate:.6g}" departLane="best" '
-                f'departPos="base" departSpeed="max"/>')
+                f'departPos="base" departSpeed="max"/>'
+            )
     lines.append("</routes>")
     return "\n".join(lines) + "\n"
 
@@ -65,8 +66,11 @@ def route_files(network: Network, vehicle: VehicleConfig, background: float, wor
     written to `workdir`; plus background flows when `background` > 0 [veh/h per entry]."""
     demand = av_routes_xml(network, vehicle)
     shipped = data_dir("routes") / f"{network.name}.rou.xml"
-    if network.path.resolve() == (data_dir("networks") / f"{network.name}.net.xml").resolve() \
-            and shipped.exists() and shipped.read_text() == demand:
+    if (
+        network.path.resolve() == (data_dir("networks") / f"{network.name}.net.xml").resolve()
+        and shipped.exists()
+        and shipped.read_text() == demand
+    ):
         files = [shipped]
     else:
         files = [workdir / f"{network.name}.rou.xml"]
@@ -120,8 +124,9 @@ class Demand:
     def reset_placements(self, count: int, rng: np.random.Generator) -> list[Placement]:
         """`count` placements: distinct slots first, the rest queued at the entries."""
         chosen = rng.permutation(len(self.slots))[: min(count, len(self.slots))]
-        placements = [Placement(int(rng.choice(self.slot_routes[k])), self.slots[k][0], self.slots[k][1], 0.0)
-                      for k in chosen]
+        placements = [
+            Placement(int(rng.choice(self.slot_routes[k])), self.slots[k][0], self.slots[k][1], 0.0) for k in chosen
+        ]
         placements += [self.reinsertion(rng) for _ in range(count - len(placements))]
         return placements
 

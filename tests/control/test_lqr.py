@@ -21,6 +21,7 @@ def test_time_invariant_gains_converge_to_dlqr():
     A, B, C, D = linearise(np.array([0.0, 0.0, 0.3, 8.0]), np.array([0.0, 0.0]), tracker._params)
     Q, R = tracker.Q, tracker.R
     gains = riccati_gains(A, B, C, D, Q, R, horizon=400)
+
     def sym(m):  # products like C'QC are symmetric up to rounding; dlqr insists on exactly
         return 0.5 * (m + m.T)
 
@@ -99,5 +100,4 @@ def test_tracker_equals_a_textbook_numpy_solve_of_the_same_problem():
     for offset in (0.0, 0.2, -0.5):
         start = state + np.array([0.0, offset, 0.0, 0.0])
         ours = tracker.track(start[None], reference[None])
-        np.testing.assert_allclose(_numpy_track(tracker, start, reference), [ours.steer[0], ours.accel[0]],
-                                   atol=1e-10)
+        np.testing.assert_allclose(_numpy_track(tracker, start, reference), [ours.steer[0], ours.accel[0]], atol=1e-10)

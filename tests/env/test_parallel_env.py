@@ -26,8 +26,9 @@ def test_parallel_api(net, agent_ids):
 @pytest.mark.parametrize("net", ["roundabout", "intersection"])
 def test_parallel_seed(net):
     # two environments at once: libsumo allows one simulation per process, so these use TraCI
-    parallel_seed_test(lambda: Mach3ParallelEnv(SimConfig(net=net, horizon=120, agents=8, backend="traci")),
-                       num_cycles=20)
+    parallel_seed_test(
+        lambda: Mach3ParallelEnv(SimConfig(net=net, horizon=120, agents=8, backend="traci")), num_cycles=20
+    )
 
 
 def test_end_to_end_mode_passes_the_api_test():
@@ -97,9 +98,16 @@ def test_pettingzoo_and_the_array_interface_give_the_same_numbers():
             for k in decision.mask.nonzero()[0]:
                 u[k] = speed_up(decision.observation[k])
             interval, decision = arrays.step(u)
-            expected.append({str(interval.vehicle[k]): (interval.reward[k], interval.global_reward[k],
-                                                        interval.final_observation[k])
-                             for k in interval.acted.nonzero()[0]})
+            expected.append(
+                {
+                    str(interval.vehicle[k]): (
+                        interval.reward[k],
+                        interval.global_reward[k],
+                        interval.final_observation[k],
+                    )
+                    for k in interval.acted.nonzero()[0]
+                }
+            )
     finally:
         arrays.close()
     env = Mach3ParallelEnv(config)
@@ -157,10 +165,12 @@ def test_slot_mode_through_supersuits_vector_wrapper():
     """SuperSuit's vector env (the CleanRL PPO route) runs the slot mode to the end of an episode; the
     last AVs' `av_ended` survives the automatic reset that SuperSuit merges into the last step's infos."""
     supersuit = pytest.importorskip("supersuit")
-    env = Mach3ParallelEnv(SimConfig(net="intersection", horizon=40, agents=4, max_episode_steps=1500),
-                           agent_ids="slot")
-    vec = supersuit.concat_vec_envs_v1(supersuit.pettingzoo_env_to_vec_env_v1(env), 1, num_cpus=0,
-                                       base_class="gymnasium")
+    env = Mach3ParallelEnv(
+        SimConfig(net="intersection", horizon=40, agents=4, max_episode_steps=1500), agent_ids="slot"
+    )
+    vec = supersuit.concat_vec_envs_v1(
+        supersuit.pettingzoo_env_to_vec_env_v1(env), 1, num_cpus=0, base_class="gymnasium"
+    )
     try:
         obs, infos = vec.reset(seed=0)
         assert obs.shape == (4, OBSERVATION_SIZE)

@@ -13,7 +13,9 @@ def test_one_interval_of_each_outcome_by_hand():
     """Four AVs in one primitive step: 0.8 m along the lane at 8.3 m/s with a 0.1 m lateral move, ending
     by success, collision, off-road and a plain step; and a WR at the decision (it did not drive)."""
     config = RewardConfig()
-    codes = np.array([OUTCOME_CODES[o] for o in ("success", "collision", "offroad")] + [0, OUTCOME_CODES["no_trajectory"]])
+    codes = np.array(
+        [OUTCOME_CODES[o] for o in ("success", "collision", "offroad")] + [0, OUTCOME_CODES["no_trajectory"]]
+    )
     progress = np.array([0.8, 0.8, 0.8, 0.8, 0.0])
     speed = np.array([8.3, 8.3, 8.3, 8.3, 0.0])
     lateral = np.array([0.1, -0.1, 0.1, 0.0, 0.0])
@@ -32,8 +34,9 @@ def test_timeouts_and_cuts_pay_no_terminal_reward():
 
 def test_reward_weights_come_from_the_config():
     config = RewardConfig(drive_weight=1.0, speed_weight=0.0, lateral_weight=2.0, success=3.0)
-    rewards = step_rewards(config, np.array([0.5]), np.array([8.3]), np.array([0.25]),
-                           np.array([OUTCOME_CODES["success"]]), max_speed=8.3)
+    rewards = step_rewards(
+        config, np.array([0.5]), np.array([8.3]), np.array([0.25]), np.array([OUTCOME_CODES["success"]]), max_speed=8.3
+    )
     assert rewards[0] == pytest.approx(1.0 * 0.5 - 2.0 * 0.25 + 3.0)
 
 

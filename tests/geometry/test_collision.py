@@ -12,8 +12,9 @@ L, W = 2.25, 0.925  # half length, half width of an AV [m]
 
 
 def overlap(ca, ha, cb, hb) -> bool:
-    return bool(boxes_overlap(np.array([ca], float), np.array([ha]), L, W, np.array([cb], float),
-                              np.array([hb]), L, W)[0])
+    return bool(
+        boxes_overlap(np.array([ca], float), np.array([ha]), L, W, np.array([cb], float), np.array([hb]), L, W)[0]
+    )
 
 
 def test_nose_to_tail_touching_is_not_a_collision_but_any_overlap_is():
@@ -63,8 +64,9 @@ def test_pairs_match_a_brute_force_over_all_pairs(count):
     half_width = rng.uniform(0.8, 1.2, count)
     found = {tuple(sorted(p)) for p in overlapping_pairs(centre, heading, half_length, half_width).tolist()}
     i, j = np.triu_indices(count, 1)
-    hit = boxes_overlap(centre[i], heading[i], half_length[i], half_width[i],
-                        centre[j], heading[j], half_length[j], half_width[j])
-    assert found == {(a, b) for a, b in zip(i[hit].tolist(), j[hit].tolist())}
+    hit = boxes_overlap(
+        centre[i], heading[i], half_length[i], half_width[i], centre[j], heading[j], half_length[j], half_width[j]
+    )
+    assert found == {(a, b) for a, b in zip(i[hit].tolist(), j[hit].tolist(), strict=True)}
     if count == 300:
         assert len(found) > 10  # the test exercises real overlaps

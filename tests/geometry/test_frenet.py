@@ -90,5 +90,6 @@ def test_smoothing_keeps_a_polyline_circle_and_recovers_its_curvature():
 
 def test_segment_at_finds_the_segment_holding_s():
     paths = PathSet([np.array([[0.0, 0.0], [1.0, 0.0], [3.0, 0.0], [6.0, 0.0]])])
-    np.testing.assert_array_equal(paths.segment_at(np.zeros(6, int), np.array([-1.0, 0.0, 0.99, 1.0, 2.9, 9.0])),
-                                  [0, 0, 0, 1, 1, 2])
+    np.testing.assert_array_equal(
+        paths.segment_at(np.zeros(6, int), np.array([-1.0, 0.0, 0.99, 1.0, 2.9, 9.0])), [0, 0, 0, 1, 1, 2]
+    )

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from mach3_sumo.planning.lattice import D, D_DOT, S, S_DOT, SPEED, FrenetState, LatticePlanner
+from mach3_sumo.planning.lattice import D_DOT, S_DOT, SPEED, D, FrenetState, LatticePlanner, S
 
 
 @pytest.fixture(scope="module")
@@ -14,8 +14,14 @@ def planner(network):
 
 
 def states(n, rng, s=(10.0, 120.0), v=(0.0, 8.3), d=(-0.5, 0.5)):
-    return FrenetState(rng.uniform(*s, n), rng.uniform(*v, n), rng.uniform(-1, 1, n), rng.uniform(*d, n),
-                       rng.uniform(-0.5, 0.5, n), np.zeros(n))
+    return FrenetState(
+        rng.uniform(*s, n),
+        rng.uniform(*v, n),
+        rng.uniform(-1, 1, n),
+        rng.uniform(*d, n),
+        rng.uniform(-0.5, 0.5, n),
+        np.zeros(n),
+    )
 
 
 def test_chosen_trajectory_is_the_brute_force_argmin_over_the_feasible_lattice(planner, network):
@@ -55,8 +61,12 @@ def test_a_lane_beyond_the_road_edge_has_no_valid_trajectory(planner, network):
     # every bundled route's entry edge has its reference lane plus one more lane on one side only
     for i, route in enumerate(network.routes):
         missing = -3.5 if route.entry_lane == 0 else 3.5
-        plan = planner.plan(np.array([i, i]), FrenetState(*(np.array([x, x]) for x in (20.0, 8.0, 0.0, 0.0, 0.0, 0.0))),
-                            np.array([missing, -missing]), np.array([8.0, 8.0]))
+        plan = planner.plan(
+            np.array([i, i]),
+            FrenetState(*(np.array([x, x]) for x in (20.0, 8.0, 0.0, 0.0, 0.0, 0.0))),
+            np.array([missing, -missing]),
+            np.array([8.0, 8.0]),
+        )
         assert not plan.valid[0], route.id
         assert plan.valid[1], route.id  # the lane that exists is reachable
 
@@ -102,6 +112,7 @@ def test_frenet_state_of_a_car_on_a_circular_path():
     _, heading = paths.to_cartesian(np.array([0]), s, np.zeros(1))
     along = frenet_state(paths, np.array([0]), s, np.zeros(1), heading, np.array([v]), np.zeros(1))
     assert along.s_dot[0] == pytest.approx(v, rel=1e-3) and abs(along.d_dot[0]) < 1e-2
-    straight = frenet_state(paths, np.array([0]), s, np.zeros(1), heading, np.array([v]), np.zeros(1),
-                            curvature=np.zeros(1))
-    assert straight.d_ddot[0] == pytest.approx(-v**2 / radius, rel=0.02)
+    straight = frenet_state(
+        paths, np.array([0]), s, np.zeros(1), heading, np.array([v]), np.zeros(1), curvature=np.zeros(1)
+    )
+    assert straight.d_ddot[0] == pytest.approx(-(v**2) / radius, rel=0.02)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from itertools import pairwise
 
 import numpy as np
 import pytest
@@ -30,14 +31,13 @@ def test_every_entry_reaches_every_other_exit_and_no_u_turns(network):
 def test_reference_lanes_are_connected_end_to_end(network):
     for route in network.routes:
         lanes = [network.net.getLane(lane_id) for lane_id in route.lanes]
-        for a, b in zip(lanes, lanes[1:]):
+        for a, b in pairwise(lanes):
             successors = {c.getViaLaneID() or c.getToLane().getID() for c in a.getOutgoing()}
             assert b.getID() in successors, (route.id, a.getID(), b.getID())
             assert np.allclose(a.getShape()[-1], b.getShape()[0], atol=1e-6)
         # the (smoothed) path is as long as its lanes' polylines, less a little corner cutting
         index = network.route_index[route.id]
-        polyline_length = sum(np.sum(np.linalg.norm(np.diff(np.array(la.getShape()), axis=0), axis=1))
-                              for la in lanes)
+        polyline_length = sum(np.sum(np.linalg.norm(np.diff(np.array(la.getShape()), axis=0), axis=1)) for la in lanes)
         assert polyline_length - 0.2 < network.paths.length[index] <= polyline_length + 1e-9
 
 
@@ -127,12 +127,34 @@ def test_bundled_networks_ship_with_an_installed_package(tmp_path):
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[2]
-    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--no-build-isolation",
-                    "--target", str(tmp_path / "site"), str(root)], check=True, capture_output=True)
-    probe = ("from mach3_sumo.sim.network import Network, resolve_net, data_dir; "
-             "n = Network(resolve_net('roundabout')); print(len(n.routes), data_dir('routes'))")
-    out = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, capture_output=True, text=True,
-                         env={"PYTHONPATH": str(tmp_path / "site"), "PATH": os.environ["PATH"]}, check=True)
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "install",
+            "--quiet",
+            "--no-deps",
+            "--no-build-isolation",
+            "--target",
+            str(tmp_path / "site"),
+            str(root),
+        ],
+        check=True,
+        capture_output=True,
+    )
+    probe = (
+        "from mach3_sumo.sim.network import Network, resolve_net, data_dir; "
+        "n = Network(resolve_net('roundabout')); print(len(n.routes), data_dir('routes'))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", probe],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        env={"PYTHONPATH": str(tmp_path / "site"), "PATH": os.environ["PATH"]},
+        check=True,
+    )
     count, routes = out.stdout.split()
     assert count == "12"
     assert routes.startswith(str(tmp_path / "site")) and (Path(routes) / "roundabout.rou.xml").exists()
