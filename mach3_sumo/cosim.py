@@ -34,13 +34,14 @@ from .config import ConfigError, SimConfig
 from .geometry.collision import _sweep
 from .kpi import VehicleRecord
 from .sim.bridge import SumoBridge
-from .sim.network import ROAD_BORDER, ROAD_CELL, ROAD_INSIDE, Network, resolve_net
+from .sim.network import ROAD_BORDER, ROAD_INSIDE, Network, resolve_net, road_kind
 from .sim.traffic import AV_TYPE, Demand, Placement, route_files
-from .vehicle import advance, from_sumo_angle, offset_along, to_sumo_angle, wrap_angle
+from .vehicle import advance, from_sumo_angle, offset_along, wrap_angle
 
 PARK_XY = (1e6, 1e6)
 """Where inactive slots wait, far outside any network [m]."""
 _CHECK_OUTCOMES = {1: "collision", 2: "offroad", 3: "success", 4: "timeout"}
+_NO_BACKGROUND = np.zeros((0, 5))
 
 
 class CoSimulation:
@@ -80,15 +81,32 @@ class CoSimulation:
         self.active = np.zeros(n, dtype=bool)
         self.vehicle_id = np.full(n, "", dtype=object)
         self.route = np.zeros(n, dtype=np.int64)
-        self.x, self.y, self.heading, self.speed = (np.zeros(n) for _ in range(4))
-        self.steer, self.accel = np.zeros(n), np.zeros(n)
-        """Last applied steering [rad] and realised acceleration [m/s^2]."""
+        self._pose = np.zeros((4, n))
+        self.x, self.y, self.heading, self.speed = self._pose  # rows of one block, updated in place
+        """Rear-axle x, y [m], heading [rad] and speed [m/s] per slot."""
+        self._controls = np.zeros((5, n))
+        self.steer, self.accel, self._sum_steer_rate, self._sum_accel, self._sum_jerk = self._controls
+        """Last applied steering [rad] and realised acceleration [m/s^2]; the comfort KPI sums of
+        |steering rate| [rad/s], |acceleration| [m/s^2] and |jerk| [m/s^3] (rows of one block, in place)."""
         self.s, self.d = np.zeros(n), np.zeros(n)
         """Frenet coordinates of the rear axle on the AV's reference path [m]."""
         self.segment = np.zeros(n, dtype=np.int64)
         self.entry_step = np.zeros(n, dtype=np.int64)
         self.steps = np.zeros(n, dtype=np.int64)
-        self._sum_steer_rate, self._sum_accel, self._sum_jerk = np.zeros(n), np.zeros(n), np.zeros(n)
+        v = self.vehicle
+        self._drive_params = np.array(
+            [config.step_length, v.wheelbase, v.max_speed, v.max_accel, v.max_decel, v.max_steer, v.rear_to_front]
+        )
+        """dt [s], wheelbase [m], max speed [m/s], max accel and decel [m/s^2], max steer [rad], rear axle to
+        front bumper [m]: the drive kernel's constants."""
+        self._road = self.network.road_area(config.offroad_tolerance)
+        """Drivable area grown by the off-road tolerance, and its road grid."""
+        grid = self._road[1]
+        self._check_params = np.array(
+            [v.rear_to_centre, 0.5 * v.length, 0.5 * v.width, config.av_max_steps, grid.x0, grid.y0]
+        )
+        """Rear axle to box centre, half length, half width [m], per-AV step limit [steps], road-grid origin
+        x, y [m]: the check kernel's constants."""
         self.background: dict[str, tuple[float, float]] = {}
         """Background vehicle id -> (half length, half width) [m]."""
         self.background_pose = np.zeros((0, 4))
@@ -231,47 +249,29 @@ class CoSimulation:
     def _drive(self, active: np.ndarray, steer: np.ndarray, accel: np.ndarray) -> None:
         """Our vehicle model moves the AVs (one compiled pass: model, control records, moveToXY's inputs);
         SUMO is told where they are."""
-        v = self.vehicle
-        idx, lane, front = _drive_kernel(
-            self.x,
-            self.y,
-            self.heading,
-            self.speed,
+        idx, lane, sumo_lane, front, angle = _drive_kernel(
+            self._pose,
             np.ascontiguousarray(steer, dtype=np.float64),
             np.ascontiguousarray(accel, dtype=np.float64),
             active,
-            self.config.step_length,
-            v.wheelbase,
-            v.max_speed,
-            v.max_accel,
-            v.max_decel,
-            v.max_steer,
-            self.steer,
-            self.accel,
+            self._drive_params,
+            self._controls,
             self.steps,
-            self._sum_steer_rate,
-            self._sum_accel,
-            self._sum_jerk,
             self.s,
             self.route,
             self.network.lane_start,
-            v.rear_to_front,
+            self.network.hint_lane,
         )
-        route = self.route[idx]
         # The lane under the front bumper hints moveToXY's map matching onto the route.
-        self.bridge.move_to_xy(
-            self.vehicle_id[idx].tolist(),
-            self.network.hint_edge[route, lane].tolist(),
-            self.network.hint_lane[route, lane],
-            front,
-            to_sumo_angle(self.heading[idx]),
-        )
+        edge = self.network.hint_edge[self.route[idx], lane].tolist()
+        self.bridge.move_to_xy(self.vehicle_id[idx].tolist(), edge, sumo_lane, front, angle)
 
     def _record_controls(self, active, steer, accel, prev_steer, prev_accel) -> None:
         """Store the applied controls of the active slots and add them to the comfort KPI sums."""
         dt = self.config.step_length
-        self.steer = np.where(active, steer, self.steer)
-        self.accel = np.where(active, accel, self.accel)
+        prev_steer, prev_accel = np.array(prev_steer), np.array(prev_accel)  # they may be our own rows
+        self.steer[:] = np.where(active, steer, self.steer)
+        self.accel[:] = np.where(active, accel, self.accel)
         self.steps += active
         has_prev = active & (self.steps >= 2)
         self._sum_accel += np.where(active, np.abs(accel), 0.0)
@@ -350,42 +350,43 @@ class CoSimulation:
         active = self.active
         if not active.any():
             return
-        v = self.vehicle
         n = len(active)
-        area, grid = self.network.road_area(self.config.offroad_tolerance)
-        bg = self.background_pose
-        bg_half = np.array(list(self.background.values())).reshape(-1, 2)
-        partner, corners, kinds = _check_kernel(
-            self.x,
-            self.y,
-            self.heading,
+        area, grid = self._road
+        if self.background:  # rows: centre x, y [m], heading [rad], half length, half width [m]
+            background = np.column_stack([self.background_pose[:, :3], np.array(list(self.background.values()))])
+        else:
+            background = _NO_BACKGROUND
+        partner, corners, kinds, code, border_corners = _check_kernel(
+            self._pose,
             active,
-            v.rear_to_centre,
-            0.5 * v.length,
-            0.5 * v.width,
-            np.ascontiguousarray(bg[:, 0]),
-            np.ascontiguousarray(bg[:, 1]),
-            np.ascontiguousarray(bg[:, 2]),
-            np.ascontiguousarray(bg_half[:, 0]),
-            np.ascontiguousarray(bg_half[:, 1]),
+            self._check_params,
+            background,
             grid.kinds,
-            grid.x0,
-            grid.y0,
-            1.0 / ROAD_CELL,
+            grid.fine_index,
+            grid.fine,
+            self.s,
+            self._success_s,
+            self.route,
+            self.steps,
         )
-        border = kinds == ROAD_BORDER
-        on_road = kinds == ROAD_INSIDE
-        if border.any():  # the few corners near the road's edge get shapely's exact answer
+        if border_corners:  # the few corners near the road's edge get shapely's exact answer
+            border = kinds == ROAD_BORDER
+            on_road = kinds == ROAD_INSIDE
             points = corners[border]
             on_road[border] = shapely.contains_xy(area, points[:, 0], points[:, 1])
-        on_road = on_road.all(axis=1)
-        collided = partner >= 0
+            code = _outcome_codes(
+                partner >= 0,
+                on_road.all(axis=1),
+                active,
+                self.s,
+                self._success_s,
+                self.route,
+                self.steps,
+                self.config.av_max_steps,
+            )
         reports = self.bridge.collisions()
         if reports:
             self.sumo_collision_reports += sum(a in self._slot_of or b in self._slot_of for a, b in reports)
-        code = _outcome_codes(
-            collided, on_road, active, self.s, self._success_s, self.route, self.steps, self.config.av_max_steps
-        )
         ended = np.flatnonzero(code)
         hit = {int(k): self._vehicle_at(int(partner[k]), n) for k in ended if code[k] == 1}
         for k in ended.tolist():
@@ -516,42 +517,26 @@ def _read_only(array: np.ndarray) -> np.ndarray:
 
 
 @numba.njit(cache=True)
-def _drive_kernel(
-    x,
-    y,
-    heading,
-    speed,
-    steer,
-    accel,
-    active,
-    dt,
-    wheelbase,
-    max_speed,
-    max_accel,
-    max_decel,
-    max_steer,
-    steer_state,
-    accel_state,
-    steps,
-    sum_steer_rate,
-    sum_accel,
-    sum_jerk,
-    s,
-    route,
-    lane_start,
-    rear_to_front,
-):
+def _drive_kernel(pose, steer, accel, active, params, controls, steps, s, route, lane_start, hint_lane):
     """One step of every slot's kinematic bicycle (inputs clipped; inactive slots get no acceleration), in
     place; for the active slots, the applied controls and the comfort KPI sums (`_record_controls`), the
-    route lane under the front bumper (from `s` before the step) and the front-bumper position after it.
-    Returns (active slots, their lane index on the route, (M, 2) front bumpers)."""
+    route lane under the front bumper (from `s` before the step), its SUMO lane index, and the front-bumper
+    position and SUMO angle after the step (`vehicle.to_sumo_angle`). Returns (active slots, their lane on
+    the route, SUMO lane index, (M, 2) front bumpers [m], SUMO angles [deg])."""
+    x, y, heading, speed = pose[0], pose[1], pose[2], pose[3]
+    steer_state, accel_state = controls[0], controls[1]
+    sum_steer_rate, sum_accel, sum_jerk = controls[2], controls[3], controls[4]
+    dt, wheelbase, max_speed, max_accel = params[0], params[1], params[2], params[3]
+    max_decel, max_steer, rear_to_front = params[4], params[5], params[6]
     n = len(x)
     count = 0
     for i in range(n):
         count += active[i]
     idx = np.empty(count, dtype=np.int64)
     lane = np.empty(count, dtype=np.int64)
+    sumo_lane = np.empty(count, dtype=np.int64)
     front = np.empty((count, 2))
+    angle = np.empty(count)
     j = 0
     for i in range(n):
         delta = min(max(steer[i], -max_steer), max_steer)
@@ -572,11 +557,12 @@ def _drive_kernel(
         k = -1
         for start in lane_start[route[i]]:
             k += start <= ahead
-        idx[j], lane[j] = i, k
+        idx[j], lane[j], sumo_lane[j] = i, k, hint_lane[route[i], k]
         front[j, 0] = x[i] + rear_to_front * np.cos(heading[i])
         front[j, 1] = y[i] + rear_to_front * np.sin(heading[i])
+        angle[j] = (90.0 - heading[i] * (180.0 / np.pi)) % 360.0
         j += 1
-    return idx, lane, front
+    return idx, lane, sumo_lane, front, angle
 
 
 @numba.njit(cache=True)
@@ -599,29 +585,18 @@ def _outcome_codes(collided, on_road, active, s, success_s, route, steps, max_st
 
 
 @numba.njit(cache=True)
-def _check_kernel(
-    x,
-    y,
-    heading,
-    active,
-    rear_to_centre,
-    half_length,
-    half_width,
-    bg_x,
-    bg_y,
-    bg_heading,
-    bg_half_length,
-    bg_half_width,
-    kinds,
-    x0,
-    y0,
-    inverse_cell,
-):
+def _check_kernel(pose, active, params, background, kinds, fine_index, fine, s, success_s, route, steps):
     """Our collision and off-road checks in one compiled pass. Boxes: every slot's body (centre
     `rear_to_centre` ahead of the rear axle; parked slots are far away), then the background vehicles.
-    Returns, per box, the index of a box it overlaps (-1 if none; `geometry.collision` sort and sweep),
-    and for the active slots the four corners (as `box_corners`) with the kind of road-grid cell under each
-    (`sim.network`; 0 for inactive slots)."""
+    Returns, per box, the index of a box it overlaps (-1 if none; `geometry.collision` sort and sweep);
+    for the active slots the four corners (as `box_corners`) with the kind of road-grid cell under each
+    (`sim.network`; 0 for inactive slots); the outcome codes (`_outcome_codes`) if the corners in border
+    cells were off the road, and the number of such corners (then the caller decides them exactly)."""
+    x, y, heading = pose[0], pose[1], pose[2]
+    rear_to_centre, half_length, half_width, max_steps = params[0], params[1], params[2], params[3]
+    x0, y0 = params[4], params[5]
+    bg_x, bg_y, bg_heading = background[:, 0], background[:, 1], background[:, 2]
+    bg_half_length, bg_half_width = background[:, 3], background[:, 4]
     n, m = len(x), len(bg_x)
     cx, cy = np.empty(n + m), np.empty(n + m)
     box_heading, box_length, box_width = np.empty(n + m), np.empty(n + m), np.empty(n + m)
@@ -640,7 +615,6 @@ def _check_kernel(
         partner[pairs[k, 1]] = pairs[k, 0]
     corners = np.zeros((n, 4, 2))
     cell = np.zeros((n, 4), dtype=np.int8)
-    rows, columns = kinds.shape
     along_sign = (1.0, 1.0, -1.0, -1.0)
     side_sign = (1.0, -1.0, -1.0, 1.0)
     for i in range(n):
@@ -653,8 +627,12 @@ def _check_kernel(
             px = cx[i] + along_sign[c] * along_x + side_sign[c] * side_x
             py = cy[i] + along_sign[c] * along_y + side_sign[c] * side_y
             corners[i, c, 0], corners[i, c, 1] = px, py
-            column = np.floor((px - x0) * inverse_cell)
-            row = np.floor((py - y0) * inverse_cell)
-            if 0 <= column < columns and 0 <= row < rows:
-                cell[i, c] = kinds[int(row), int(column)]
-    return partner, corners, cell
+            cell[i, c] = road_kind(kinds, fine_index, fine, x0, y0, px, py)
+    on_road = np.ones(n, dtype=np.bool_)
+    border_corners = 0
+    for i in range(n):
+        for c in range(4):
+            on_road[i] &= cell[i, c] == ROAD_INSIDE
+            border_corners += cell[i, c] == ROAD_BORDER
+    code = _outcome_codes(partner >= 0, on_road, active, s, success_s, route, steps, max_steps)
+    return partner, corners, cell, code, border_corners

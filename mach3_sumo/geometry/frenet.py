@@ -205,17 +205,18 @@ def _project(table, n_seg_max, n_segments, path, x, y, first, window):
         best = np.inf
         for w in range(window):
             c = min(max(first[i] + w, 0), last)
-            row = table[path[i] * n_seg_max + c]
-            rel_x = x[i] - row[0]
-            rel_y = y[i] - row[1]
-            along = min(max(rel_x * row[2] + rel_y * row[3], row[5]), row[6])
-            gap_x = rel_x - along * row[2]
-            gap_y = rel_y - along * row[3]
+            k = path[i] * n_seg_max + c
+            start_x, start_y, tangent_x, tangent_y = table[k, 0], table[k, 1], table[k, 2], table[k, 3]
+            rel_x = x[i] - start_x
+            rel_y = y[i] - start_y
+            along = min(max(rel_x * tangent_x + rel_y * tangent_y, table[k, 5]), table[k, 6])
+            gap_x = rel_x - along * tangent_x
+            gap_y = rel_y - along * tangent_y
             dist2 = gap_x * gap_x + gap_y * gap_y
             if dist2 < best:
                 best = dist2
-                s_out[i] = row[4] + along
-                d_out[i] = row[2] * rel_y - row[3] * rel_x
+                s_out[i] = table[k, 4] + along
+                d_out[i] = tangent_x * rel_y - tangent_y * rel_x
                 seg_out[i] = c
     return s_out, d_out, seg_out
 

@@ -26,6 +26,10 @@ FALLBACK_AGENTS = 30
 """AVs kept active on a user's network when --agents is not given."""
 ROAD_CELL = 1.0
 """Cell size of the grid that answers most on-road queries without shapely [m]."""
+ROAD_SUBCELLS = 4
+"""Finer cells per side of a border cell."""
+ROAD_MARGIN = 1e-6
+"""Margin around each cell when it is classified [m] (covers the rounding of a point into a cell)."""
 ROAD_OUTSIDE, ROAD_INSIDE, ROAD_BORDER = 0, 1, 2
 """Kinds of road-grid cell: wholly outside the drivable area, within its interior, on its border."""
 
@@ -231,66 +235,99 @@ class Network:
     def on_road(self, xy: np.ndarray, tolerance: float = 0.0) -> np.ndarray:
         """True for each (…, 2) point [m] that lies on the drivable area grown by `tolerance` [m].
 
-        Exact (shapely's contains): a grid of ROAD_CELL cells, each wholly inside the area's interior,
-        wholly outside it, or on its border, answers every point in the first two kinds; only points in
-        border cells are handed to shapely."""
+        Exact (shapely's contains): the `RoadGrid` answers every point in a cell wholly inside the area's
+        interior or wholly outside it; only points in cells on its border are handed to shapely."""
         area, grid = self.road_area(tolerance)
         xy = np.asarray(xy, dtype=np.float64)
         flat = xy.reshape(-1, 2)
         px, py = np.ascontiguousarray(flat[:, 0]), np.ascontiguousarray(flat[:, 1])
-        cells = _cell_kinds(grid.kinds, grid.x0, grid.y0, 1.0 / ROAD_CELL, px, py)
+        cells = _cell_kinds(grid.kinds, grid.fine_index, grid.fine, grid.x0, grid.y0, px, py)
         inside = cells == ROAD_INSIDE
         border = np.flatnonzero(cells == ROAD_BORDER)
         if len(border):
             inside[border] = shapely.contains_xy(area, px[border], py[border])
         return inside.reshape(xy.shape[:-1])
 
-    def road_area(self, tolerance: float) -> tuple[shapely.Geometry, "_RoadGrid"]:
+    def road_area(self, tolerance: float) -> tuple[shapely.Geometry, RoadGrid]:
         """The drivable area grown by `tolerance` [m] (prepared) and its cell grid, made once each."""
         cache = self.__dict__.setdefault("_area_cache", {})
         if tolerance not in cache:
             area = self.drivable if tolerance == 0 else shapely.buffer(self.drivable, tolerance)
             shapely.prepare(area)
-            cache[tolerance] = (area, _RoadGrid.of(area))
+            cache[tolerance] = (area, RoadGrid.of(area))
         return cache[tolerance]
 
 
 @dataclass(frozen=True)
-class _RoadGrid:
-    """Square cells over an area's bounds, each ROAD_INSIDE (within its interior), ROAD_OUTSIDE or
-    ROAD_BORDER."""
+class RoadGrid:
+    """Square cells of ROAD_CELL over an area's bounds, each ROAD_INSIDE (within the area's interior),
+    ROAD_OUTSIDE (apart from it) or ROAD_BORDER; a border cell is split once more into ROAD_SUBCELLS x
+    ROAD_SUBCELLS cells of the same three kinds. Each cell is classified with a margin of ROAD_MARGIN
+    around it, so a point rounded into a neighbouring cell still gets a true answer."""
 
     kinds: np.ndarray
     """(rows, columns) int8, row = y."""
+    fine_index: np.ndarray
+    """(rows, columns) int64: a border cell's index into `fine` (-1 for the others)."""
+    fine: np.ndarray
+    """(border cells, ROAD_SUBCELLS, ROAD_SUBCELLS) int8 kinds of the finer cells."""
     x0: float
     y0: float
 
     @staticmethod
-    def of(area: shapely.Geometry) -> "_RoadGrid":
+    def of(area: shapely.Geometry) -> "RoadGrid":
         x_min, y_min, x_max, y_max = area.bounds
         x0, y0 = x_min - ROAD_CELL, y_min - ROAD_CELL
         columns = int(np.ceil((x_max - x0) / ROAD_CELL)) + 1
         rows = int(np.ceil((y_max - y0) / ROAD_CELL)) + 1
         gx, gy = np.meshgrid(x0 + ROAD_CELL * np.arange(columns), y0 + ROAD_CELL * np.arange(rows))
-        cells = shapely.box(gx, gy, gx + ROAD_CELL, gy + ROAD_CELL)
-        kinds = np.full((rows, columns), ROAD_BORDER, dtype=np.int8)
-        kinds[shapely.contains_properly(area, cells)] = ROAD_INSIDE
-        kinds[~shapely.intersects(area, cells)] = ROAD_OUTSIDE
-        return _RoadGrid(kinds, float(x0), float(y0))
+        kinds = _classify(area, gx, gy, ROAD_CELL)
+        border_rows, border_columns = np.nonzero(kinds == ROAD_BORDER)
+        fine_index = np.full(kinds.shape, -1, dtype=np.int64)
+        fine_index[border_rows, border_columns] = np.arange(len(border_rows))
+        sub = ROAD_CELL / ROAD_SUBCELLS
+        offset = sub * np.arange(ROAD_SUBCELLS)
+        fx = gx[border_rows, border_columns][:, None, None] + offset[None, None, :]
+        fy = gy[border_rows, border_columns][:, None, None] + offset[None, :, None]
+        fx, fy = np.broadcast_arrays(fx, fy)
+        fine = _classify(area, fx, fy, sub) if len(border_rows) else np.zeros((0, ROAD_SUBCELLS, ROAD_SUBCELLS))
+        return RoadGrid(kinds, fine_index, fine.astype(np.int8), float(x0), float(y0))
+
+
+def _classify(area: shapely.Geometry, x: np.ndarray, y: np.ndarray, size: float) -> np.ndarray:
+    """Kinds of the square cells with lower-left corners (x, y) [m] and side `size` [m], grown by
+    ROAD_MARGIN."""
+    cells = shapely.box(x - ROAD_MARGIN, y - ROAD_MARGIN, x + size + ROAD_MARGIN, y + size + ROAD_MARGIN)
+    kinds = np.full(x.shape, ROAD_BORDER, dtype=np.int8)
+    kinds[shapely.contains_properly(area, cells)] = ROAD_INSIDE
+    kinds[~shapely.intersects(area, cells)] = ROAD_OUTSIDE
+    return kinds
 
 
 @numba.njit(cache=True)
-def _cell_kinds(kinds, x0, y0, inverse_cell, px, py):
-    """Kind of the grid cell under each point (ROAD_OUTSIDE beyond the grid)."""
-    rows, columns = kinds.shape
+def road_kind(kinds, fine_index, fine, x0, y0, px, py):
+    """Kind of the road-grid cell (the finer one inside a border cell) under point (px, py) [m]."""
+    u = (px - x0) / ROAD_CELL
+    v = (py - y0) / ROAD_CELL
+    if not (u >= 0.0 and v >= 0.0):  # also NaN
+        return ROAD_OUTSIDE
+    column, row = int(u), int(v)  # truncation is the floor here
+    if column >= kinds.shape[1] or row >= kinds.shape[0]:
+        return ROAD_OUTSIDE
+    kind = kinds[row, column]
+    if kind != ROAD_BORDER:
+        return kind
+    sub_column = min(int((u - column) * ROAD_SUBCELLS), ROAD_SUBCELLS - 1)
+    sub_row = min(int((v - row) * ROAD_SUBCELLS), ROAD_SUBCELLS - 1)
+    return fine[fine_index[row, column], sub_row, sub_column]
+
+
+@numba.njit(cache=True)
+def _cell_kinds(kinds, fine_index, fine, x0, y0, px, py):
+    """`road_kind` of each point."""
     out = np.empty(len(px), dtype=np.int8)
     for i in range(len(px)):
-        column = np.floor((px[i] - x0) * inverse_cell)
-        row = np.floor((py[i] - y0) * inverse_cell)
-        if 0 <= column < columns and 0 <= row < rows:
-            out[i] = kinds[int(row), int(column)]
-        else:
-            out[i] = ROAD_OUTSIDE
+        out[i] = road_kind(kinds, fine_index, fine, x0, y0, px[i], py[i])
     return out
 
 
