@@ -303,3 +303,17 @@ def test_stack_benchmark_ends_for_few_agents_and_steps():
     result = cli("bench", "--part", "stack", "--agents", "3", "--steps", "100")
     assert result.returncode == 0, result.stderr
     assert "whole stack" in result.stdout and "numpy" in result.stdout
+
+
+def test_pyproject_declares_what_the_code_needs():
+    import tomllib
+
+    root = Path(__file__).parents[1]
+    project = tomllib.loads((root / "pyproject.toml").read_text())
+    assert project["project"]["requires-python"] == ">=3.11"  # tomllib
+    dependencies = " ".join(project["project"]["dependencies"])
+    for needed in ("gymnasium", "pettingzoo", "torch==2.13.0", "libsumo", "numba", "shapely"):
+        assert needed in dependencies
+    assert (root / project["project"]["readme"]).is_file()
+    for folder in project["tool"]["setuptools"]["package-dir"].values():
+        assert (root / folder).is_dir()
