@@ -6,7 +6,7 @@ hierarchical stack, with python-control's dlqr, bare SUMO and (when installed) F
 `cosim`: primitive steps/s of the co-simulation (our vehicle model, moveToXY, SUMO's step, our checks
 and bookkeeping) with N AVs under the `track` policy, against bare SUMO stepping that replays exactly the
 same SUMO calls (vehicle.add, vehicle.remove, N moveToXY, simulationStep) recorded from that run, with
-nothing of ours around them. Target: ratio <= 2 (our part costs no more than SUMO's own step).
+nothing of ours around them. Target: ratio <= 1.5.
 """
 
 from __future__ import annotations

@@ -174,7 +174,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     )
     print(summary.attrs["title"])
     print(format_summary(summary))
-    print(f"wrote {args.out / 'vehicles.csv'}, {args.out / 'episodes.csv'}, {args.out / 'summary.csv'}")
+    written = ", ".join(str(args.out / name) for name in ("vehicles.csv", "episodes.csv", "summary.csv", "run.json"))
+    print(f"wrote {written}")
     return 0
 
 
@@ -207,9 +208,22 @@ def cmd_bench(args: argparse.Namespace) -> int:
 def main(argv: list[str] | None = None) -> int:
     try:
         return _run(argv)
-    except KeyboardInterrupt:
+    except BaseException as error:
+        if not _interrupted(error):
+            raise
         print("mach3-sumo: interrupted (finished episodes are kept)", file=sys.stderr)
         return 130
+
+
+def _interrupted(error: BaseException | None) -> bool:
+    """Ctrl-C, also when it arrived inside compiled code and comes back wrapped (numba then raises
+    SystemError with the KeyboardInterrupt as its context)."""
+    seen = 0
+    while error is not None and seen < 10:
+        if isinstance(error, KeyboardInterrupt):
+            return True
+        error, seen = error.__cause__ or error.__context__, seen + 1
+    return False
 
 
 def _run(argv: list[str] | None) -> int:

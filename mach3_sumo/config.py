@@ -115,6 +115,10 @@ class PlannerConfig:
     [min(v_f, v_b) t_min, max(v_f, v_b) t_max] ahead of the start [m]."""
     lane_width: float = 3.5
     """w: lateral distance between lane centres [m]."""
+    lateral_t_min: float = 0.4
+    """Shortest duration of the lateral move [s]: a candidate with terminal time T moves sideways over
+    max(T, lateral_t_min) while its speed profile keeps T. The paper's lattice has one T for both
+    (lateral_t_min <= t_min)."""
 
     def validate(self) -> "PlannerConfig":
         """Raise ConfigError naming the first unusable value; return self."""
@@ -132,6 +136,10 @@ class PlannerConfig:
                     f"planner: need 0 < t_min <= t_max, not {self.t_min} and {self.t_max} s",
                 ),
                 (self.lane_width > 0, f"planner.lane_width = {self.lane_width} m must be positive"),
+                (
+                    _finite(self.lateral_t_min) and self.lateral_t_min >= 0,
+                    f"planner.lateral_t_min = {self.lateral_t_min} s must be >= 0",
+                ),
             ]
         )
         return self
@@ -179,7 +187,8 @@ class SimConfig:
     net: str = "roundabout"
     """A bundled network name (`roundabout`, `intersection`) or a path to a SUMO .net.xml."""
     agents: int | None = None
-    """AVs kept active at once; None takes the network's default (roundabout 40, intersection 30, else 30)."""
+    """AVs kept active at once; None takes the network's default (roundabout 40, intersection 30, else 30,
+    at most what the routes' entry lanes hold)."""
     horizon: int = 1000
     """Insertion horizon [primitive steps]: AVs are inserted and re-inserted only during the first `horizon`
     steps; after that nobody new enters and the episode drains (MetaDrive's multi-agent protocol)."""

@@ -70,8 +70,8 @@ class CoSimulation:
         capacity = self.demand.capacity
         if config.agents is not None and config.agents > capacity:
             raise ConfigError(
-                f"agents = {config.agents} (--agents): the entry lanes of {self.network.name} hold at "
-                f"most {capacity} AVs"
+                f"agents = {config.agents} (--agents, or agents in [sim]): the entry lanes of {self.network.name} "
+                f"hold at most {capacity} AVs"
             )
         self.n_agents = config.agents or min(self.network.default_agents, capacity)
         self._workdir = tempfile.TemporaryDirectory(prefix="mach3-sumo-")
@@ -111,8 +111,6 @@ class CoSimulation:
         """Background vehicle id -> (half length, half width) [m]."""
         self.background_pose = np.zeros((0, 4))
         """Background vehicles' box centre x, y [m], heading [rad] and speed [m/s], one row each."""
-        self._half_length = np.full(n, 0.5 * self.vehicle.length)
-        self._half_width = np.full(n, 0.5 * self.vehicle.width)
         self._success_s = self.network.paths.length - config.success_distance
         """Arc length at which an AV on each route succeeds [m]."""
         self._park(np.arange(n))
@@ -137,7 +135,8 @@ class CoSimulation:
 
     # -- episode ------------------------------------------------------------------------------------------
     def reset(self, seed: int) -> None:
-        """Start (or reload) SUMO with `seed` and place the AVs; they are active after this call."""
+        """Start (or reload) SUMO with `seed` and place the AVs: those SUMO inserted are active after this
+        call, the others wait for the next decision step."""
         self._rng = np.random.default_rng(seed)
         self.bridge.start(self.network.path, self.route_files, seed, self.config.step_length)
         self.active[:] = False
@@ -177,11 +176,6 @@ class CoSimulation:
     def draining(self) -> bool:
         """Past the insertion horizon: nobody new enters."""
         return self.step_count >= self.config.horizon
-
-    @property
-    def decision_step(self) -> bool:
-        """The current step is a decision step of the shared clock (a multiple of D)."""
-        return self.step_count % self.config.decision_interval == 0
 
     def step(self, steer: np.ndarray | None = None, accel: np.ndarray | None = None) -> list[VehicleRecord]:
         """One primitive step with per-slot steering [rad] and acceleration [m/s^2] (ignored for
@@ -233,10 +227,6 @@ class CoSimulation:
     def box_centres(self) -> np.ndarray:
         """(N, 2) body-box centres of every slot [m]."""
         return offset_along(self.x, self.y, self.heading, self.vehicle.rear_to_centre)
-
-    def front_bumpers(self) -> np.ndarray:
-        """(N, 2) front-bumper positions (SUMO's reference point) of every slot [m]."""
-        return offset_along(self.x, self.y, self.heading, self.vehicle.rear_to_front)
 
     # -- internals -----------------------------------------------------------------------------------------
     # Every slot is computed every step (arrays of N, no gathers); an inactive slot is parked far outside
@@ -430,9 +420,10 @@ class CoSimulation:
             outcome=outcome,
             steps=self.step_count - int(self.entry_step[k]),
             distance=float(self.s[k]),
-            mean_abs_steer_rate=float(self._sum_steer_rate[k] / (steps - 1)) if steps > 1 else 0.0,
-            mean_abs_accel=float(self._sum_accel[k] / steps) if steps else 0.0,
-            mean_abs_jerk=float(self._sum_jerk[k] / (steps - 1)) if steps > 1 else 0.0,
+            # an AV that drove fewer than two steps has no rates: it is left out of the comfort means
+            mean_abs_steer_rate=float(self._sum_steer_rate[k] / (steps - 1)) if steps > 1 else np.nan,
+            mean_abs_accel=float(self._sum_accel[k] / steps) if steps > 1 else np.nan,
+            mean_abs_jerk=float(self._sum_jerk[k] / (steps - 1)) if steps > 1 else np.nan,
             collided_with=hit[0],
             collided_with_kind=hit[1],
         )
@@ -484,7 +475,8 @@ class CoSimulation:
 class WorldView:
     """What an HLL may read of the co-simulation, read-only: the slot arrays (`active`, `x`, `y`, `heading`,
     `speed`, `steer`, `accel`, `s`, `d`, `route`), body-box centres, background vehicles, the network and
-    the vehicle model. `slots` are the slots the HLL decides for."""
+    the vehicle model. `slots` are the slots the HLL decides for. The arrays are views of the live state,
+    valid for the decision at hand (the simulation moves on in place)."""
 
     _ARRAYS = ("active", "x", "y", "heading", "speed", "steer", "accel", "s", "d", "route", "background_pose")
 

@@ -9,7 +9,7 @@ and SR + OR + WR + TR + CR = 100 %. Definitions (DESIGN.md):
     EFF                  (N_succ - N_fail) per 1000 primitive steps of the episode's real length T_ep,
                          N_fail = every non-success
     ATS                  mean steps from entry to success, successful AVs only [steps]
-    Avg SCR              mean over AVs of mean |d steer / dt| [rad/s]
+    Avg SCR              mean over AVs of mean |d steer / dt| [rad/s] (AVs that drove at least two steps)
     Avg Acc              mean over AVs of mean |acceleration| [m/s^2]
     Avg ACR              mean over AVs of mean |d acceleration / dt| (jerk) [m/s^3]
 """
@@ -57,7 +57,8 @@ class VehicleRecord:
     distance: float
     """Progress along its reference path [m]."""
     mean_abs_steer_rate: float
-    """Mean |d steer / dt| over its steps [rad/s] (0 with fewer than two steps)."""
+    """Mean |d steer / dt| over its steps [rad/s]; NaN (left out of the comfort KPIs) with fewer than two
+    steps, as for the two below."""
     mean_abs_accel: float
     """Mean |acceleration| [m/s^2]."""
     mean_abs_jerk: float

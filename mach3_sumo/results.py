@@ -4,8 +4,8 @@ After every episode the three tables are rewritten, each atomically (a temporary
 that order, and then `run.json`, which names the run (policy, network, seed, resolved configuration),
 counts the finished episodes and holds the SHA-256 of each table. SIGINT and SIGTERM wait until the four
 renames are done, so an interrupted run always leaves tables that agree with each other. A SIGKILL can
-fall between two renames: then the hashes in run.json tell, and `--resume` repairs the tables to the
-episodes the manifest counts before it goes on.
+fall between two renames: then the hashes in run.json let a reader tell (they no longer match), and
+`--resume` cuts the tables back to the episodes the manifest counts before it goes on.
 
 An output folder that holds results is refused unless the run overwrites it (`overwrite`) or continues it
 (`resume`: the same run, from the episode after the last finished one, giving the same tables as an
@@ -68,8 +68,9 @@ class ResultWriter:
         self.identity = identity or {}
         self.vehicles: list[dict] = []
         self.episodes: list[dict] = []
-        for stray in self.out_dir.glob(".*.tmp"):  # left by a killed run
-            stray.unlink()
+        for name in (*TABLES, MANIFEST):  # temporary files a killed run left
+            for stray in self.out_dir.glob(f".{name}.*.tmp"):
+                stray.unlink()
         if holds_results(self.out_dir):
             if mode == "new":
                 raise ConfigError(

@@ -280,7 +280,7 @@ def test_printed_table_says_what_made_it(tmp_path):
     assert "track on intersection, 4 AVs: 2 episodes, seeds 7-8" in result.stdout
 
 
-@pytest.mark.parametrize("delay", [0.3, 1.5])
+@pytest.mark.parametrize("delay", [0.3, 1.0, 1.5, 2.5])
 def test_ctrl_c_during_start_up_is_one_line(tmp_path, delay, default_sigint):
     import signal
     import time

@@ -102,7 +102,7 @@ class Mach3ArrayEnv:
         spare = config.planner.horizon_steps - config.tracker.horizon_steps
         if not end_to_end and sim_config.decision_interval > spare:
             raise ConfigError(
-                f"decision_interval = {sim_config.decision_interval} steps is longer than a plan "
+                f"[sim] decision_interval = {sim_config.decision_interval} steps is longer than a plan "
                 f"can be tracked ({config.planner.horizon_steps} planned - "
                 f"{config.tracker.horizon_steps} tracker steps)"
             )
@@ -119,6 +119,9 @@ class Mach3ArrayEnv:
         self._decision: Decision | None = None
         self._seeds: np.random.Generator | None = None
         self._closed = False
+        self._carried: list[VehicleRecord] = []
+        """Records of AVs that ended while the simulation ran on with nobody to decide; they go with the
+        next interval."""
         self.episode_seed: int | None = None
         """Seed of the running episode."""
 
@@ -144,6 +147,7 @@ class Mach3ArrayEnv:
         self.sim.reset(self.episode_seed)
         self.driver.forget(np.arange(self.n_slots))
         self._seen[:] = ""
+        self._carried = []
         self._decision = self._next_decision([])
         return self._decision
 
@@ -172,7 +176,7 @@ class Mach3ArrayEnv:
         u = self._checked(u, slots, decision.vehicle)
         interval = _IntervalSums(n)
         macro_action = np.zeros((n, 2))
-        records: list[VehicleRecord] = []
+        records, self._carried = self._carried, []
         counted = acted.copy()  # AVs in N_t of the step now running
         code_now = np.zeros(n, dtype=np.int64)
         captured = np.zeros(n, dtype=bool)  # final observation and state taken
@@ -197,14 +201,18 @@ class Mach3ArrayEnv:
             ended = sim.step(*controls)
             records += ended
             for record in ended:
-                code_now[sim.finished_slots[record.vehicle_id]] = OUTCOME_CODES[record.outcome]
+                k = sim.finished_slots[record.vehicle_id]
+                # an AV that entered at this interval's last step and ended in that same step (a collision at
+                # insertion) never acted: its record counts for the KPIs, it has no row here
+                if counted[k] and record.vehicle_id == decision.vehicle[k]:
+                    code_now[k] = OUTCOME_CODES[record.outcome]
             rewards = self._step_rewards(drove, prev_s, prev_d, code_now)
             interval.add(counted, drove, rewards)
             just_ended = np.flatnonzero(code_now)
             interval.outcome[just_ended] = code_now[just_ended]
             fresh = just_ended[~captured[just_ended]]  # the slot holds the final pose until the next step
-            if len(fresh):
-                interval.final_observation[fresh] = self.observer(fresh, macro_action[fresh])
+            if len(fresh):  # every AV of the step stays visible to the LiDAR, also those that ended with it
+                interval.final_observation[fresh] = self.observer(fresh, macro_action[fresh], drove | sim.active)
                 interval.final_state[fresh] = agent_states(sim)[fresh]
             counted[just_ended] = False
             self.driver.forget(just_ended)
@@ -213,6 +221,8 @@ class Mach3ArrayEnv:
                 break
         continuing = np.flatnonzero(counted)
         self._decision = self._next_decision(continuing)
+        records += self._carried  # AVs that ended while nobody could decide
+        self._carried = []
         interval.final_observation[continuing] = self._decision.observation[continuing]
         interval.final_state[continuing] = self._decision.state[continuing]
         outcome = interval.outcome
@@ -276,7 +286,7 @@ class Mach3ArrayEnv:
         sim = self.sim
         while not sim.done and not sim.active.any():
             for _ in range(sim.config.decision_interval):
-                sim.step(*(np.zeros(self.n_slots),) * 2)
+                self._carried += sim.step(*(np.zeros(self.n_slots),) * 2)
                 if sim.done:
                     break
         mask = sim.active.copy() if not sim.done else np.zeros(self.n_slots, dtype=bool)

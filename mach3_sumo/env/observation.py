@@ -57,8 +57,10 @@ class Observer:
         v = sim.vehicle
         self.kappa_max = np.tan(v.max_steer) / v.wheelbase
 
-    def __call__(self, slots: np.ndarray, last_action: np.ndarray) -> np.ndarray:
-        """(len(slots), 93) float32 observations; `last_action` (len(slots), 2) in [0, 1] or [-1, 1]."""
+    def __call__(self, slots: np.ndarray, last_action: np.ndarray, present: np.ndarray | None = None) -> np.ndarray:
+        """(len(slots), 93) float32 observations; `last_action` (len(slots), 2) in [0, 1] or [-1, 1].
+        `present` (N,) says which slots' boxes the LiDAR sees (default: the active ones); a slot whose AV
+        ended in the last step still holds its box there, for the final observations of that step."""
         sim, w = self.sim, self.lane_width
         v = sim.vehicle
         slots = np.asarray(slots, dtype=np.int64)
@@ -99,13 +101,13 @@ class Observer:
         length = paths.length[route]
         out[:, 19] = np.clip((length - s) / length, 0.0, 1.0)
         out[:, 20] = np.minimum(sim.network.distance_to_junction(route, s + v.rear_to_front) / 50.0, 1.0)
-        out[:, LIDAR] = self._lidar(slots) / LIDAR_RANGE
+        out[:, LIDAR] = self._lidar(slots, sim.active if present is None else present) / LIDAR_RANGE
         return out.astype(np.float32)
 
-    def _lidar(self, slots: np.ndarray) -> np.ndarray:
+    def _lidar(self, slots: np.ndarray, present: np.ndarray) -> np.ndarray:
         sim = self.sim
         v = sim.vehicle
-        others = np.flatnonzero(sim.active)
+        others = np.flatnonzero(present)
         centres = sim.box_centres()
         centre = np.concatenate([centres[others], sim.background_pose[:, :2]])
         heading = np.concatenate([sim.heading[others], sim.background_pose[:, 2]])
@@ -148,9 +150,3 @@ def agent_states(sim: CoSimulation) -> np.ndarray:
         axis=1,
     )
     return state.astype(np.float32)
-
-
-def joint_state(sim: CoSimulation) -> np.ndarray:
-    """(N, 10): every slot's 9-dim state (`agent_states`) and an active flag; zeros for inactive slots."""
-    state = np.concatenate([agent_states(sim), np.ones((sim.n_agents, 1), np.float32)], axis=1)
-    return np.where(sim.active[:, None], state, 0.0).astype(np.float32)

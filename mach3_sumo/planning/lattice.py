@@ -155,6 +155,7 @@ class LatticePlanner:
             self.config.n_terminal_positions,
             self.config.horizon_steps,
             self._limits,
+            self.config.lateral_t_min,
         )
         return Plan(valid, traj, cost, candidate)
 
@@ -176,6 +177,7 @@ class LatticePlanner:
             self.config.n_terminal_positions,
             self.config.horizon_steps,
             self._limits,
+            self.config.lateral_t_min,
         )
         return costs, feasible
 
@@ -215,13 +217,15 @@ def _eval(c, t):
 
 
 @numba.njit(cache=True)
-def _sample(lon, lat, T, t, s_end, v_f, d_f):
-    """Frenet sample at t of a candidate, held after its terminal time T."""
+def _sample(lon, lat, T, T_lat, t, s_end, v_f, d_f):
+    """Frenet sample at t of a candidate: its speed profile held after T, its lateral move after T_lat."""
     if t <= T:
         s, sd, sdd = _eval(lon, t)
-        d, dd, ddd = _eval(lat, t)
     else:
         s, sd, sdd = s_end + v_f * (t - T), v_f, 0.0
+    if t <= T_lat:
+        d, dd, ddd = _eval(lat, t)
+    else:
         d, dd, ddd = d_f, 0.0, 0.0
     return s, sd, sdd, d, dd, ddd
 
@@ -256,7 +260,7 @@ def _corridor(lo_row, hi_row, spacing, s):
 
 @numba.njit(cache=True)
 def _feasible(
-    lon, lat, T, s0, s_end, v_f, d_f, H, limits, seg_start, seg_len, curvature, n_seg, lo_row, hi_row, spacing
+    lon, lat, T, T_lat, s0, s_end, v_f, d_f, H, limits, seg_start, seg_len, curvature, n_seg, lo_row, hi_row, spacing
 ):
     v_max, a_max, decel_max, kappa_max, half_width, reach, dt, rear_overhang = (
         limits[0],
@@ -270,7 +274,7 @@ def _feasible(
     )
     eps = 1e-6
     for n in range(1, H + 1):  # the start sample is the AV's current state
-        s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, n * dt, s_end, v_f, d_f)
+        s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, T_lat, n * dt, s_end, v_f, d_f)
         kappa_ref, _ = _path_curvature(seg_start, seg_len, curvature, n_seg, s0 + s)
         scale = max(1.0 - kappa_ref * d, 0.1)
         speed = np.sqrt((sd * scale) ** 2 + dd * dd)  # Cartesian speed of the rear axle
@@ -296,12 +300,14 @@ def _feasible(
 
 
 @numba.njit(cache=True)
-def _candidates(s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, dt):
-    """Coefficients (lon, lat), terminal times and costs of every candidate, terminal-time major."""
+def _candidates(s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, dt, lateral_t_min):
+    """Coefficients (lon, lat), terminal times (of the speed profile per candidate, of the lateral move per
+    terminal time: at least `lateral_t_min`) and costs of every candidate, terminal-time major."""
     n_t = len(times)
     count = n_t * n_pos
     lon = np.empty((count, 6))
     lat = np.empty((n_t, 6))
+    T_lat = np.empty(n_t)
     T_of = np.empty(count)
     s_end = np.empty(count)
     cost = np.empty(count)
@@ -309,11 +315,12 @@ def _candidates(s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, dt):
     hi = max(v_f, v0) * times[-1]
     for j in range(n_t):
         T = times[j]
-        lat[j] = _quintic(d0, dd0, ddd0, d_f, 0.0, 0.0, T)
+        T_lat[j] = max(T, lateral_t_min)
+        lat[j] = _quintic(d0, dd0, ddd0, d_f, 0.0, 0.0, T_lat[j])
         lat_cost = 0.0
         for n in range(H + 1):
             t = n * dt
-            if t <= T:
+            if t <= T_lat[j]:
                 d, _, _ = _eval(lat[j], t)
                 lat_cost += (d - d_f) ** 2
         for k in range(n_pos):
@@ -329,7 +336,7 @@ def _candidates(s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, dt):
                     _, sd, _ = _eval(lon[c], t)
                     lon_cost += (sd - v_f) ** 2
             cost[c] = lon_cost + lat_cost
-    return lon, lat, T_of, s_end, cost
+    return lon, lat, T_of, T_lat, s_end, cost
 
 
 @numba.njit(cache=True)
@@ -356,6 +363,7 @@ def _plan_batch(
     n_pos,
     H,
     limits,
+    lateral_t_min,
 ):
     n = len(path)
     dt = limits[6]
@@ -365,8 +373,8 @@ def _plan_batch(
     best = np.full(n, -1, dtype=np.int64)
     for i in range(n):
         p = path[i]
-        lon, lat, T_of, s_end, cost = _candidates(
-            s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i], times, n_pos, H, dt
+        lon, lat, T_of, T_lat, s_end, cost = _candidates(
+            s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i], times, n_pos, H, dt, lateral_t_min
         )
         order = np.argsort(cost, kind="mergesort")  # stable: ties go to the lower index, as argmin
         for c in order:
@@ -375,6 +383,7 @@ def _plan_batch(
                 lon[c],
                 lat[j],
                 T_of[c],
+                T_lat[j],
                 s0[i],
                 s_end[c],
                 v_f[i],
@@ -397,6 +406,7 @@ def _plan_batch(
                     lon[c],
                     lat[j],
                     T_of[c],
+                    T_lat[j],
                     s0[i],
                     s_end[c],
                     v_f[i],
@@ -438,6 +448,7 @@ def _evaluate_all(
     n_pos,
     H,
     limits,
+    lateral_t_min,
 ):
     n = len(path)
     dt = limits[6]
@@ -446,8 +457,8 @@ def _evaluate_all(
     feasible = np.zeros((n, count), dtype=np.bool_)
     for i in range(n):
         p = path[i]
-        lon, lat, T_of, s_end, cost = _candidates(
-            s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i], times, n_pos, H, dt
+        lon, lat, T_of, T_lat, s_end, cost = _candidates(
+            s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i], times, n_pos, H, dt, lateral_t_min
         )
         costs[i] = cost
         for c in range(count):
@@ -455,6 +466,7 @@ def _evaluate_all(
                 lon[c],
                 lat[c // n_pos],
                 T_of[c],
+                T_lat[c // n_pos],
                 s0[i],
                 s_end[c],
                 v_f[i],
@@ -473,11 +485,11 @@ def _evaluate_all(
 
 
 @numba.njit(cache=True)
-def _fill(out, lon, lat, T, s0, s_end, v_f, d_f, H, dt, points, tangent, seg_start, seg_len, curvature, n_seg):
+def _fill(out, lon, lat, T, T_lat, s0, s_end, v_f, d_f, H, dt, points, tangent, seg_start, seg_len, curvature, n_seg):
     """Cartesian trajectory of one candidate: rear-axle position, heading, speed, acceleration, curvature."""
     relative = 0.0
     for n in range(H + 1):
-        s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, n * dt, s_end, v_f, d_f)
+        s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, T_lat, n * dt, s_end, v_f, d_f)
         kappa_ref, j = _path_curvature(seg_start, seg_len, curvature, n_seg, s0 + s)
         along = s0 + s - seg_start[j]
         # The normal turns smoothly along the segment (from the mean of the neighbouring segments'

@@ -112,8 +112,8 @@ class Demand:
         for i, route in enumerate(network.routes):
             by_lane.setdefault((route.entry, route.entry_lane), []).append(i)
         self.capacity = 0
-        """AVs the entry lanes of the routes hold bumper to bumper (SUMO's minGap apart): more AVs than
-        this can never all be on the network at once."""
+        """AVs the entry lanes of the routes hold bumper to bumper (SUMO's minGap apart): the most AVs a
+        run may ask for (more could never all stand ready to enter)."""
         for (entry, lane_index), routes in by_lane.items():
             length = network.net.getEdge(entry).getLength()
             self.capacity += int(length // (vehicle_length + MIN_GAP))

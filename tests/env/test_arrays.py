@@ -10,6 +10,7 @@ import pytest
 
 from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
+from mach3_sumo.env.observation import LIDAR
 from mach3_sumo.env.reward import OUTCOME_CODES
 from mach3_sumo.evaluate import run_hll_episode
 from mach3_sumo.policy.scripted import CruiseHLL
@@ -85,6 +86,9 @@ def test_truncation_keeps_the_final_joint_state_and_macro_actions():
         assert np.all(np.abs(interval.final_state[cut, 3:5]).sum(axis=1) > 0)  # moving: velocities
         assert np.all(interval.macro_action[cut, 1] > 0)
         assert np.all(np.abs(interval.final_observation[cut]).sum(axis=1) > 0)
+        # the LiDAR of a final observation still sees the AVs that were cut in the same step
+        sees_someone = (interval.final_observation[cut][:, LIDAR] < 1.0).any(axis=1)
+        assert sees_someone.mean() > 0.5
     finally:
         env.close()
 

@@ -1,0 +1,30 @@
+"""The ten KPIs of an episode against values worked out by hand."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from mach3_sumo.kpi import episode_kpis
+
+
+def test_kpis_of_a_hand_built_episode():
+    """Five AVs in an episode of 1600 steps: 2 successes (300 and 500 steps), a collision, a timeout and a
+    WR at the decision (0 steps: no rates, so it is left out of the comfort means)."""
+    records = pd.DataFrame(
+        {
+            "outcome": ["success", "success", "collision", "timeout", "no_trajectory"],
+            "steps": [300, 500, 120, 1000, 0],
+            "mean_abs_steer_rate": [0.02, 0.04, 0.06, 0.08, np.nan],
+            "mean_abs_accel": [0.5, 1.0, 1.5, 2.0, np.nan],
+            "mean_abs_jerk": [1.0, 2.0, 3.0, 6.0, np.nan],
+        }
+    )
+    kpis = episode_kpis(records, episode_steps=1600)
+    assert (kpis["SR"], kpis["OR"], kpis["WR"], kpis["TR"], kpis["CR"]) == (40.0, 0.0, 20.0, 20.0, 20.0)
+    assert kpis["EFF"] == pytest.approx((2 - 3) * 1000 / 1600)  # -0.625 per 1000 steps
+    assert kpis["ATS"] == pytest.approx(400.0)
+    assert kpis["Avg SCR"] == pytest.approx(0.05)  # (0.02 + 0.04 + 0.06 + 0.08) / 4, not / 5
+    assert kpis["Avg Acc"] == pytest.approx(1.25)
+    assert kpis["Avg ACR"] == pytest.approx(3.0)
