@@ -5,8 +5,8 @@ hierarchical stack, with python-control's dlqr, bare SUMO and (when installed) F
 
 `cosim`: primitive steps/s of the co-simulation (our vehicle model, moveToXY, SUMO's step, our checks
 and bookkeeping) with N AVs under the `track` policy, against bare SUMO stepping that replays exactly the
-same SUMO calls (vehicle.add, vehicle.remove, N moveToXY, simulationStep) recorded from that run, with
-nothing of ours around them. Target: ratio <= 1.5.
+same SUMO calls (vehicle.add, vehicle.remove, N moveToXY and setPreviousSpeed, simulationStep, the reads)
+recorded from that run, with nothing of ours around them. Target: ratio <= 1.5.
 """
 
 from __future__ import annotations
@@ -40,15 +40,11 @@ class _RecordingBridge(SumoBridge):
             self.log[-1].append(("remove", (vehicle_id, vehicle_id in self._subscribed)))
         super().remove_vehicle(vehicle_id)
 
-    def move_to_xy(self, vehicle_ids, edge_ids, lane_indices, front_xy, angle_deg):
+    def move_to_xy(self, vehicle_ids, edge_ids, lane_indices, front_xy, angle_deg, speed, accel):
         if self.recording:
-            self.log[-1].append(
-                (
-                    "move",
-                    (list(vehicle_ids), list(edge_ids), lane_indices.tolist(), front_xy.tolist(), angle_deg.tolist()),
-                )
-            )
-        super().move_to_xy(vehicle_ids, edge_ids, lane_indices, front_xy, angle_deg)
+            arrays = (lane_indices, front_xy, angle_deg, speed, accel)
+            self.log[-1].append(("move", (list(vehicle_ids), list(edge_ids), *(a.tolist() for a in arrays))))
+        super().move_to_xy(vehicle_ids, edge_ids, lane_indices, front_xy, angle_deg, speed, accel)
 
     def subscribe_pose(self, vehicle_id):
         if self.recording:
@@ -101,11 +97,21 @@ def _replay_bare(sim: CoSimulation, log: list[list[tuple]], seed: int) -> float:
     api = sim.bridge.api
     vehicle, simulation = api.vehicle, api.simulation
     add, remove, move, step = vehicle.add, vehicle.remove, vehicle.moveToXY, api.simulationStep
+    tell_speed = vehicle.setPreviousSpeed
+    told = [(), (), ()]  # speeds to tell SUMO after the step, as the bridge does
+
+    def stepped():
+        step()
+        for vid, v, a in zip(*told, strict=True):
+            tell_speed(vid, v, a)
+        told[:] = [(), (), ()]
+        simulation.getDepartedIDList(), simulation.getArrivedIDList()
 
     def call(kind, args):
         if kind == "move":
-            for vid, edge, lane, (x, y), angle in zip(*args, strict=True):
+            for vid, edge, lane, (x, y), angle in zip(*args[:5], strict=True):
                 move(vid, edge, lane, x, y, angle, MOVE_KEEP_ROUTE, MOVE_MATCH_THRESHOLD)
+            told[:] = [args[0], args[5], args[6]]
         elif kind == "poses":
             vehicle.getAllSubscriptionResults()
         elif kind == "collisions":
@@ -127,14 +133,12 @@ def _replay_bare(sim: CoSimulation, log: list[list[tuple]], seed: int) -> float:
     SumoBridge.start(sim.bridge, sim.network.path, sim.route_files, seed, sim.config.step_length)
     for kind, args in log[0]:
         call(kind, args)
-    step()
-    simulation.getDepartedIDList(), simulation.getArrivedIDList()
+    stepped()
     t0 = time.perf_counter()
     for calls in log[1:-1]:
         for kind, args in calls:
             call(kind, args)
-        step()
-        simulation.getDepartedIDList(), simulation.getArrivedIDList()
+        stepped()
     for kind, args in log[-1]:  # the reads after the final step
         call(kind, args)
     return time.perf_counter() - t0

@@ -251,10 +251,17 @@ class CoSimulation:
             self.route,
             self.network.lane_start,
             self.network.hint_lane,
+            self.network.hint_lanes,
+            self.network.hint_width,
+            self.d,
         )
-        # The lane under the front bumper hints moveToXY's map matching onto the route.
+        # moveToXY's map matching is told the route's edge under the front bumper and the lane of that edge
+        # under the AV (so SUMO's drivers see an AV that changed lanes in its new lane), and SUMO is told the
+        # AV's true speed and acceleration (else it derives them from the moved distance along its lanes).
         edge = self.network.hint_edge[self.route[idx], lane].tolist()
-        self.bridge.move_to_xy(self.vehicle_id[idx].tolist(), edge, sumo_lane, front, angle)
+        self.bridge.move_to_xy(
+            self.vehicle_id[idx].tolist(), edge, sumo_lane, front, angle, self.speed[idx], self.accel[idx]
+        )
 
     def _record_controls(self, active, steer, accel, prev_steer, prev_accel) -> None:
         """Store the applied controls of the active slots and add them to the comfort KPI sums."""
@@ -509,7 +516,9 @@ def _read_only(array: np.ndarray) -> np.ndarray:
 
 
 @numba.njit(cache=True)
-def _drive_kernel(pose, steer, accel, active, params, controls, steps, s, route, lane_start, hint_lane):
+def _drive_kernel(
+    pose, steer, accel, active, params, controls, steps, s, route, lane_start, hint_lane, hint_lanes, hint_width, d
+):
     """One step of every slot's kinematic bicycle (inputs clipped; inactive slots get no acceleration), in
     place; for the active slots, the applied controls and the comfort KPI sums (`_record_controls`), the
     route lane under the front bumper (from `s` before the step), its SUMO lane index, and the front-bumper
@@ -549,7 +558,9 @@ def _drive_kernel(pose, steer, accel, active, params, controls, steps, s, route,
         k = -1
         for start in lane_start[route[i]]:
             k += start <= ahead
-        idx[j], lane[j], sumo_lane[j] = i, k, hint_lane[route[i], k]
+        beside = int(np.round(d[i] / hint_width[route[i], k]))  # lanes left of the path's (d before the step)
+        sumo_lane[j] = min(max(hint_lane[route[i], k] + beside, 0), hint_lanes[route[i], k] - 1)
+        idx[j], lane[j] = i, k
         front[j, 0] = x[i] + rear_to_front * np.cos(heading[i])
         front[j, 1] = y[i] + rear_to_front * np.sin(heading[i])
         angle[j] = (90.0 - heading[i] * (180.0 / np.pi)) % 360.0

@@ -138,3 +138,76 @@ def test_traci_backend_behaves_as_libsumo():
     libsumo_records, _ = episode("roundabout", TrackPolicy(), horizon=200, agents=12)
     traci_records, _ = episode("roundabout", TrackPolicy(), horizon=200, agents=12, backend="traci")
     assert traci_records == libsumo_records
+
+
+def _av_beside_a_sumo_car():
+    """One AV on the left lane of an intersection approach, a SUMO car (lane changing off) 25 m behind it on
+    the right lane, faster; the AV then asks for the right lane."""
+    from mach3_sumo.config import Config, PlannerConfig
+    from mach3_sumo.env.arrays import Mach3ArrayEnv
+
+    # a 2 s lateral move: the paper's fastest one leaves the road at this speed (the driving-fidelity issue)
+    config = Config(sim=SimConfig(net="intersection", agents=1, horizon=400), planner=PlannerConfig(lateral_t_min=2.0))
+    env = Mach3ArrayEnv(config)
+    sim = env.sim
+    for seed in range(40):  # a start on the left lane, far enough up the approach
+        env.reset(seed)
+        route = sim.network.routes[sim.route[0]]
+        if route.entry_lane == 1 and sim.s[0] > 60:
+            break
+    api = sim.bridge.api
+    av = str(sim.vehicle_id[0])
+    api.vehicle.add(
+        "car",
+        route.id,
+        typeID="DEFAULT_VEHTYPE",
+        departLane="0",
+        departPos=str(api.vehicle.getLanePosition(av) - 25),
+        departSpeed="8",
+    )
+    api.vehicle.setLaneChangeMode("car", 0)
+    api.vehicle.setMaxSpeed("car", 9.0)
+    for _ in range(5):
+        env.step(np.array([[0.5, 0.6]]))
+    return env, av
+
+
+def test_an_av_that_changes_lanes_becomes_the_leader_of_the_sumo_car_behind():
+    env, av = _av_beside_a_sumo_car()
+    sim, api = env.sim, env.sim.bridge.api
+    try:
+        assert "car" in sim.background and api.vehicle.getLeader("car", 100.0) is None
+        assert not len(env.driver.decide(np.array([0]), np.array([[0.0, 0.6]])))  # to the right lane
+        crossed, speeds = None, []
+        for step in range(30):
+            if sim.step(*env.driver.act()):
+                break
+            leader = api.vehicle.getLeader("car", 100.0)
+            speeds.append(api.vehicle.getSpeed("car"))
+            if crossed is None and sim.d[0] < -1.75:  # the rear axle crossed the lane line
+                crossed = step
+            if crossed is not None and step >= crossed + 1:
+                assert leader is not None and leader[0] == av, (step, crossed)
+        assert crossed is not None
+        assert min(speeds[crossed:]) < speeds[crossed] - 1.0  # the car brakes for it
+    finally:
+        env.close()
+
+
+def test_sumo_sees_the_speed_and_acceleration_of_moved_avs():
+    sim = CoSimulation(SimConfig(net="roundabout", horizon=200, agents=10))
+    policy = TrackPolicy()
+    sim.reset(0)
+    checked = 0
+    try:
+        for _ in range(150):
+            sim.step(*policy.act(sim))
+            for k in np.flatnonzero(sim.active):
+                vid = str(sim.vehicle_id[k])
+                if sim.steps[k] >= 1:
+                    assert sim.bridge.api.vehicle.getSpeed(vid) == pytest.approx(sim.speed[k], abs=1e-9)
+                    assert sim.bridge.api.vehicle.getAcceleration(vid) == pytest.approx(sim.accel[k], abs=1e-9)
+                    checked += 1
+    finally:
+        sim.close()
+    assert checked > 500

@@ -99,6 +99,8 @@ class SumoBridge:
         self._label = f"mach3-{id(self)}"  # each traci bridge has its own SUMO process and connection
         self._running = False
         self._step_length = 0.1
+        self._speeds: tuple = ((), (), ())
+        """Vehicles moved for the coming step, with the speeds and accelerations to tell SUMO after it."""
         self._subscribed: set[str] = set()
         self.departed: tuple[str, ...] = ()
         """Vehicles SUMO inserted during the last step."""
@@ -146,6 +148,7 @@ class SumoBridge:
             self._running = False
             raise BridgeError(f"SUMO refused to start on {net_file}: {error}") from None
         self.departed, self.arrived = (), ()
+        self._speeds = ((), (), ())
         self._subscribed.clear()
 
     def close(self) -> None:
@@ -178,12 +181,17 @@ class SumoBridge:
 
     def step(self) -> None:
         """Advance one step; `departed` and `arrived` then list what changed in it."""
+        vid = ""
         try:
             self.api.simulationStep()
+            tell_speed = self.api.vehicle.setPreviousSpeed
+            for vid, v, a in zip(*self._speeds, strict=True):
+                tell_speed(vid, v, a)
+            self._speeds = ((), (), ())
             self.departed = tuple(self.api.simulation.getDepartedIDList())
             self.arrived = tuple(self.api.simulation.getArrivedIDList())
         except _SUMO_ERRORS as error:
-            raise self._refused("the simulation step", error) from None
+            raise self._refused(f"the speed of {vid}" if vid else "the simulation step", error) from None
         self._subscribed.difference_update(self.arrived)
 
     @property
@@ -220,9 +228,14 @@ class SumoBridge:
         lane_indices: np.ndarray,
         front_xy: np.ndarray,
         angle_deg: np.ndarray,
+        speed: np.ndarray,
+        accel: np.ndarray,
     ) -> None:
         """Place vehicles for the next step: front bumper at `front_xy` [m], heading `angle_deg`
-        [deg, 0 = north, clockwise]; the edge and lane are map-matching hints."""
+        [deg, 0 = north, clockwise]; the edge and lane are map-matching hints. After the step SUMO is told
+        each vehicle's speed [m/s] and acceleration [m/s^2] at its new pose (`setPreviousSpeed`): SUMO
+        derives them from the distance moved along its lanes otherwise, and only a call after the step
+        sticks (one before or right after moveToXY is overwritten by the move)."""
         move = self.api.vehicle.moveToXY
         vid = ""
         try:
@@ -232,6 +245,7 @@ class SumoBridge:
                 move(vid, edge, lane, x, y, angle, MOVE_KEEP_ROUTE, MOVE_MATCH_THRESHOLD)
         except _SUMO_ERRORS as error:
             raise self._refused(f"to move vehicle {vid}", error) from None
+        self._speeds = (vehicle_ids, speed.tolist(), accel.tolist())
 
     def subscribe_pose(self, vehicle_id: str) -> tuple[float, float]:
         """Report the vehicle's pose every step from now on; returns its (length, width) [m]."""

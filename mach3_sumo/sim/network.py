@@ -139,12 +139,18 @@ class Network:
         self.lane_start = np.full((len(self.routes), n_lanes), np.inf)
         self.hint_edge = np.empty((len(self.routes), n_lanes), dtype=object)
         self.hint_lane = np.zeros((len(self.routes), n_lanes), dtype=np.int64)
+        self.hint_lanes = np.ones((len(self.routes), n_lanes), dtype=np.int64)
+        """Lanes of the edge each route lane belongs to (the lane under an AV beside its path is among them)."""
+        self.hint_width = np.full((len(self.routes), n_lanes), 3.5)
+        """Width of each route lane [m]."""
         for i, route in enumerate(self.routes):
             self.lane_start[i, : len(route.lanes)] = route.lane_start
             for k, lane_id in enumerate(route.lanes):
                 lane = self.net.getLane(lane_id)
                 self.hint_edge[i, k] = lane.getEdge().getID()
                 self.hint_lane[i, k] = lane.getIndex()
+                self.hint_lanes[i, k] = len(lane.getEdge().getLanes())
+                self.hint_width[i, k] = lane.getWidth()
         self.lane_start[:, 0] = -np.inf
 
     @property
