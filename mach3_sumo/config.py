@@ -303,14 +303,101 @@ class RewardConfig:
 
 
 @dataclass(frozen=True)
+class LearnerConfig:
+    """The cooperative HLL learner (paper §3.1 and §4: TD3 with twin local critics and twin global critics on
+    a Graph Attention Network). Where the paper is silent the values follow CleanRL's and Fujimoto's TD3."""
+
+    method: str = "mach3"
+    """`mach3` (GAT global critic, omega_G 0.6), `hrl-itd3` (no global critic), `mach3-nogat` (global critic
+    on mean-pooled node features), `omega0`, `omega1` (the GAT critic with omega_G 0 or 1)."""
+    gamma: float = 0.99
+    """Discount per planning interval."""
+    tau: float = 0.005
+    """Target network update rate."""
+    actor_lr: float = 1e-5
+    """Actor learning rate (paper)."""
+    critic_lr: float = 2e-5
+    """Critic learning rate, local and global (paper)."""
+    policy_noise: float = 0.2
+    """Std of the target policy smoothing noise sigma (in macro-action units, [0, 1])."""
+    noise_clip: float = 0.5
+    """Clip of the smoothing noise."""
+    policy_delay: int = 3
+    """Critic updates per actor and target update."""
+    hidden: int = 256
+    """Hidden units of every MLP."""
+    gat_heads: int = 4
+    """Attention heads of each GAT layer (their outputs are averaged)."""
+    exploration_noise: float = 0.1
+    """Std of the Gaussian exploration noise on the actor's macro-actions (CleanRL)."""
+    warmup_intervals: int = 250
+    """Planning intervals of uniformly random macro-actions before the actor acts (and learning starts)."""
+    buffer_intervals: int = 50_000
+    """Planning intervals the replay buffer holds (each with all its slots)."""
+    batch_intervals: int = 8
+    """Intervals per critic update, with all their agents (8 x 40 agents: about 14 ms on two cores)."""
+    actor_pairs: int = 64
+    """(interval, agent) pairs per actor update; each is one graph pass with only that agent's action
+    replaced by the policy's (exact in expectation)."""
+    updates_per_interval: float = 1.0
+    """Replay ratio: critic updates per collected planning interval."""
+
+    @property
+    def omega_g(self) -> float:
+        """omega_G, the weight of the global objective in the actor loss."""
+        return {"mach3": 0.6, "mach3-nogat": 0.6, "omega0": 0.0, "omega1": 1.0, "hrl-itd3": 0.0}[self.method]
+
+    @property
+    def global_critic(self) -> str:
+        """`gat`, `mean` or `none`."""
+        return {"hrl-itd3": "none", "mach3-nogat": "mean"}.get(self.method, "gat")
+
+    def validate(self) -> "LearnerConfig":
+        """Raise ConfigError naming the first unusable value; return self."""
+        _check(
+            [
+                (self.method in METHODS, f"learner.method must be one of {', '.join(METHODS)}, not {self.method!r}"),
+                (
+                    _finite(
+                        self.gamma,
+                        self.tau,
+                        self.actor_lr,
+                        self.critic_lr,
+                        self.policy_noise,
+                        self.noise_clip,
+                        self.exploration_noise,
+                        self.updates_per_interval,
+                    ),
+                    "learner: values must be finite",
+                ),
+                (0 < self.gamma <= 1 and 0 < self.tau <= 1, "learner: gamma and tau must lie in (0, 1]"),
+                (self.actor_lr > 0 and self.critic_lr > 0, "learner: learning rates must be positive"),
+                (self.policy_delay >= 1 and self.hidden >= 1 and self.gat_heads >= 1, "learner: sizes must be >= 1"),
+                (
+                    self.buffer_intervals >= self.batch_intervals >= 1,
+                    "learner: need buffer_intervals >= batch_intervals >= 1",
+                ),
+                (self.actor_pairs >= 1 and self.warmup_intervals >= 0, "learner: actor_pairs >= 1, warmup >= 0"),
+                (self.updates_per_interval > 0, "learner.updates_per_interval must be positive"),
+            ]
+        )
+        return self
+
+
+METHODS = ("mach3", "hrl-itd3", "mach3-nogat", "omega0", "omega1")
+"""Learning methods (the paper's MACH3, its HRL-ITD3 baseline and the ablations)."""
+
+
+@dataclass(frozen=True)
 class Config:
-    """Everything a run is made of: scenario, planner, tracker and reward. A TOML file fills it with the
-    tables `[sim]` (and `[sim.vehicle]`), `[planner]`, `[tracker]` and `[reward]`."""
+    """Everything a run is made of: scenario, planner, tracker, reward and learner. A TOML file fills it with
+    the tables `[sim]` (and `[sim.vehicle]`), `[planner]`, `[tracker]`, `[reward]` and `[learner]`."""
 
     sim: SimConfig = field(default_factory=SimConfig)
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     tracker: TrackerConfig = field(default_factory=TrackerConfig)
     reward: RewardConfig = field(default_factory=RewardConfig)
+    learner: LearnerConfig = field(default_factory=LearnerConfig)
 
     def validate(self) -> "Config":
         """Raise ConfigError naming the first unusable value; return self."""
@@ -318,10 +405,17 @@ class Config:
         self.planner.validate()
         self.tracker.validate()
         self.reward.validate()
+        self.learner.validate()
         return self
 
 
-TABLES = {"sim": SimConfig, "planner": PlannerConfig, "tracker": TrackerConfig, "reward": RewardConfig}
+TABLES = {
+    "sim": SimConfig,
+    "planner": PlannerConfig,
+    "tracker": TrackerConfig,
+    "reward": RewardConfig,
+    "learner": LearnerConfig,
+}
 """TOML tables and the dataclass each fills."""
 
 

@@ -1,0 +1,121 @@
+"""The HLL's networks (paper §3.1): a shared actor, twin local critics and twin global critics on a dense,
+masked Graph Attention Network over every active agent of a planning interval.
+
+Shapes: a batch of B intervals with N slots each; `mask` (B, N) says which slots hold an agent. The global
+critic's graph is fully connected over the masked nodes (self-loops included, so a one-agent graph is
+well defined: its softmax is over itself). Masked-out columns get no attention; masked-out rows give
+features that are zeroed and never read.
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+from ..env.observation import OBSERVATION_SIZE, STATE_SIZE
+
+ACTION_SIZE = 2
+
+
+def mlp(sizes: list[int], out_activation: nn.Module | None = None) -> nn.Sequential:
+    """Linear layers with ReLU between them (and `out_activation` after the last)."""
+    layers: list[nn.Module] = []
+    for k, (a, b) in enumerate(zip(sizes[:-1], sizes[1:], strict=True)):
+        layers.append(nn.Linear(a, b))
+        if k < len(sizes) - 2:
+            layers.append(nn.ReLU())
+    if out_activation is not None:
+        layers.append(out_activation)
+    return nn.Sequential(*layers)
+
+
+class Actor(nn.Module):
+    """pi(o) -> u in [0, 1]^2 (sigmoid output), shared by every agent."""
+
+    def __init__(self, hidden: int = 256):
+        super().__init__()
+        self.net = mlp([OBSERVATION_SIZE, hidden, hidden, ACTION_SIZE], nn.Sigmoid())
+
+    def forward(self, observation: torch.Tensor) -> torch.Tensor:
+        return self.net(observation)
+
+
+class LocalCritic(nn.Module):
+    """Q^I(o, u) for one agent from its own observation and macro-action."""
+
+    def __init__(self, hidden: int = 256):
+        super().__init__()
+        self.net = mlp([OBSERVATION_SIZE + ACTION_SIZE, hidden, hidden, 1])
+
+    def forward(self, observation: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
+        return self.net(torch.cat([observation, action], dim=-1)).squeeze(-1)
+
+
+class GraphAttention(nn.Module):
+    """One dense GAT layer (paper eq. 4), multi-head with the heads averaged:
+    e_mn = LeakyReLU(q' [W h_m || W h_n]),  alpha_mn = softmax over the masked n of e_mn,
+    h'_m = ReLU(sum_n alpha_mn W h_n).
+    """
+
+    def __init__(self, width: int, heads: int = 4):
+        super().__init__()
+        self.heads = heads
+        self.W = nn.Linear(width, width * heads, bias=False)
+        self.q_source = nn.Parameter(torch.empty(heads, width))
+        self.q_target = nn.Parameter(torch.empty(heads, width))
+        nn.init.xavier_uniform_(self.q_source)
+        nn.init.xavier_uniform_(self.q_target)
+        self.leaky = nn.LeakyReLU(0.2)
+        self.last_attention: torch.Tensor | None = None
+        """(B, heads, N, N) attention of the last forward pass (for tests and inspection)."""
+
+    def forward(self, h: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        batch, n, width = h.shape
+        wh = self.W(h).view(batch, n, self.heads, width).transpose(1, 2)  # (B, H, N, F)
+        source = (wh * self.q_source[None, :, None, :]).sum(-1)  # (B, H, N)
+        target = (wh * self.q_target[None, :, None, :]).sum(-1)
+        scores = self.leaky(source[..., :, None] + target[..., None, :])  # (B, H, N, N): row m, column n
+        columns = mask[:, None, None, :]
+        scores = scores.masked_fill(~columns, float("-inf"))
+        # rows without any masked column (empty slots, or a padded interval) would give NaN: give them a
+        # harmless uniform row, zeroed below
+        empty_row = ~columns.any(-1, keepdim=True)
+        scores = torch.where(empty_row, torch.zeros_like(scores), scores)
+        attention = torch.softmax(scores, dim=-1)
+        self.last_attention = attention
+        out = torch.relu((attention @ wh).mean(1))  # (B, N, F)
+        return out * mask[..., None]
+
+
+class GlobalCritic(nn.Module):
+    """Q^G_i(o_i, U, S) for every agent of a batch of graphs: node features h^(0) = MLP(s_m || u_m), two GAT
+    layers (or, `pooling="mean"`, the masked mean of h^(0) for the no-GAT ablation), then
+    Q^G_i = MLP(h_i^(2) || MLP(o_i))."""
+
+    def __init__(self, hidden: int = 256, heads: int = 4, pooling: str = "gat"):
+        super().__init__()
+        self.pooling = pooling
+        self.node = mlp([STATE_SIZE + ACTION_SIZE, hidden, hidden], nn.ReLU())
+        self.layers = nn.ModuleList([GraphAttention(hidden, heads) for _ in range(2)] if pooling == "gat" else [])
+        self.own = mlp([OBSERVATION_SIZE, hidden], nn.ReLU())
+        self.head = mlp([2 * hidden, hidden, 1])
+
+    def forward(
+        self, observation: torch.Tensor, actions: torch.Tensor, state: torch.Tensor, mask: torch.Tensor
+    ) -> torch.Tensor:
+        """observation (B, N, 93), actions (B, N, 2), state (B, N, 9), mask (B, N) bool -> (B, N)."""
+        h = self.node(torch.cat([state, actions], dim=-1)) * mask[..., None]
+        if self.pooling == "gat":
+            for layer in self.layers:
+                h = layer(h, mask)
+        else:
+            count = mask.sum(-1, keepdim=True).clamp(min=1)[..., None]
+            h = (h.sum(1, keepdim=True) / count).expand_as(h) * mask[..., None]
+        return self.head(torch.cat([h, self.own(observation)], dim=-1)).squeeze(-1)
+
+
+@torch.no_grad()
+def polyak_update(source: nn.Module, target: nn.Module, tau: float) -> None:
+    """target <- (1 - tau) target + tau source, parameter by parameter."""
+    for p, q in zip(source.parameters(), target.parameters(), strict=True):
+        q.mul_(1.0 - tau).add_(p, alpha=tau)
