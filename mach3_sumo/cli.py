@@ -95,6 +95,7 @@ def _config(args: argparse.Namespace):
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from .config import METHODS
     from .policy.registry import names
 
     parser = _Parser(prog="mach3-sumo", description=__doc__.splitlines()[0])
@@ -125,6 +126,39 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="continue the run in --out after its last finished episode (same tables as an uninterrupted run)",
     )
+
+    train = commands.add_parser("train", help="learn a cooperative HLL (MACH3, HRL-ITD3, ablations)")
+    _add_scenario_options(train)
+    train.add_argument("--method", choices=METHODS, help="learning method [default: mach3, or [learner] method]")
+    train.add_argument(
+        "--steps",
+        type=_positive_int,
+        default=200_000,
+        help="primitive simulation steps to train for in all, counting a resumed run's "
+        "(whole episodes: it stops at the first episode end past it) [default: 200000]",
+    )
+    train.add_argument("--seed", type=_int, default=0, help="seed of the networks and exploration [default: 0]")
+    train.add_argument(
+        "--out", type=Path, help="folder for checkpoint.pt, replay.npz, train.csv [default: training/runs/METHOD-NET]"
+    )
+    train.add_argument(
+        "--eval-every",
+        type=_int,
+        default=20_000,
+        dest="eval_every",
+        help="steps between evaluations on seeds 0.. (0: none) [default: 20000]",
+    )
+    train.add_argument(
+        "--eval-episodes",
+        type=_positive_int,
+        default=2,
+        dest="eval_episodes",
+        help="episodes per evaluation [default: 2]",
+    )
+    train.add_argument("--quiet", action="store_true", help="no progress bar")
+    again_train = train.add_mutually_exclusive_group()
+    again_train.add_argument("--overwrite", action="store_true", help="start again in an --out that holds a run")
+    again_train.add_argument("--resume", action="store_true", help="continue the run in --out from its checkpoint")
 
     net = commands.add_parser("net", help="bundled networks")
     net_commands = net.add_subparsers(dest="net_command", required=True, parser_class=_Parser)
@@ -176,6 +210,38 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     print(format_summary(summary))
     written = ", ".join(str(args.out / name) for name in ("vehicles.csv", "episodes.csv", "summary.csv", "run.json"))
     print(f"wrote {written}")
+    return 0
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    from .config import ConfigError
+    from .learning.train import train
+
+    config = _config(args)
+    if args.method is not None:
+        config = dataclasses.replace(config, learner=dataclasses.replace(config.learner, method=args.method))
+    if args.eval_every < 0:
+        raise ConfigError(f"--eval-every: must be >= 0 steps, not {args.eval_every}")
+    net = config.sim.net[: -len(".net.xml")] if config.sim.net.endswith(".net.xml") else config.sim.net
+    out = args.out or Path("training") / "runs" / f"{config.learner.method}-{Path(net).name}"
+    log = train(
+        config,
+        out,
+        args.steps,
+        seed=args.seed,
+        resume=args.resume,
+        overwrite=args.overwrite,
+        eval_every=args.eval_every,
+        eval_episodes=args.eval_episodes,
+        progress=not args.quiet,
+    )
+    last = log.iloc[-1]
+    print(
+        f"{config.learner.method} on {net}: {int(last['steps'])} steps, {int(last['intervals'])} planning "
+        f"intervals, {int(last['transitions'])} agent transitions, {int(last['updates'])} updates in "
+        f"{last['wall_s']:.0f} s; recent SR {last['recent_SR']:.1f} %, CR {last['recent_CR']:.1f} %"
+    )
+    print(f"wrote {out / 'checkpoint.pt'}, {out / 'train.csv'}, {out / 'replay.npz'}")
     return 0
 
 
@@ -232,7 +298,7 @@ def _run(argv: list[str] | None) -> int:
     from .sim.network import NetworkError
 
     args = build_parser().parse_args(argv)
-    handlers = {"evaluate": cmd_evaluate, "net": cmd_net, "bench": cmd_bench}
+    handlers = {"evaluate": cmd_evaluate, "train": cmd_train, "net": cmd_net, "bench": cmd_bench}
     try:
         return handlers[args.command](args)
     except (ConfigError, NetworkError, BridgeError, OSError) as error:

@@ -117,6 +117,8 @@ class CoSimulation:
         self._unparked: list[int] = []
         """Slots whose AV ended in the last step: they keep its final pose until the next step parks them."""
         self.step_count = 0
+        self.drain = config.drain
+        """This episode drains after the horizon (else it is cut there); `reset` may choose per episode."""
         self.sumo_collision_reports = 0
         """Collisions SUMO itself reported with an AV involved this episode (a second opinion)."""
         self._rng = np.random.default_rng(0)
@@ -134,9 +136,10 @@ class CoSimulation:
         until the next step."""
 
     # -- episode ------------------------------------------------------------------------------------------
-    def reset(self, seed: int) -> None:
+    def reset(self, seed: int, drain: bool | None = None) -> None:
         """Start (or reload) SUMO with `seed` and place the AVs: those SUMO inserted are active after this
         call, the others wait for the next decision step."""
+        self.drain = self.config.drain if drain is None else drain
         self._rng = np.random.default_rng(seed)
         self.bridge.start(self.network.path, self.route_files, seed, self.config.step_length)
         self.active[:] = False
@@ -170,7 +173,7 @@ class CoSimulation:
             return True
         if self.step_count < config.horizon:
             return False
-        return not config.drain or not (self.active.any() or self._waiting)
+        return not self.drain or not (self.active.any() or self._waiting)
 
     @property
     def draining(self) -> bool:
@@ -197,7 +200,7 @@ class CoSimulation:
         if self._waiting and not self._entry_at(self._next_decision_step()):
             self._drop_waiting()
         if self.step_count >= self.config.horizon and self.active.any() and self.done:
-            cut = not self.config.drain and self.step_count < self.config.episode_cap
+            cut = not self.drain and self.step_count < self.config.episode_cap
             self._end_all("cut" if cut else "timeout")
         finished, self._finished = self._finished, []
         self.finished_slots, self._finished_slots = self._finished_slots, {}

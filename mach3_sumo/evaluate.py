@@ -63,10 +63,12 @@ def run_episode(sim: CoSimulation, policy, seed: int, progress: _Progress | None
     return records
 
 
-def run_hll_episode(env: Mach3ArrayEnv, hll, seed: int, progress: _Progress | None = None) -> list[VehicleRecord]:
-    """Reset `env` with `seed` and let the HLL `hll` decide at every decision step until the episode is
-    over; return every AV's record."""
-    decision = env.reset(seed)
+def run_hll_episode(
+    env: Mach3ArrayEnv, hll, seed: int, progress: _Progress | None = None, drain: bool | None = None
+) -> list[VehicleRecord]:
+    """Reset `env` with `seed` (and `drain`, see `Mach3ArrayEnv.reset`) and let the HLL `hll` decide at every
+    decision step until the episode is over; return every AV's record."""
+    decision = env.reset(seed, drain)
     records: list[VehicleRecord] = []
     while not decision.done:
         slots = decision.mask.nonzero()[0]

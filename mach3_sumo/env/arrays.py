@@ -130,10 +130,11 @@ class Mach3ArrayEnv:
         return type(self), self._arguments
 
     # -- episode ------------------------------------------------------------------------------------------
-    def reset(self, seed: int | None = None) -> Decision:
+    def reset(self, seed: int | None = None, drain: bool | None = None) -> Decision:
         """Start an episode. A seed seeds the env's generator and is the episode's SUMO seed (so seed s is
         the episode `evaluate` runs with seed s); None draws the next seed from that generator (seeded from
-        the OS when no seed was ever given)."""
+        the OS when no seed was ever given). `drain` overrides the configuration's for this episode (a
+        training run evaluates under the evaluation protocol in the same process)."""
         self._check_open()
         if seed is not None:
             if not 0 <= int(seed) < SEED_LIMIT:
@@ -144,7 +145,7 @@ class Mach3ArrayEnv:
             if self._seeds is None:
                 self._seeds = np.random.default_rng()
             self.episode_seed = int(self._seeds.integers(SEED_LIMIT))
-        self.sim.reset(self.episode_seed)
+        self.sim.reset(self.episode_seed, drain)
         self.driver.forget(np.arange(self.n_slots))
         self._seen[:] = ""
         self._carried = []

@@ -91,4 +91,33 @@ def _register_scripted() -> None:
     )
 
 
+def _learned(method: str):
+    def build(checkpoint: Path | None):
+        from .learned import LearnedHLL
+
+        if checkpoint is None:
+            raise ConfigError(
+                f"--policy {method}: give --checkpoint FILE (a file written by mach3-sumo train); "
+                "no trained checkpoint ships yet"
+            )
+        return LearnedHLL(checkpoint, method)
+
+    return build
+
+
+def _register_learned() -> None:
+    from ..config import METHODS
+
+    for method in METHODS:
+        register(
+            PolicyEntry(
+                method,
+                f"learned HLL ({method}) from a checkpoint of mach3-sumo train",
+                _learned(method),
+                needs_checkpoint=True,
+            )
+        )
+
+
 _register_scripted()
+_register_learned()

@@ -1,0 +1,193 @@
+"""`mach3-sumo train`: collect planning intervals with the actor (plus exploration noise) through the array
+interface, learn with the cooperative TD3 update, evaluate now and then under the evaluation protocol,
+write a CSV log and atomic checkpoints, and resume a killed run exactly.
+
+Seeds: training episode e uses SUMO seed TRAIN_SEED_START + e (1,000,000 upwards); the periodic evaluation
+uses seeds 0, 1, ... (those of `evaluate`), so the two never overlap. Training episodes are cut at the
+horizon (a truncation, bootstrapped); evaluation episodes drain as `evaluate`'s do, in the same SUMO
+(libsumo runs one simulation per process).
+
+Files in the output folder: `checkpoint.pt` (self-describing: method, configuration, observation layout,
+network, version, commit, weights, optimisers, counters, random states), `replay.npz` (the replay buffer,
+for an exact resume; not meant for git) and `train.csv` (one row per log period).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import torch
+from tqdm import tqdm
+
+from ..config import Config, ConfigError
+from ..env.arrays import Mach3ArrayEnv
+from ..evaluate import run_hll_episode
+from ..io import atomic_write_text
+from ..kpi import episode_kpis
+from ..results import check_out_dir
+from . import checkpoint
+from .buffer import IntervalBuffer
+from .td3 import Mach3Learner
+
+TRAIN_SEED_START = 1_000_000
+"""SUMO seed of the first training episode; evaluation seeds are 0, 1, ..."""
+COUNTERS = ("steps", "intervals", "transitions", "episodes", "updates", "wall_s", "update_credit")
+
+
+class _ActorHLL:
+    """The learner's current actor as an HLL (deterministic), for the periodic evaluation."""
+
+    name = "actor"
+
+    def __init__(self, learner: Mach3Learner):
+        self.learner = learner
+
+    def macro_actions(self, observation, previous, world):
+        return self.learner.act(observation)
+
+
+def train(
+    config: Config,
+    out_dir: str | Path,
+    steps: int,
+    seed: int = 0,
+    resume: bool = False,
+    overwrite: bool = False,
+    eval_every: int = 20_000,
+    eval_episodes: int = 2,
+    log_every: int = 2_000,
+    progress: bool = True,
+) -> pd.DataFrame:
+    """Train for `steps` primitive simulation steps in all (counting those of a resumed run) and return the
+    log. `eval_every` / `log_every` are in primitive steps; 0 switches the evaluation off."""
+    out = Path(out_dir)
+    check_out_dir(out)
+    ckpt, replay, log_file = out / "checkpoint.pt", out / "replay.npz", out / "train.csv"
+    if ckpt.exists() and not (resume or overwrite):
+        raise ConfigError(
+            f"--out {out}: holds a training run already (give --resume to continue it or --overwrite to start again)"
+        )
+    if resume and not ckpt.exists():
+        raise ConfigError(f"--resume: {out} holds no checkpoint.pt")
+    torch.set_num_threads(1)  # the other core runs SUMO
+    env = Mach3ArrayEnv(dataclasses.replace(config, sim=dataclasses.replace(config.sim, drain=False)))
+    learner = Mach3Learner(config.learner, seed)
+    buffer = IntervalBuffer(config.learner.buffer_intervals, env.n_slots)
+    rng = np.random.default_rng(seed)
+    count = dict.fromkeys(COUNTERS, 0)
+    rows: list[dict] = []
+    if resume:
+        data = checkpoint.load(ckpt)
+        if data["config"] != dataclasses.asdict(config) or data["training"]["seed"] != seed:
+            env.close()
+            raise ConfigError(f"--resume: {ckpt} was trained with another configuration or seed")
+        learner.load_state_dict(data["learner"])
+        count.update(data["training"]["counters"])
+        rng.bit_generator.state = data["training"]["rng"]
+        torch.set_rng_state(data["training"]["torch_rng"])
+        if replay.exists():
+            buffer.load(replay)
+        if log_file.exists():
+            rows = pd.read_csv(log_file).to_dict("records")
+    description = checkpoint.describe(config, env.sim.network)
+    recent: list[str] = []
+    bar = tqdm(
+        total=steps,
+        initial=min(count["steps"], steps),
+        unit="step",
+        disable=not progress,
+        leave=False,
+        desc=f"train {config.learner.method} on {env.sim.network.name}",
+    )
+    started = time.perf_counter() - count["wall_s"]
+    next_log = (count["steps"] // log_every + 1) * log_every
+    next_eval = (count["steps"] // eval_every + 1) * eval_every if eval_every else None
+    losses = None
+
+    def save() -> None:
+        count["wall_s"] = time.perf_counter() - started
+        state = {
+            "seed": seed,
+            "counters": dict(count),
+            "rng": rng.bit_generator.state,
+            "torch_rng": torch.get_rng_state(),
+        }
+        buffer.save(replay)
+        checkpoint.save(ckpt, description, learner.state_dict(), state)
+        atomic_write_text(log_file, pd.DataFrame(rows).to_csv(index=False))
+
+    try:
+        while count["steps"] < steps:  # whole episodes: every checkpoint falls between two, so resume is exact
+            decision = env.reset(TRAIN_SEED_START + count["episodes"])
+            while not decision.done:
+                slots = np.flatnonzero(decision.mask)
+                u = np.zeros((env.n_slots, 2))
+                if count["intervals"] < config.learner.warmup_intervals:
+                    u[slots] = rng.uniform(0.0, 1.0, (len(slots), 2))
+                else:
+                    u[slots] = learner.act(decision.observation[slots], config.learner.exploration_noise, rng)
+                before = env.sim.step_count
+                interval, next_decision = env.step(u)
+                buffer.add(decision.observation, decision.state, interval)
+                count["steps"] += env.sim.step_count - before
+                count["intervals"] += 1
+                count["transitions"] += int(interval.acted.sum())
+                recent = (recent + [r.outcome for r in interval.records])[-200:]
+                if count["intervals"] >= config.learner.warmup_intervals:
+                    count["update_credit"] += config.learner.updates_per_interval
+                    while count["update_credit"] >= 1.0:
+                        losses = learner.update(buffer.sample(config.learner.batch_intervals, rng), rng)
+                        if losses.actor is not None:
+                            count["last_actor_loss"] = losses.actor
+                        count["updates"] += 1
+                        count["update_credit"] -= 1.0
+                decision = next_decision
+                bar.update(env.sim.step_count - before)
+            count["episodes"] += 1
+            row = _log_row(count, started, recent, losses)
+            if next_eval is not None and count["steps"] >= next_eval:
+                next_eval += eval_every
+                row.update(_evaluate(env, learner, eval_episodes))
+            if count["steps"] >= next_log or count["steps"] >= steps or "eval_SR" in row:
+                next_log = (count["steps"] // log_every + 1) * log_every
+                rows.append(row)
+                bar.set_postfix(
+                    SR=f"{row['recent_SR']:.0f}%", CR=f"{row['recent_CR']:.0f}%", upd_s=f"{row['updates_per_s']:.1f}"
+                )
+                save()
+    finally:
+        bar.close()
+        env.close()
+    return pd.DataFrame(rows)
+
+
+def _log_row(count: dict, started: float, recent: list[str], losses) -> dict:
+    wall = time.perf_counter() - started
+    outcomes = np.array(recent) if recent else np.array(["none"])
+    return {
+        **{k: count[k] for k in ("steps", "intervals", "transitions", "episodes", "updates")},
+        "wall_s": round(wall, 3),
+        "steps_per_s": count["steps"] / max(wall, 1e-9),
+        "updates_per_s": count["updates"] / max(wall, 1e-9),
+        "recent_SR": 100.0 * float(np.mean(outcomes == "success")),
+        "recent_CR": 100.0 * float(np.mean(outcomes == "collision")),
+        "loss_local": losses.local if losses else np.nan,
+        "loss_global": losses.global_ if losses else np.nan,
+        "loss_actor": count.get("last_actor_loss", np.nan),
+    }
+
+
+def _evaluate(env: Mach3ArrayEnv, learner: Mach3Learner, episodes: int) -> dict:
+    """The actor on evaluation seeds 0 .. episodes - 1, drained as `evaluate` does: mean SR and CR."""
+    kpis = [
+        episode_kpis(
+            pd.DataFrame([r.__dict__ for r in run_hll_episode(env, _ActorHLL(learner), seed, drain=True)]),
+            env.sim.step_count,
+        )
+        for seed in range(episodes)
+    ]
+    return {"eval_SR": float(np.mean([k["SR"] for k in kpis])), "eval_CR": float(np.mean([k["CR"] for k in kpis]))}

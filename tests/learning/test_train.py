@@ -1,0 +1,91 @@
+"""`mach3-sumo train` on a bundled network: a checkpoint is written, a resumed run ends where an
+uninterrupted one does, the checkpoint drives `evaluate`, and a checkpoint of another layout is refused."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pandas as pd
+import torch
+
+TINY = """
+[sim]
+net = "intersection"
+agents = 4
+horizon = 80
+[learner]
+hidden = 32
+gat_heads = 2
+warmup_intervals = 20
+batch_intervals = 2
+actor_pairs = 8
+buffer_intervals = 500
+"""
+
+
+def cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "mach3_sumo.cli", *args], capture_output=True, text=True)
+
+
+def train(tmp_path, out, *args):
+    config = tmp_path / "tiny.toml"
+    config.write_text(TINY)
+    result = cli("train", "--config", str(config), "--quiet", "--eval-every", "0", "--out", str(out), *args)
+    assert result.returncode == 0, result.stderr
+    return result
+
+
+def test_train_resume_and_evaluate(tmp_path):
+    train(tmp_path, tmp_path / "whole", "--steps", "320")
+    train(tmp_path, tmp_path / "parts", "--steps", "160")
+    refused = cli(
+        "train", "--config", str(tmp_path / "tiny.toml"), "--quiet", "--steps", "320", "--out", str(tmp_path / "parts")
+    )
+    assert refused.returncode == 2 and "--resume" in refused.stderr
+    train(tmp_path, tmp_path / "parts", "--steps", "320", "--resume")
+    whole = torch.load(tmp_path / "whole" / "checkpoint.pt", weights_only=False)
+    parts = torch.load(tmp_path / "parts" / "checkpoint.pt", weights_only=False)
+    assert whole["training"]["counters"]["steps"] == parts["training"]["counters"]["steps"] >= 320
+    for name, tensor in whole["learner"]["actor"].items():
+        torch.testing.assert_close(tensor, parts["learner"]["actor"][name])  # same state as uninterrupted
+    assert whole["method"] == "mach3" and whole["network"] == "intersection" and whole["observation_layout"]
+    log = pd.read_csv(tmp_path / "whole" / "train.csv")
+    assert {"steps", "intervals", "transitions", "updates", "recent_SR", "recent_CR"} <= set(log.columns)
+    evaluated = cli(
+        "evaluate",
+        "--net",
+        "intersection",
+        "--agents",
+        "4",
+        "--horizon",
+        "80",
+        "--episodes",
+        "1",
+        "--quiet",
+        "--policy",
+        "mach3",
+        "--checkpoint",
+        str(tmp_path / "whole" / "checkpoint.pt"),
+        "--out",
+        str(tmp_path / "eval"),
+    )
+    assert evaluated.returncode == 0, evaluated.stderr
+    assert pd.read_csv(tmp_path / "eval" / "episodes.csv").loc[0, "policy"] == "mach3"
+
+
+def test_a_checkpoint_of_another_observation_layout_is_refused(tmp_path):
+    train(tmp_path, tmp_path / "run", "--steps", "80")
+    data = torch.load(tmp_path / "run" / "checkpoint.pt", weights_only=False)
+    data["observation_layout"] = "something else, 12 entries"
+    torch.save(data, tmp_path / "other.pt")
+    result = cli(
+        "evaluate", "--policy", "mach3", "--checkpoint", str(tmp_path / "other.pt"), "--out", str(tmp_path / "e")
+    )
+    assert result.returncode == 2 and "observation layout" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    (tmp_path / "junk.pt").write_bytes(b"not a checkpoint")
+    junk = cli("evaluate", "--policy", "mach3", "--checkpoint", str(tmp_path / "junk.pt"), "--out", str(tmp_path / "f"))
+    assert junk.returncode == 2 and "not a mach3-sumo checkpoint" in junk.stderr
+    missing = cli("evaluate", "--policy", "mach3", "--out", str(tmp_path / "g"))
+    assert missing.returncode == 2 and "--checkpoint" in missing.stderr
