@@ -495,3 +495,71 @@ def _time_frenetix(net: str, repeats: int = 200) -> float | None:
         next(iter(handler.get_sorted_trajectories()))
         elapsed.append(time.perf_counter() - t0)
     return 1e6 * float(np.median(elapsed))
+
+
+def bench_train(net: str = "roundabout", agents: int = 40, intervals: int = 300, method: str = "mach3") -> dict:
+    """Collection and learning of `train` timed apart, in one process: env planning intervals/s and agent
+    transitions/s with the actor deciding (exploration noise on), then critic (+ actor every
+    policy_delay) updates/s on batches from what was collected, and the learner's share of a training
+    interval at replay ratio 1."""
+
+    import torch
+
+    from .config import LearnerConfig
+    from .env.arrays import Mach3ArrayEnv
+    from .learning.buffer import IntervalBuffer
+    from .learning.td3 import Mach3Learner
+
+    torch.set_num_threads(1)
+    config = Config(sim=SimConfig(net=net, agents=agents, drain=False), learner=LearnerConfig(method=method))
+    env = Mach3ArrayEnv(config)
+    learner = Mach3Learner(config.learner)
+    buffer = IntervalBuffer(intervals, env.n_slots)
+    rng = np.random.default_rng(0)
+    collected = transitions = 0
+    env_time = 0.0
+    try:
+        decision = env.reset(1_000_000)
+        while collected < intervals:
+            if decision.done:
+                decision = env.reset(1_000_000 + collected)
+            t0 = time.perf_counter()
+            u = np.zeros((env.n_slots, 2))
+            slots = np.flatnonzero(decision.mask)
+            u[slots] = learner.act(decision.observation[slots], config.learner.exploration_noise, rng)
+            interval, next_decision = env.step(u)
+            env_time += time.perf_counter() - t0
+            buffer.add(decision.observation, decision.state, interval)
+            decision = next_decision
+            collected += 1
+            transitions += int(interval.acted.sum())
+    finally:
+        env.close()
+    updates = max(30, config.learner.policy_delay * 10)
+    learner.update(buffer.sample(config.learner.batch_intervals, rng), rng)  # warm-up
+    t0 = time.perf_counter()
+    for _ in range(updates):
+        learner.update(buffer.sample(config.learner.batch_intervals, rng), rng)
+    update_time = (time.perf_counter() - t0) / updates
+    per_interval = env_time / collected
+    result = {
+        "intervals_per_s": collected / env_time,
+        "transitions_per_s": transitions / env_time,
+        "updates_per_s": 1.0 / update_time,
+        "learner_share": update_time / (update_time + per_interval),
+    }
+    batch = config.learner.batch_intervals
+    print(
+        f"train ({method}) on {net}, {agents} AVs, one process, torch on 1 thread: {collected} intervals "
+        f"collected with the actor, then {updates} updates on batches of {batch} whole intervals"
+    )
+    print(
+        f"  collection: {result['intervals_per_s']:.1f} planning intervals/s, "
+        f"{result['transitions_per_s']:.0f} agent transitions/s"
+    )
+    print(
+        f"  learning: {result['updates_per_s']:.1f} updates/s ({1e3 * update_time:.1f} ms per critic update, "
+        f"actor every {config.learner.policy_delay}); at replay ratio 1 the learner takes "
+        f"{100 * result['learner_share']:.0f} % of a training interval"
+    )
+    return result

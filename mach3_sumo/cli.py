@@ -174,10 +174,10 @@ def build_parser() -> argparse.ArgumentParser:
     bench = commands.add_parser("bench", help="measure speed against baselines run alongside")
     bench.add_argument(
         "--part",
-        choices=("cosim", "stack", "all"),
+        choices=("cosim", "stack", "train", "all"),
         default="all",
         help="cosim: co-simulation vs bare SUMO; stack: HLL/MLL/LLL latency and the whole "
-        "stack; all: both [default: all]",
+        "stack; train: collection and learning of train; all: every part [default: all]",
     )
     bench.add_argument("--hll", choices=("cruise", "yield"), default="cruise", help="HLL for --part stack")
     bench.add_argument("--net", default="roundabout", help="network [default: roundabout]")
@@ -262,12 +262,14 @@ def cmd_net(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from .bench import bench_cosim, bench_stack
+    from .bench import bench_cosim, bench_stack, bench_train
 
     if args.part in ("cosim", "all"):
         bench_cosim(args.net, args.agents, args.steps, args.repeats)
     if args.part in ("stack", "all"):
         bench_stack(args.net, args.agents, args.steps, args.hll)
+    if args.part in ("train", "all"):
+        bench_train(args.net, args.agents)
     return 0
 
 

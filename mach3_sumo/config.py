@@ -326,8 +326,9 @@ class LearnerConfig:
     """Critic updates per actor and target update."""
     hidden: int = 256
     """Hidden units of every MLP."""
-    gat_heads: int = 4
-    """Attention heads of each GAT layer (their outputs are averaged)."""
+    gat_heads: int = 1
+    """Attention heads of each GAT layer (their outputs are averaged); the paper does not say. Measured on
+    one thread, 8 intervals x 40 agents: 4 heads 155 ms per update, 1 head 60 ms."""
     exploration_noise: float = 0.1
     """Std of the Gaussian exploration noise on the actor's macro-actions (CleanRL)."""
     warmup_intervals: int = 250
@@ -336,9 +337,10 @@ class LearnerConfig:
     """Planning intervals the replay buffer holds (each with all its slots)."""
     batch_intervals: int = 8
     """Intervals per critic update, with all their agents (8 x 40 agents: about 14 ms on two cores)."""
-    actor_pairs: int = 64
+    actor_pairs: int = 16
     """(interval, agent) pairs per actor update; each is one graph pass with only that agent's action
-    replaced by the policy's (exact in expectation)."""
+    replaced by the policy's (exact in expectation). Measured with 1 head: 64 pairs 60 ms per update
+    (an actor step every 3), 16 pairs 40 ms."""
     updates_per_interval: float = 1.0
     """Replay ratio: critic updates per collected planning interval."""
 

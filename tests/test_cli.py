@@ -317,3 +317,9 @@ def test_pyproject_declares_what_the_code_needs():
     assert (root / project["project"]["readme"]).is_file()
     for folder in project["tool"]["setuptools"]["package-dir"].values():
         assert (root / folder).is_dir()
+
+
+def test_train_benchmark_prints_its_figures():
+    result = cli("bench", "--part", "train", "--net", "intersection", "--agents", "4")
+    assert result.returncode == 0, result.stderr
+    assert "planning intervals/s" in result.stdout and "updates/s" in result.stdout
