@@ -328,7 +328,7 @@ class LearnerConfig:
     """Hidden units of every MLP."""
     gat_heads: int = 1
     """Attention heads of each GAT layer (their outputs are averaged); the paper does not say. Measured on
-    one thread, 8 intervals x 40 agents: 4 heads 155 ms per update, 1 head 60 ms."""
+    one thread, 8 intervals x 40 agents, 64 actor pairs: 4 heads 155 ms per update, 1 head 60 ms."""
     exploration_noise: float = 0.1
     """Std of the Gaussian exploration noise on the actor's macro-actions (CleanRL)."""
     warmup_intervals: int = 250
@@ -336,11 +336,11 @@ class LearnerConfig:
     buffer_intervals: int = 50_000
     """Planning intervals the replay buffer holds (each with all its slots)."""
     batch_intervals: int = 8
-    """Intervals per critic update, with all their agents (8 x 40 agents: about 14 ms on two cores)."""
+    """Intervals per critic update, with all their agents."""
     actor_pairs: int = 16
     """(interval, agent) pairs per actor update; each is one graph pass with only that agent's action
     replaced by the policy's (exact in expectation). Measured with 1 head: 64 pairs 60 ms per update
-    (an actor step every 3), 16 pairs 40 ms."""
+    (an actor step every 3), 16 pairs 40-43 ms."""
     updates_per_interval: float = 1.0
     """Replay ratio: critic updates per collected planning interval."""
 
@@ -381,6 +381,7 @@ class LearnerConfig:
                 ),
                 (self.actor_pairs >= 1 and self.warmup_intervals >= 0, "learner: actor_pairs >= 1, warmup >= 0"),
                 (self.updates_per_interval > 0, "learner.updates_per_interval must be positive"),
+                (min(self.policy_noise, self.noise_clip, self.exploration_noise) >= 0, "learner: noises must be >= 0"),
             ]
         )
         return self

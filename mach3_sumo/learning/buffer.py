@@ -3,6 +3,7 @@ gives Q^G for every agent of a sampled interval. Preallocated arrays, no per-tra
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import NamedTuple
 
@@ -10,7 +11,6 @@ import numpy as np
 
 from ..env.arrays import Interval
 from ..env.observation import OBSERVATION_SIZE, STATE_SIZE
-from ..io import atomic_write_bytes
 
 
 class IntervalBatch(NamedTuple):
@@ -82,24 +82,32 @@ class IntervalBuffer:
         index = rng.integers(0, self.size, count)
         return IntervalBatch(*(getattr(self, name)[index] for name in self.FIELDS))
 
-    def save(self, path: str | Path) -> None:
-        """Write the filled part atomically (numpy .npz)."""
-        import io
+    def save(self, path: str | Path, tag: int = 0) -> None:
+        """Write the filled part atomically (numpy .npz, straight to a temporary file), with `tag` (the
+        training run's interval count) so that a resume can tell the buffer belongs to its checkpoint."""
+        path = Path(path)
+        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp.npz")
+        try:
+            np.savez(
+                tmp,
+                size=self.size,
+                position=self.position,
+                tag=tag,
+                **{name: getattr(self, name)[: self.size] for name in self.FIELDS},
+            )
+            os.replace(tmp, path)
+        finally:
+            if tmp.exists():
+                tmp.unlink()
 
-        buffer = io.BytesIO()
-        np.savez(
-            buffer,
-            size=self.size,
-            position=self.position,
-            **{name: getattr(self, name)[: self.size] for name in self.FIELDS},
-        )
-        atomic_write_bytes(path, buffer.getvalue())
-
-    def load(self, path: str | Path) -> None:
-        """Read what `save` wrote (same slot count; a larger capacity keeps it all)."""
+    def load(self, path: str | Path) -> int:
+        """Read what `save` wrote into a buffer of the same capacity and slots; return its tag."""
         with np.load(path) as data:
             size = int(data["size"])
+            if size > self.capacity or data["observation"].shape[1:2] != (self.n_slots,):
+                raise ValueError(f"{path}: a buffer of another size")
             for name in self.FIELDS:
-                getattr(self, name)[:size] = data[name][: self.capacity]
-            self.size = min(size, self.capacity)
+                getattr(self, name)[:size] = data[name]
+            self.size = size
             self.position = int(data["position"]) % self.capacity
+            return int(data["tag"])

@@ -62,7 +62,7 @@ def load(path: str | Path) -> dict:
     """Read a checkpoint; ConfigError (one line) when it is not one of ours or sees another observation."""
     path = Path(path)
     try:
-        data = torch.load(path, map_location="cpu", weights_only=False)
+        data = torch.load(path, map_location="cpu", weights_only=True)  # no code runs from a foreign file
     except FileNotFoundError:
         raise ConfigError(f"{path}: no such checkpoint") from None
     except Exception as error:  # torch raises assorted errors on foreign or broken files

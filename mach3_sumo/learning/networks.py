@@ -77,12 +77,12 @@ class GraphAttention(nn.Module):
         scores = self.leaky(source[..., :, None] + target[..., None, :])  # (B, H, N, N): row m, column n
         columns = mask[:, None, None, :]
         scores = scores.masked_fill(~columns, float("-inf"))
-        # rows without any masked column (empty slots, or a padded interval) would give NaN: give them a
-        # harmless uniform row, zeroed below
+        # an interval without any agent would give rows of -inf only, and NaN: give them a harmless
+        # uniform row, zeroed below
         empty_row = ~columns.any(-1, keepdim=True)
         scores = torch.where(empty_row, torch.zeros_like(scores), scores)
         attention = torch.softmax(scores, dim=-1)
-        self.last_attention = attention
+        self.last_attention = attention.detach()
         out = torch.relu((attention @ wh).mean(1))  # (B, N, F)
         return out * mask[..., None]
 

@@ -60,10 +60,16 @@ def train(
     eval_every: int = 20_000,
     eval_episodes: int = 2,
     log_every: int = 2_000,
+    checkpoint_every: int = 20_000,
     progress: bool = True,
 ) -> pd.DataFrame:
     """Train for `steps` primitive simulation steps in all (counting those of a resumed run) and return the
-    log. `eval_every` / `log_every` are in primitive steps; 0 switches the evaluation off."""
+    log. `eval_every`, `log_every` (a row of train.csv) and `checkpoint_every` (checkpoint and replay buffer,
+    which grows to about 1.7 GB with 40 slots) are in primitive steps; eval_every 0 switches the evaluation
+    off. The replay buffer, the log and then the checkpoint are written, so the checkpoint is the commit
+    point: a resume checks that the buffer belongs to it and drops the log rows past it."""
+    if log_every < 1 or checkpoint_every < 1 or eval_every < 0:
+        raise ConfigError("train: log_every and checkpoint_every must be >= 1 step, eval_every >= 0")
     out = Path(out_dir)
     check_out_dir(out)
     ckpt, replay, log_file = out / "checkpoint.pt", out / "replay.npz", out / "train.csv"
@@ -86,15 +92,26 @@ def train(
             env.close()
             raise ConfigError(f"--resume: {ckpt} was trained with another configuration or seed")
         learner.load_state_dict(data["learner"])
+        if data["network_sha256"] != checkpoint.file_sha256(env.sim.network.path):
+            env.close()
+            raise ConfigError(f"--resume: {ckpt} was trained on another version of {env.sim.network.path}")
         count.update(data["training"]["counters"])
         rng.bit_generator.state = data["training"]["rng"]
         torch.set_rng_state(data["training"]["torch_rng"])
-        if replay.exists():
-            buffer.load(replay)
+        try:
+            tag = buffer.load(replay)
+        except (OSError, ValueError, KeyError):
+            tag = None
+        if tag != count["intervals"]:
+            env.close()
+            raise ConfigError(
+                f"--resume: {replay} is missing or does not belong to {ckpt} (killed while saving?); "
+                "--overwrite starts again"
+            )
         if log_file.exists():
-            rows = pd.read_csv(log_file).to_dict("records")
+            rows = [r for r in pd.read_csv(log_file).to_dict("records") if r["steps"] <= count["steps"]]
     description = checkpoint.describe(config, env.sim.network)
-    recent: list[str] = []
+    recent: list[str] = list(count.pop("recent", []))
     bar = tqdm(
         total=steps,
         initial=min(count["steps"], steps),
@@ -105,20 +122,24 @@ def train(
     )
     started = time.perf_counter() - count["wall_s"]
     next_log = (count["steps"] // log_every + 1) * log_every
-    next_eval = (count["steps"] // eval_every + 1) * eval_every if eval_every else None
+    next_checkpoint = (count["steps"] // checkpoint_every + 1) * checkpoint_every
+    next_eval = count.get("next_eval") or ((count["steps"] // eval_every + 1) * eval_every if eval_every else None)
     losses = None
 
     def save() -> None:
         count["wall_s"] = time.perf_counter() - started
+        count["next_eval"] = next_eval
+        count["recent"] = list(recent)
+        buffer.save(replay, tag=count["intervals"])
+        atomic_write_text(log_file, pd.DataFrame(rows).to_csv(index=False))
         state = {
             "seed": seed,
             "counters": dict(count),
             "rng": rng.bit_generator.state,
             "torch_rng": torch.get_rng_state(),
         }
-        buffer.save(replay)
         checkpoint.save(ckpt, description, learner.state_dict(), state)
-        atomic_write_text(log_file, pd.DataFrame(rows).to_csv(index=False))
+        del count["recent"]
 
     try:
         while count["steps"] < steps:  # whole episodes: every checkpoint falls between two, so resume is exact
@@ -158,6 +179,9 @@ def train(
                 bar.set_postfix(
                     SR=f"{row['recent_SR']:.0f}%", CR=f"{row['recent_CR']:.0f}%", upd_s=f"{row['updates_per_s']:.1f}"
                 )
+                atomic_write_text(log_file, pd.DataFrame(rows).to_csv(index=False))
+            if count["steps"] >= next_checkpoint or count["steps"] >= steps:
+                next_checkpoint = (count["steps"] // checkpoint_every + 1) * checkpoint_every
                 save()
     finally:
         bar.close()

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from ..config import ConfigError
 from ..learning.checkpoint import load
 from ..learning.networks import Actor
 
@@ -21,6 +22,8 @@ class LearnedHLL:
 
     def __init__(self, checkpoint: str | Path, name: str | None = None):
         data = load(checkpoint)
+        if name is not None and data["method"] != name:
+            raise ConfigError(f"--checkpoint: {checkpoint} holds a {data['method']} policy, not {name}")
         self.checkpoint = Path(checkpoint)
         self.description = {k: v for k, v in data.items() if k not in ("learner", "training")}
         self.name = name or data["method"]

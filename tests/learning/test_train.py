@@ -89,3 +89,26 @@ def test_a_checkpoint_of_another_observation_layout_is_refused(tmp_path):
     assert junk.returncode == 2 and "not a mach3-sumo checkpoint" in junk.stderr
     missing = cli("evaluate", "--policy", "mach3", "--out", str(tmp_path / "g"))
     assert missing.returncode == 2 and "--checkpoint" in missing.stderr
+    other_method = cli(
+        "evaluate",
+        "--policy",
+        "hrl-itd3",
+        "--checkpoint",
+        str(tmp_path / "run" / "checkpoint.pt"),
+        "--out",
+        str(tmp_path / "h"),
+    )
+    assert other_method.returncode == 2 and "holds a mach3 policy" in other_method.stderr
+    (tmp_path / "run" / "replay.npz").unlink()  # a resume without its replay buffer is refused, not silent
+    no_buffer = cli(
+        "train",
+        "--config",
+        str(tmp_path / "tiny.toml"),
+        "--quiet",
+        "--steps",
+        "200",
+        "--out",
+        str(tmp_path / "run"),
+        "--resume",
+    )
+    assert no_buffer.returncode == 2 and "replay.npz" in no_buffer.stderr
