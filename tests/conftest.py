@@ -73,3 +73,38 @@ def default_sigint():
     """A `preexec_fn` that gives a child process Ctrl-C as in a terminal: a test runner started in the
     background ignores SIGINT, and its children would inherit that."""
     return _sigint_as_in_a_terminal
+
+
+@pytest.fixture(scope="session")
+def priority_net(tmp_path_factory) -> str:
+    """A priority cross: one lane per direction, north-south the major road, east-west the minor one."""
+    folder = tmp_path_factory.mktemp("priority")
+    arms = {"N": (0, 150), "S": (0, -150), "E": (150, 0), "W": (-150, 0)}
+    nodes = "".join(f'<node id="{k}" x="{x}" y="{y}"/>' for k, (x, y) in arms.items())
+    (folder / "p.nod.xml").write_text(f'<nodes><node id="C" x="0" y="0" type="priority"/>{nodes}</nodes>')
+    edges = "".join(
+        f'<edge id="{k}_in" from="{k}" to="C" numLanes="1" priority="{3 if k in "NS" else 1}"/>'
+        f'<edge id="{k}_out" from="C" to="{k}" numLanes="1" priority="{3 if k in "NS" else 1}"/>'
+        for k in arms
+    )
+    (folder / "p.edg.xml").write_text(f"<edges>{edges}</edges>")
+    path = folder / "priority.net.xml"
+    subprocess.run(
+        [
+            sumo_binary("netconvert"),
+            "-n",
+            "p.nod.xml",
+            "-e",
+            "p.edg.xml",
+            "--no-turnarounds",
+            "true",
+            "--offset.disable-normalization",
+            "true",
+            "-o",
+            path.name,
+        ],
+        cwd=folder,
+        check=True,
+        capture_output=True,
+    )
+    return str(path)

@@ -211,3 +211,39 @@ def test_sumo_sees_the_speed_and_acceleration_of_moved_avs():
     finally:
         sim.close()
     assert checked > 500
+
+
+def test_a_sumo_car_on_the_minor_road_gives_way_to_an_av_on_the_major_road(priority_net):
+    """The AV drives straight on the major road at 8.3 m/s; a SUMO car comes in on the minor road, timed to
+    meet it at the junction. The car slows down for the AV and enters the junction only after it."""
+    from mach3_sumo.config import Config
+    from mach3_sumo.env.arrays import Mach3ArrayEnv
+
+    env = Mach3ArrayEnv(Config(sim=SimConfig(net=priority_net, agents=1, horizon=600)))
+    sim, api = env.sim, env.sim.bridge.api
+    try:
+        for seed in range(100):
+            env.reset(seed)
+            if sim.network.routes[sim.route[0]].id == "r_N_in_S_out":
+                break
+        junction = sim.network.junction_stretches[sim.route[0]][0]  # [entry, exit] arc lengths [m]
+        api.route.add("minor", ["E_in", "W_out"])
+        api.vehicle.add("car", "minor", typeID="DEFAULT_VEHTYPE", departLane="0", departPos="5", departSpeed="8")
+        api.vehicle.setMaxSpeed("car", 9.0)
+        speeds, av_entered, car_entered = [], None, None
+        for k in range(80):
+            interval, _ = env.step(np.array([[0.5, min(1.0, sim.speed[0] / 8.3 + 0.35)]]))
+            assert not any(r.outcome == "collision" for r in interval.records)
+            if interval.records:
+                break
+            if av_entered is None and sim.s[0] + sim.vehicle.rear_to_front >= junction[0]:
+                av_entered = k
+            if "car" in api.vehicle.getIDList():
+                speeds.append(api.vehicle.getSpeed("car"))
+                if car_entered is None and api.vehicle.getLaneID("car").startswith(":"):
+                    car_entered = k
+        assert av_entered is not None and car_entered is not None
+        assert car_entered >= av_entered  # after the AV
+        assert min(speeds[: car_entered + 1]) < max(speeds) - 2.0  # it slowed down for it
+    finally:
+        env.close()
