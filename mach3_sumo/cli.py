@@ -159,6 +159,12 @@ def build_parser() -> argparse.ArgumentParser:
     again_train = train.add_mutually_exclusive_group()
     again_train.add_argument("--overwrite", action="store_true", help="start again in an --out that holds a run")
     again_train.add_argument("--resume", action="store_true", help="continue the run in --out from its checkpoint")
+    train.add_argument(
+        "--refill",
+        action="store_true",
+        help="with --resume: a checkpoint without its replay.npz "
+        "goes on with an empty buffer, refilled by the restored actor before learning resumes",
+    )
 
     net = commands.add_parser("net", help="bundled networks")
     net_commands = net.add_subparsers(dest="net_command", required=True, parser_class=_Parser)
@@ -220,6 +226,8 @@ def cmd_train(args: argparse.Namespace) -> int:
     config = _config(args)
     if args.method is not None:
         config = dataclasses.replace(config, learner=dataclasses.replace(config.learner, method=args.method))
+    if args.refill and not args.resume:
+        raise ConfigError("--refill: only with --resume")
     if args.eval_every < 0:
         raise ConfigError(f"--eval-every: must be >= 0 steps, not {args.eval_every}")
     net = config.sim.net[: -len(".net.xml")] if config.sim.net.endswith(".net.xml") else config.sim.net
@@ -230,6 +238,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         args.steps,
         seed=args.seed,
         resume=args.resume,
+        refill=args.refill,
         overwrite=args.overwrite,
         eval_every=args.eval_every,
         eval_episodes=args.eval_episodes,

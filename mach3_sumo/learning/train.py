@@ -9,7 +9,9 @@ horizon (a truncation, bootstrapped); evaluation episodes drain as `evaluate`'s 
 
 Files in the output folder: `checkpoint.pt` (self-describing: method, configuration, observation layout,
 network, version, commit, weights, optimisers, counters, random states), `replay.npz` (the replay buffer,
-for an exact resume; not meant for git) and `train.csv` (one row per log period).
+for an exact resume; not meant for git) and `train.csv` (one row per log period). A checkpoint without its
+buffer (a committed one) continues with `refill`: the buffer starts empty and learning waits for
+`warmup_intervals` new intervals collected by the restored actor, so such a resume is not exact.
 """
 
 from __future__ import annotations
@@ -57,6 +59,7 @@ def train(
     seed: int = 0,
     resume: bool = False,
     overwrite: bool = False,
+    refill: bool = False,
     eval_every: int = 20_000,
     eval_episodes: int = 2,
     log_every: int = 2_000,
@@ -102,11 +105,15 @@ def train(
             tag = buffer.load(replay)
         except (OSError, ValueError, KeyError):
             tag = None
-        if tag != count["intervals"]:
+        if tag != count["intervals"] and refill:
+            # an empty buffer refills with the restored actor (exploring) before learning goes on
+            buffer = IntervalBuffer(config.learner.buffer_intervals, env.n_slots)
+            count["refill_until"] = count["intervals"] + config.learner.warmup_intervals
+        elif tag != count["intervals"]:
             env.close()
             raise ConfigError(
                 f"--resume: {replay} is missing or does not belong to {ckpt} (killed while saving?); "
-                "--overwrite starts again"
+                "--refill continues with a refilled buffer, --overwrite starts again"
             )
         if log_file.exists():
             rows = [r for r in pd.read_csv(log_file).to_dict("records") if r["steps"] <= count["steps"]]
@@ -158,7 +165,7 @@ def train(
                 count["intervals"] += 1
                 count["transitions"] += int(interval.acted.sum())
                 recent = (recent + [r.outcome for r in interval.records])[-200:]
-                if count["intervals"] >= config.learner.warmup_intervals:
+                if count["intervals"] >= max(config.learner.warmup_intervals, count.get("refill_until", 0)):
                     count["update_credit"] += config.learner.updates_per_interval
                     while count["update_credit"] >= 1.0:
                         losses = learner.update(buffer.sample(config.learner.batch_intervals, rng), rng)

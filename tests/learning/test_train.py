@@ -112,3 +112,20 @@ def test_a_checkpoint_of_another_observation_layout_is_refused(tmp_path):
         "--resume",
     )
     assert no_buffer.returncode == 2 and "replay.npz" in no_buffer.stderr
+    before = torch.load(tmp_path / "run" / "checkpoint.pt", weights_only=False)["training"]["counters"]
+    refilled = cli(
+        "train",
+        "--config",
+        str(tmp_path / "tiny.toml"),
+        "--quiet",
+        "--steps",
+        "240",
+        "--out",
+        str(tmp_path / "run"),
+        "--resume",
+        "--refill",
+    )
+    assert refilled.returncode == 0, refilled.stderr
+    after = torch.load(tmp_path / "run" / "checkpoint.pt", weights_only=False)["training"]["counters"]
+    assert after["steps"] >= 240 and after["refill_until"] == before["intervals"] + 20  # warm-up of new data
+    assert after["updates"] == before["updates"] + after["intervals"] - after["refill_until"] + 1  # ratio 1 after
