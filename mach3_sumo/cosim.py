@@ -31,7 +31,7 @@ import numpy as np
 import shapely
 
 from .config import ConfigError, SimConfig
-from .geometry.collision import _sweep
+from .geometry.collision import _sweep, corner
 from .kpi import VehicleRecord
 from .sim.bridge import SumoBridge
 from .sim.network import ROAD_BORDER, ROAD_INSIDE, Network, resolve_net, road_kind
@@ -595,7 +595,7 @@ def _check_kernel(pose, active, params, background, kinds, fine_index, fine, s, 
     """Our collision and off-road checks in one compiled pass. Boxes: every slot's body (centre
     `rear_to_centre` ahead of the rear axle; parked slots are far away), then the background vehicles.
     Returns, per box, the index of a box it overlaps (-1 if none; `geometry.collision` sort and sweep);
-    for the active slots the four corners (as `box_corners`) with the kind of road-grid cell under each
+    for the active slots the four corners (`geometry.collision.corner`) with the kind of road-grid cell under each
     (`sim.network`; 0 for inactive slots); the outcome codes (`_outcome_codes`) if the corners in border
     cells were off the road, and the number of such corners (then the caller decides them exactly)."""
     x, y, heading = pose[0], pose[1], pose[2]
@@ -621,17 +621,12 @@ def _check_kernel(pose, active, params, background, kinds, fine_index, fine, s, 
         partner[pairs[k, 1]] = pairs[k, 0]
     corners = np.zeros((n, 4, 2))
     cell = np.zeros((n, 4), dtype=np.int8)
-    along_sign = (1.0, 1.0, -1.0, -1.0)
-    side_sign = (1.0, -1.0, -1.0, 1.0)
     for i in range(n):
         if not active[i]:
             continue
         cos, sin = np.cos(heading[i]), np.sin(heading[i])
-        along_x, along_y = cos * half_length, sin * half_length
-        side_x, side_y = -sin * half_width, cos * half_width
         for c in range(4):
-            px = cx[i] + along_sign[c] * along_x + side_sign[c] * side_x
-            py = cy[i] + along_sign[c] * along_y + side_sign[c] * side_y
+            px, py = corner(cx[i], cy[i], cos, sin, half_length, half_width, c)
             corners[i, c, 0], corners[i, c, 1] = px, py
             cell[i, c] = road_kind(kinds, fine_index, fine, x0, y0, px, py)
     on_road = np.ones(n, dtype=np.bool_)

@@ -12,18 +12,40 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-_ALONG_SIGN = np.array([1.0, 1.0, -1.0, -1.0])[None, :, None]
-_SIDE_SIGN = np.array([1.0, -1.0, -1.0, 1.0])[None, :, None]
+ALONG_SIGN = (1.0, 1.0, -1.0, -1.0)
+SIDE_SIGN = (1.0, -1.0, -1.0, 1.0)
+"""Corners in order front-left, front-right, rear-right, rear-left: signs of the half length and width."""
+
+
+@numba.njit(cache=True)
+def corner(cx, cy, cos, sin, half_length, half_width, c):
+    """Corner c (front-left, front-right, rear-right, rear-left) of a box with centre (cx, cy) [m], heading
+    of cosine `cos` and sine `sin`, half sizes [m]."""
+    return (
+        cx + ALONG_SIGN[c] * (cos * half_length) + SIDE_SIGN[c] * (-sin * half_width),
+        cy + ALONG_SIGN[c] * (sin * half_length) + SIDE_SIGN[c] * (cos * half_width),
+    )
 
 
 def box_corners(centre: np.ndarray, heading: np.ndarray, half_length: np.ndarray, half_width: np.ndarray) -> np.ndarray:
-    """(N, 4, 2) corners [m]: front-left, front-right, rear-right, rear-left."""
-    cos, sin = np.cos(heading), np.sin(heading)
-    along = np.empty((len(cos), 1, 2))
-    along[:, 0, 0], along[:, 0, 1] = cos * half_length, sin * half_length
-    side = np.empty((len(cos), 1, 2))
-    side[:, 0, 0], side[:, 0, 1] = -sin * half_width, cos * half_width
-    return centre[:, None, :] + _ALONG_SIGN * along + _SIDE_SIGN * side
+    """(N, 4, 2) corners [m]: front-left, front-right, rear-right, rear-left (half sizes scalars or (N,))."""
+    centre = np.asarray(centre, dtype=np.float64)
+    n = len(centre)
+    as_array = [
+        np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=np.float64), (n,)))
+        for a in (centre[:, 0], centre[:, 1], heading, half_length, half_width)
+    ]
+    return _corners(*as_array)
+
+
+@numba.njit(cache=True)
+def _corners(cx, cy, heading, half_length, half_width):
+    out = np.empty((len(cx), 4, 2))
+    for i in range(len(cx)):
+        cos, sin = np.cos(heading[i]), np.sin(heading[i])
+        for c in range(4):
+            out[i, c, 0], out[i, c, 1] = corner(cx[i], cy[i], cos, sin, half_length[i], half_width[i], c)
+    return out
 
 
 def boxes_overlap(

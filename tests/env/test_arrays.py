@@ -18,6 +18,13 @@ from mach3_sumo.policy.scripted import CruiseHLL
 KEEP_LANE_STAND_STILL = (0.5, 0.0)
 
 
+def off_the_road(env) -> np.ndarray:
+    """Per slot, a macro-action for a lane that does not exist: right of the rightmost entry lane, or left
+    of the leftmost into oncoming traffic (no valid trajectory)."""
+    entry_lane = [env.sim.network.routes[r].entry_lane for r in env.sim.route]
+    return np.array([[0.0 if lane == 0 else 1.0, 0.5] for lane in entry_lane])
+
+
 def make_env(net="intersection", **sim):
     return Mach3ArrayEnv(Config(sim=SimConfig(net=net, **sim)))
 
@@ -31,8 +38,7 @@ def test_no_valid_trajectory_gets_its_penalty_and_counts_in_the_global_mean():
     try:
         decision = env.reset(seed=1)
         assert decision.mask.all()
-        entry_lane = [env.sim.network.routes[r].entry_lane for r in env.sim.route]
-        u = np.array([[0.0 if entry_lane[0] == 0 else 1.0, 0.5], KEEP_LANE_STAND_STILL])
+        u = np.array([off_the_road(env)[0], KEEP_LANE_STAND_STILL])
         interval, _ = env.step(u)
         assert interval.outcome[0] == OUTCOME_CODES["no_trajectory"] and interval.terminated[0]
         assert interval.steps[0] == 0 and interval.reward[0] == pytest.approx(-10.0)
@@ -150,8 +156,7 @@ def test_planner_and_reward_settings_reach_the_env():
     env = Mach3ArrayEnv(dataclasses.replace(config, reward=dataclasses.replace(config.reward, no_trajectory=-3.0)))
     try:
         env.reset(seed=1)
-        entry_lane = [env.sim.network.routes[r].entry_lane for r in env.sim.route]
-        u = np.array([[0.0 if lane == 0 else 1.0, 0.5] for lane in entry_lane])
+        u = off_the_road(env)
         interval, decision = env.step(u)
         np.testing.assert_allclose(interval.reward, [-3.0, -3.0])
     finally:
