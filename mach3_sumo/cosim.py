@@ -31,7 +31,7 @@ import numpy as np
 import shapely
 
 from .config import ConfigError, SimConfig
-from .geometry.collision import _sweep, corner
+from .geometry.collision import _sweep, corner, struck_from_behind
 from .kpi import VehicleRecord
 from .sim.bridge import SumoBridge
 from .sim.network import ROAD_BORDER, ROAD_INSIDE, Network, resolve_net, road_kind
@@ -390,7 +390,17 @@ class CoSimulation:
         ended = np.flatnonzero(code)
         hit = {int(k): self._vehicle_at(int(partner[k]), n) for k in ended if code[k] == 1}
         for k in ended.tolist():
-            self._finish(k, _CHECK_OUTCOMES[code[k]], hit=hit.get(k, ("", "")))
+            rear_ended = bool(code[k] == 1 and partner[k] >= n) and self._struck_from_behind(k, int(partner[k]) - n)
+            self._finish(k, _CHECK_OUTCOMES[code[k]], hit=hit.get(k, ("", "")), rear_ended=rear_ended)
+
+    def _struck_from_behind(self, k: int, j: int) -> bool:
+        """Did background vehicle j run into AV slot k from behind?"""
+        centre = self.box_centres()[k]
+        return bool(
+            struck_from_behind(
+                centre, self.heading[k : k + 1], self.background_pose[j, :2], self.background_pose[j, 2:3]
+            )[0]
+        )
 
     def _vehicle_at(self, index: int, n: int) -> tuple[str, str]:
         """(id, kind) of row `index` of the collision check: AV slots first, then background vehicles."""
@@ -398,10 +408,12 @@ class CoSimulation:
             return str(self.vehicle_id[index]), "av"
         return list(self.background)[index - n], "background"
 
-    def _finish(self, k: int, outcome: str, in_sumo: bool = True, hit: tuple[str, str] = ("", "")) -> None:
-        """Close slot k with `outcome` (and, for a collision, the id and kind of the vehicle hit), take the
-        AV out of SUMO and queue a replacement."""
-        self._finished.append(self._record(k, outcome, hit))
+    def _finish(
+        self, k: int, outcome: str, in_sumo: bool = True, hit: tuple[str, str] = ("", ""), rear_ended: bool = False
+    ) -> None:
+        """Close slot k with `outcome` (and, for a collision, the id and kind of the vehicle hit and whether
+        it ran into the AV from behind), take the AV out of SUMO and queue a replacement."""
+        self._finished.append(self._record(k, outcome, hit, rear_ended))
         self._finished_slots[str(self.vehicle_id[k])] = k
         self._unparked.append(k)
         self.active[k] = False  # the slot keeps the final pose (for a last observation) until the next step
@@ -420,7 +432,7 @@ class CoSimulation:
             self._unparked.append(k)
         self.active[:] = False
 
-    def _record(self, k: int, outcome: str, hit: tuple[str, str] = ("", "")) -> VehicleRecord:
+    def _record(self, k: int, outcome: str, hit: tuple[str, str] = ("", ""), rear_ended: bool = False) -> VehicleRecord:
         steps = int(self.steps[k])
         return VehicleRecord(
             vehicle_id=str(self.vehicle_id[k]),
@@ -436,6 +448,7 @@ class CoSimulation:
             mean_abs_jerk=float(self._sum_jerk[k] / (steps - 1)) if steps > 1 else np.nan,
             collided_with=hit[0],
             collided_with_kind=hit[1],
+            rear_ended=rear_ended,
         )
 
     def _queue(self, placement: Placement, slot: int | None = None) -> None:

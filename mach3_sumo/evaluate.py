@@ -166,9 +166,11 @@ def evaluate(
             else:
                 records = run_episode(sim, policy, seed + episode, tracker)
             tracker.episode_done()
-            kpis = writer.add_episode(
-                episode, seed + episode, records, sim.step_count, {"sumo_collision_reports": sim.sumo_collision_reports}
-            )
+            extra = {
+                "sumo_collision_reports": sim.sumo_collision_reports,
+                "rear_ended_by_sumo": sum(r.rear_ended for r in records),
+            }
+            kpis = writer.add_episode(episode, seed + episode, records, sim.step_count, extra)
             bar.set_postfix(episode=episode, SR=f"{kpis['SR']:.1f}%", CR=f"{kpis['CR']:.1f}%")
     finally:
         bar.close()

@@ -67,6 +67,9 @@ class VehicleRecord:
     """Id of the vehicle it collided with (an AV or a background vehicle); '' without a collision."""
     collided_with_kind: str = ""
     """`av` or `background` for a collision, '' otherwise."""
+    rear_ended: bool = False
+    """The collision was a background vehicle running into the AV from behind (a rear-end by SUMO's driver:
+    same direction of travel, its centre behind the AV's; `geometry.collision.struck_from_behind`)."""
 
 
 VEHICLE_COLUMNS = ("episode", *(f.name for f in fields(VehicleRecord)))

@@ -86,7 +86,11 @@ def test_user_network_from_another_directory(tmp_path, grid_net, policy):
 
 def test_background_traffic_through_the_cli(tmp_path):
     evaluate(tmp_path, "--net", "intersection", "--policy", "sumo", "--background", "600", "--agents", "5")
-    assert (pd.read_csv(tmp_path / "episodes.csv")["background"] == 600).all()
+    episodes = pd.read_csv(tmp_path / "episodes.csv")
+    assert (episodes["background"] == 600).all()
+    vehicles = pd.read_csv(tmp_path / "vehicles.csv", keep_default_na=False)
+    # the rear-end count of each episode is the vehicles' own flag summed
+    assert episodes["rear_ended_by_sumo"].tolist() == vehicles.groupby("episode")["rear_ended"].sum().tolist()
 
 
 def assert_one_line_error(result: subprocess.CompletedProcess, *fragments: str) -> None:

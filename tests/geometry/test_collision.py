@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import shapely
 
-from mach3_sumo.geometry.collision import box_corners, boxes_overlap, overlapping_pairs
+from mach3_sumo.geometry.collision import box_corners, boxes_overlap, overlapping_pairs, struck_from_behind
 
 L, W = 2.25, 0.925  # half length, half width of an AV [m]
 
@@ -70,3 +70,18 @@ def test_pairs_match_a_brute_force_over_all_pairs(count):
     assert found == {(a, b) for a, b in zip(i[hit].tolist(), j[hit].tolist(), strict=True)}
     if count == 300:
         assert len(found) > 10  # the test exercises real overlaps
+
+
+def test_struck_from_behind_only_by_a_car_behind_going_the_same_way():
+    def hit(cb, hb, ha=0.0):
+        return bool(
+            struck_from_behind(np.array([[0.0, 0.0]]), np.array([ha]), np.array([cb], float), np.array([hb]))[0]
+        )
+
+    assert hit((-4.4, 0.0), 0.0)  # nose into the tail, same lane
+    assert hit((-4.0, 1.0), np.radians(30))  # from behind, a little askew
+    assert not hit((4.4, 0.0), 0.0)  # the AV ran into the car ahead
+    assert not hit((-4.0, 1.0), np.radians(60))  # crossing traffic, not a rear-end
+    assert not hit((-4.4, 0.0), np.pi)  # head-on
+    # headings wrap: an AV heading -179 deg struck by a car heading +179 deg from behind (its +x side)
+    assert hit((4.4, 0.0), np.radians(179), ha=np.radians(-179))
