@@ -119,6 +119,17 @@ class PlannerConfig:
     """Shortest duration of the lateral move [s]: a candidate with terminal time T moves sideways over
     max(T, lateral_t_min) while its speed profile keeps T. The paper's lattice has one T for both
     (lateral_t_min <= t_min)."""
+    max_lateral_accel: float | None = None
+    """Target speeds are capped at each lane's speed limit from the network and, if set, where the
+    reference path bends: v <= sqrt(max_lateral_accel / |kappa|) [m/s^2] (not in the paper). Off by
+    default: measured over 20 seeds of `yield` on the roundabout, a cap of 4 or 6 m/s^2 raised CR from
+    16.9 to 21 % (slower entries crowd the ring), and the real-world layouts stay on the road without it."""
+    footprint_clearance: float = 0.0
+    """Least distance [m] from each body corner to the edge of the drivable area (lanes and junction
+    areas) along a feasible plan; the off-road check's tolerance is left for tracking errors."""
+    curve_decel: float = 2.0
+    """Deceleration [m/s^2] by which the speed cap falls ahead of a bend or a lower limit, so an AV slows
+    down before it rather than in it."""
 
     def validate(self) -> "PlannerConfig":
         """Raise ConfigError naming the first unusable value; return self."""
@@ -140,6 +151,18 @@ class PlannerConfig:
                     _finite(self.lateral_t_min) and self.lateral_t_min >= 0,
                     f"planner.lateral_t_min = {self.lateral_t_min} s must be >= 0",
                 ),
+                (
+                    self.max_lateral_accel is None or (_finite(self.max_lateral_accel) and self.max_lateral_accel > 0),
+                    f"planner.max_lateral_accel = {self.max_lateral_accel} m/s^2 must be positive",
+                ),
+                (
+                    _finite(self.footprint_clearance),
+                    f"planner.footprint_clearance = {self.footprint_clearance} m must be a finite number",
+                ),
+                (
+                    _finite(self.curve_decel) and self.curve_decel > 0,
+                    f"planner.curve_decel = {self.curve_decel} m/s^2 must be positive",
+                ),
             ]
         )
         return self
@@ -149,8 +172,12 @@ class PlannerConfig:
 class TrackerConfig:
     """The LLL time-varying LQR (paper §3.3, §4.1); see control/lqr.py for the cost."""
 
-    position_weight: float = 5.0
-    """Q entries of x and y [1/m^2]."""
+    position_weight: float = 1000.0
+    """Q entries of x and y [1/m^2]. The paper has 5 (against 7 on the other outputs); with it the car
+    drifts 0.14-0.22 m outward through every turn and each new plan starts from the drifted pose, which
+    leaves the road on 3.2 m lanes. 1000 holds the plan within a few centimetres and halves Avg SCR on
+    the bundled networks (a documented deviation; `position_weight = 5.0` in `[tracker]` gives the
+    paper's)."""
     other_weight: float = 7.0
     """Q entries of the seven other outputs (heading, velocities, accelerations)."""
     input_weight: float = 0.01

@@ -4,9 +4,10 @@ At each decision step of the shared clock (every D primitive steps; `env.arrays`
 gives every active AV a macro-action u = (u_lambda, u_nu) in [0, 1]^2, which becomes a waypoint
 
     lambda_f = lambda_c - 1, lambda_c, lambda_c + 1   for u_lambda < 1/3, in between, > 2/3
-    d_f = (lambda_f - lambda_ref) w,   v_f = v_max u_nu
+    d_f = (lambda_f - lambda_ref) w,   v_f = min(v_max u_nu, speed cap)
 
-(lambda_c the lane the AV is in, counted from the reference lane; lanes are w apart). The MLL plans a
+(lambda_c the lane the AV is in, counted from the reference lane; lanes are w apart; the speed cap is the
+lane's speed limit, lowered in and ahead of bends, `Network.speed_limits`). The MLL plans a
 trajectory to it (`decide`); the AVs for which none is feasible are returned, to end with outcome WR.
 Every primitive step the LLL tracks the current plan (`act`). A scripted HLL may give (M, K, 2)
 alternatives, tried in order until one has a valid trajectory.
@@ -49,9 +50,18 @@ class HierarchicalDriver:
         self.planner_config = planner
         self.tracker_config = tracker
         self.planner = LatticePlanner(
-            network.paths, network.corridor, network.CORRIDOR_SPACING, planner, sim.vehicle, sim.config.step_length
+            network.paths,
+            network.corridor,
+            network.CORRIDOR_SPACING,
+            planner,
+            sim.vehicle,
+            sim.config.step_length,
+            network.clearance,
+            network.corridor_in_junction,
         )
         self.tracker = LqrTracker(tracker, sim.vehicle, sim.config.step_length)
+        self.speed_limit = network.speed_limits(planner.max_lateral_accel, planner.curve_decel)
+        """(paths, samples) cap on target speeds [m/s] every CORRIDOR_SPACING m along each path."""
         n, h = sim.n_agents, planner.horizon_steps
         self.plan = np.full((n, h + 1, TRAJECTORY_FIELDS), np.nan)
         """Current plan per slot."""
@@ -77,6 +87,7 @@ class HierarchicalDriver:
             rows = slots[pending]
             choice = u[pending, option]
             d_f, v_f = waypoint(choice, sim.d[rows], self.planner_config.lane_width, sim.vehicle.max_speed)
+            v_f = np.minimum(v_f, self.speed_cap(rows))
             plan = self.planner.plan(sim.route[rows], type(state)(*(a[pending] for a in state)), d_f, v_f)
             ok = rows[plan.valid]
             self.plan[ok] = plan.trajectory[plan.valid]
@@ -85,6 +96,14 @@ class HierarchicalDriver:
             self.target[ok, 0], self.target[ok, 1] = d_f[plan.valid], v_f[plan.valid]
             pending = pending[~plan.valid]
         return slots[pending]
+
+    def speed_cap(self, slots: np.ndarray) -> np.ndarray:
+        """Cap on the target speed of `slots` [m/s]: the path's speed limit where each AV is (lane limits,
+        bends; `Network.speed_limits`)."""
+        sim = self.sim
+        spacing = sim.network.CORRIDOR_SPACING
+        k = np.clip(np.round(sim.s[slots] / spacing).astype(np.int64), 0, self.speed_limit.shape[1] - 1)
+        return self.speed_limit[sim.route[slots], k]
 
     def forget(self, slots: np.ndarray) -> None:
         """Drop the plans of `slots` (their AVs ended): a new AV there starts from its measured state."""

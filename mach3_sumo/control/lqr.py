@@ -1,7 +1,8 @@
 """LLL: a time-varying LQR tracker of the planned trajectory (paper §3.3), batched over AVs.
 
 The paper weights the 9-vector s = (x, y, theta, x', y', theta', x'', y'', theta'') with
-Q = diag(5 I2, 7 I7) and the inputs with R = 0.01 I2. Our vehicle model (the kinematic bicycle of
+Q = diag(5 I2, 7 I7) and the inputs with R = 0.01 I2 (our default position weight is 1000, see
+`TrackerConfig.position_weight`). Our vehicle model (the kinematic bicycle of
 `vehicle.py`) has the smaller state z = (x, y, theta, v) of the rear axle and inputs u = (delta, a), so the
 tracker is an output-tracking LQR: the 9 outputs are
 

@@ -239,13 +239,20 @@ def _segment_at(seg_start, n_segments, path, s):
 
 
 def smooth_polyline(
-    points: np.ndarray, spacing: float = 0.25, rms: float = 0.01, knot_spacing: float = 0.5
+    points: np.ndarray,
+    spacing: float = 0.25,
+    rms: float = 0.01,
+    knot_spacing: float = 0.5,
+    max_curvature: float = np.inf,
 ) -> tuple[np.ndarray, np.ndarray]:
     """A dense, curvature-continuous version of a polyline.
 
     The polyline is resampled every `knot_spacing` m, fitted with a quintic smoothing spline whose
     residual is `rms` m per sample, and sampled every `spacing` m. On the bundled networks the result
-    stays within 8 cm of the lane polylines (the tightest turn has a 4.2 m radius).
+    stays within 8 cm of the lane polylines (the tightest turn has a 4.2 m radius). Where the fit bends
+    tighter than `max_curvature` [1/m] (a junction lane drawn with a kink, a lane that turns tighter than a
+    car can), the knots near the bend (within SMOOTH_REACH, growing) lose weight and the fit is redone, up to
+    SMOOTH_PASSES times: the path widens the bend locally and stays on the lane elsewhere.
 
     Returns:
         (M, 2) points [m] and (M,) signed curvature [1/m], left turns positive.
@@ -257,10 +264,29 @@ def smooth_polyline(
     degree = min(5, len(knots) - 1)
     if degree < 3:
         return resampled, np.zeros(len(resampled))
-    tck, _ = splprep([resampled[:, 0], resampled[:, 1]], u=knots, s=len(knots) * rms**2, k=degree)
+    weight = np.ones(len(knots))
+    for attempt in range(SMOOTH_PASSES):
+        tck, _ = splprep([resampled[:, 0], resampled[:, 1]], u=knots, w=weight, s=len(knots) * rms**2, k=degree)
+        over = np.abs(_spline_curvature(tck, knots)) > max_curvature
+        if not over.any():
+            break
+        reach = SMOOTH_REACH * (1.0 + 0.25 * attempt)  # a bend that stays tight widens over a longer stretch
+        near = np.abs(knots[:, None] - knots[over][None, :]).min(axis=1) < reach
+        weight[near] *= SMOOTH_RELAX
     u = np.linspace(0.0, arc[-1], max(int(np.ceil(arc[-1] / spacing)), 1) + 1)
     x, y = splev(u, tck)
+    return np.column_stack([x, y]), _spline_curvature(tck, u)
+
+
+SMOOTH_PASSES = 20
+"""Most fits of `smooth_polyline` that relax a too-tight bend."""
+SMOOTH_REACH = 3.0
+"""Knots this close to a too-tight bend lose weight in the first pass [m]; a quarter more each pass."""
+SMOOTH_RELAX = 0.4
+"""Factor on their weight per pass."""
+
+
+def _spline_curvature(tck, u: np.ndarray) -> np.ndarray:
     dx, dy = splev(u, tck, der=1)
     ddx, ddy = splev(u, tck, der=2)
-    curvature = (dx * ddy - dy * ddx) / np.maximum(dx * dx + dy * dy, 1e-12) ** 1.5
-    return np.column_stack([x, y]), curvature
+    return (dx * ddy - dy * ddx) / np.maximum(dx * dx + dy * dy, 1e-12) ** 1.5

@@ -11,9 +11,12 @@ reference path and a waypoint (target lateral offset d_f, target speed v_f):
   * cost J = sum_t (s'(t) - v_f)^2 + sum_t (d(t) - d_f)^2 over the H + 1 samples (Frenet frame only);
   * feasibility, after the start sample: s' >= 0, speed <= v_max, -decel_max <= s'' <= accel_max,
     |curvature| <= tan(delta_max) / L
-    (checked above 0.5 m/s, where the heading is defined), and the footprint inside the corridor of lanes
-    beside the path (`Network.corridor`), so a target lane that does not exist admits no trajectory. The
-    footprint is the body box at the rear axle's offset d, turned by the heading relative to the path.
+    (checked above 0.5 m/s, where the heading is defined); the rear axle inside the corridor of lanes
+    beside the path (`Network.corridor`), so a target lane that does not exist admits no trajectory; and
+    the body's four corners, placed in Cartesian coordinates at each sample (rear axle at (s, d), heading
+    along the sampled velocity), at least `footprint_clearance` inside the drivable area, lanes and junction
+    areas alike (`Network.clearance`): where a lane bends tighter than the car can follow, the car may use
+    the junction's area beside it, and nowhere does the body leave the road between lanes.
 
 The cost needs no Cartesian conversion, so candidates are ranked by cost first and checked for
 feasibility in that order, stopping at the first feasible one: the argmin over the feasible set, usually
@@ -30,7 +33,9 @@ import numba
 import numpy as np
 
 from ..config import PlannerConfig, VehicleConfig
+from ..geometry.collision import corner
 from ..geometry.frenet import PathSet
+from ..sim.network import ROAD_INSIDE, ROAD_SUBCELLS, RoadClearance, road_clearance
 
 # Columns of a planned trajectory, (N, H + 1, TRAJECTORY_FIELDS).
 X, Y, HEADING, SPEED, ACCEL, CURVATURE, S, D, S_DOT, D_DOT, S_DDOT, D_DDOT = range(12)
@@ -104,6 +109,10 @@ class LatticePlanner:
         corridor: (lo, hi) lateral lane bounds per path, sampled every `corridor_spacing` m.
         corridor_spacing: [m].
         config, vehicle, step_length: lattice, limits and sampling step [s].
+        clearance: the drivable area's signed distance (`Network.clearance`) on which the body's corners
+            must stay; None leaves only the corridor check.
+        corridor_junction: (paths, samples) bool, the corridor samples inside junctions
+            (`Network.corridor_in_junction`), where only the rear axle must keep to the corridor.
     """
 
     def __init__(
@@ -114,14 +123,32 @@ class LatticePlanner:
         config: PlannerConfig = PlannerConfig(),
         vehicle: VehicleConfig = VehicleConfig(),
         step_length: float = 0.1,
+        clearance: RoadClearance | None = None,
+        corridor_junction: np.ndarray | None = None,
     ):
         self.paths = paths
+        if clearance is None:  # no drivable area given: every corner is on it
+            self.road = (
+                np.full((1, 1), ROAD_INSIDE, dtype=np.int8),
+                np.full((1, 1), -1, dtype=np.int64),
+                np.zeros((0, ROAD_SUBCELLS + 1, ROAD_SUBCELLS + 1)),
+                -1e9,
+                -1e9,
+            )
+        else:
+            grid = clearance.grid
+            self.road = (grid.kinds, grid.fine_index, clearance.distance, grid.x0, grid.y0)
         self.config = config
         self.vehicle = vehicle
         self.step_length = step_length
         self.corridor_lo = np.ascontiguousarray(corridor[0])
         self.corridor_hi = np.ascontiguousarray(corridor[1])
         self.corridor_spacing = corridor_spacing
+        self.corridor_junction = (
+            np.zeros(self.corridor_lo.shape, dtype=np.bool_)
+            if corridor_junction is None
+            else np.ascontiguousarray(corridor_junction, dtype=np.bool_)
+        )
         self.times = np.linspace(config.t_min, config.t_max, config.n_terminal_times)
         self._limits = np.array(
             [
@@ -130,9 +157,10 @@ class LatticePlanner:
                 vehicle.max_decel,
                 np.tan(vehicle.max_steer) / vehicle.wheelbase,
                 0.5 * vehicle.width,
-                vehicle.rear_to_front,
+                0.5 * vehicle.length,
                 step_length,
-                vehicle.rear_overhang,
+                vehicle.rear_to_centre,
+                config.footprint_clearance,
             ]
         )
 
@@ -146,7 +174,9 @@ class LatticePlanner:
             *self._geometry(),
             self.corridor_lo,
             self.corridor_hi,
+            self.corridor_junction,
             self.corridor_spacing,
+            self.road,
             np.ascontiguousarray(path, dtype=np.int64),
             *(_f64(a) for a in state),
             _f64(d_target),
@@ -168,7 +198,9 @@ class LatticePlanner:
             *self._geometry(),
             self.corridor_lo,
             self.corridor_hi,
+            self.corridor_junction,
             self.corridor_spacing,
+            self.road,
             np.ascontiguousarray(path, dtype=np.int64),
             *(_f64(a) for a in state),
             _f64(d_target),
@@ -259,20 +291,47 @@ def _corridor(lo_row, hi_row, spacing, s):
 
 
 @numba.njit(cache=True)
+def _in_junction(junction_row, spacing, s):
+    """Is s inside a junction? Either neighbouring corridor sample being in one counts."""
+    k = int(np.floor(s / spacing))
+    k0 = min(max(k, 0), len(junction_row) - 1)
+    k1 = min(max(k + 1, 0), len(junction_row) - 1)
+    return junction_row[k0] or junction_row[k1]
+
+
+@numba.njit(cache=True)
 def _feasible(
-    lon, lat, T, T_lat, s0, s_end, v_f, d_f, H, limits, seg_start, seg_len, curvature, n_seg, lo_row, hi_row, spacing
+    lon,
+    lat,
+    T,
+    T_lat,
+    s0,
+    s_end,
+    v_f,
+    d_f,
+    H,
+    limits,
+    points,
+    tangent,
+    seg_start,
+    seg_len,
+    curvature,
+    n_seg,
+    lo_row,
+    hi_row,
+    junction_row,
+    spacing,
+    road,
 ):
-    v_max, a_max, decel_max, kappa_max, half_width, reach, dt, rear_overhang = (
-        limits[0],
-        limits[1],
-        limits[2],
-        limits[3],
-        limits[4],
-        limits[5],
-        limits[6],
-        limits[7],
-    )
+    v_max, a_max, decel_max, kappa_max = limits[0], limits[1], limits[2], limits[3]
+    dt, min_clearance = limits[6], limits[8]
     eps = 1e-6
+    path_end = seg_start[n_seg - 1] + seg_len[n_seg - 1]
+    # corners that are nearer the edge than min_clearance at the start (the AV is in a tight spot) may stay
+    # that near, no nearer: so an AV is never trapped where it stands
+    candidate = (lon, lat, T, T_lat, s0, s_end, v_f, d_f)
+    geometry = (points, tangent, seg_start, seg_len, curvature, n_seg)
+    floor = min(min_clearance, _clearance(candidate, 0, limits, geometry, road))
     for n in range(1, H + 1):  # the start sample is the AV's current state
         s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, T_lat, n * dt, s_end, v_f, d_f)
         kappa_ref, _ = _path_curvature(seg_start, seg_len, curvature, n_seg, s0 + s)
@@ -286,17 +345,45 @@ def _feasible(
             kappa = (sd * ddd - dd * sdd) / speed2**1.5 + kappa_ref / max(1.0 - kappa_ref * d, 0.1)
             if abs(kappa) > kappa_max:
                 return False
-            relative = np.arctan2(dd, sd)
-        else:
-            relative = 0.0
-        # lateral reach of the body: rear axle at d, body from -rear_overhang to +reach along the heading
-        sin, cos = np.sin(relative), np.cos(relative)
-        left = max(reach * sin, -rear_overhang * sin) + half_width * cos
-        right = max(-reach * sin, rear_overhang * sin) + half_width * cos
+        # the body stays on the lanes beside the path, so a lane that is not there cannot be a target and the
+        # car keeps to its side of the road: its sideways reach at the rear axle (as if the lane ran straight
+        # under the car) on normal lanes; inside a junction, where lanes fan out and the car may use the
+        # junction's area, the rear axle alone ...
         lo, hi = _corridor(lo_row, hi_row, spacing, s0 + s)
+        if _in_junction(junction_row, spacing, s0 + s):
+            left = right = 0.0
+        else:
+            relative = np.arctan2(dd, sd) if speed2 > LOW_SPEED * LOW_SPEED else 0.0
+            sin, cos = np.sin(relative), np.cos(relative)
+            reach, rear_overhang = limits[5] + limits[7], limits[5] - limits[7]
+            left = max(reach * sin, -rear_overhang * sin) + limits[4] * cos
+            right = max(-reach * sin, rear_overhang * sin) + limits[4] * cos
         if d - right < lo - eps or d + left > hi + eps:
             return False
+        # ... and the body's four corners, where they really are, on the drivable area (lanes and junctions),
+        # until the front bumper reaches the path's end (the exit lane ends there; the AV has arrived)
+        ahead = s0 + s + limits[7] + limits[5]
+        if ahead < path_end and _clearance(candidate, n, limits, geometry, road) < floor:
+            return False
     return True
+
+
+@numba.njit(cache=True)
+def _clearance(candidate, n, limits, geometry, road):
+    """Least signed distance [m] from the body's corners to the drivable area's edge at sample n of a
+    candidate (rear axle at (s, d), heading along the sampled velocity; the path's heading at rest)."""
+    lon, lat, T, T_lat, s0, s_end, v_f, d_f = candidate
+    half_width, half_length, dt, rear_to_centre = limits[4], limits[5], limits[6], limits[7]
+    s, sd, _, d, dd, _ = _sample(lon, lat, T, T_lat, n * dt, s_end, v_f, d_f)
+    x, y, path_heading, _, scale = _pose(*geometry, s0 + s, d)
+    heading = path_heading + (np.arctan2(dd, sd * scale) if sd * sd + dd * dd > 1e-4 else 0.0)
+    cos_h, sin_h = np.cos(heading), np.sin(heading)
+    cx, cy = x + rear_to_centre * cos_h, y + rear_to_centre * sin_h
+    least = np.inf
+    for c in range(4):
+        px, py = corner(cx, cy, cos_h, sin_h, half_length, half_width, c)
+        least = min(least, road_clearance(road[0], road[1], road[2], road[3], road[4], px, py))
+    return least
 
 
 @numba.njit(cache=True)
@@ -349,7 +436,9 @@ def _plan_batch(
     seg_len,
     corridor_lo,
     corridor_hi,
+    corridor_junction,
     spacing,
+    road,
     path,
     s0,
     v0,
@@ -390,13 +479,17 @@ def _plan_batch(
                 d_f[i],
                 H,
                 limits,
+                points[p],
+                tangent[p],
                 seg_start[p],
                 seg_len[p],
                 curvature[p],
                 n_segments[p],
                 corridor_lo[p],
                 corridor_hi[p],
+                corridor_junction[p],
                 spacing,
+                road,
             ):
                 valid[i] = True
                 best[i] = c
@@ -434,7 +527,9 @@ def _evaluate_all(
     seg_len,
     corridor_lo,
     corridor_hi,
+    corridor_junction,
     spacing,
+    road,
     path,
     s0,
     v0,
@@ -473,15 +568,37 @@ def _evaluate_all(
                 d_f[i],
                 H,
                 limits,
+                points[p],
+                tangent[p],
                 seg_start[p],
                 seg_len[p],
                 curvature[p],
                 n_segments[p],
                 corridor_lo[p],
                 corridor_hi[p],
+                corridor_junction[p],
                 spacing,
+                road,
             )
     return costs, feasible
+
+
+@numba.njit(cache=True)
+def _pose(points, tangent, seg_start, seg_len, curvature, n_seg, s, d):
+    """Cartesian point at (s, d) [m] on a path, the path's heading there [rad], its curvature and the
+    scale 1 - kappa_ref d. The normal turns smoothly along each segment (from the mean of the neighbouring
+    segments' tangents at each vertex), so offset points and headings do not jump at the vertices."""
+    kappa_ref, j = _path_curvature(seg_start, seg_len, curvature, n_seg, s)
+    along = s - seg_start[j]
+    frac = min(max(along / max(seg_len[j], 1e-12), 0.0), 1.0)
+    ax, ay = tangent[j, 0] + tangent[max(j - 1, 0), 0], tangent[j, 1] + tangent[max(j - 1, 0), 1]
+    bx, by = tangent[j, 0] + tangent[min(j + 1, n_seg - 1), 0], tangent[j, 1] + tangent[min(j + 1, n_seg - 1), 1]
+    tx, ty = (1.0 - frac) * ax + frac * bx, (1.0 - frac) * ay + frac * by
+    norm = np.hypot(tx, ty)
+    tx, ty = tx / norm, ty / norm
+    x = points[j, 0] + along * tangent[j, 0] - d * ty
+    y = points[j, 1] + along * tangent[j, 1] + d * tx
+    return x, y, np.arctan2(ty, tx), kappa_ref, max(1.0 - kappa_ref * d, 0.1)
 
 
 @numba.njit(cache=True)
@@ -490,23 +607,13 @@ def _fill(out, lon, lat, T, T_lat, s0, s_end, v_f, d_f, H, dt, points, tangent, 
     relative = 0.0
     for n in range(H + 1):
         s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, T_lat, n * dt, s_end, v_f, d_f)
-        kappa_ref, j = _path_curvature(seg_start, seg_len, curvature, n_seg, s0 + s)
-        along = s0 + s - seg_start[j]
-        # The normal turns smoothly along the segment (from the mean of the neighbouring segments'
-        # tangents at each vertex), so offset points and headings do not jump at the vertices.
-        frac = min(max(along / max(seg_len[j], 1e-12), 0.0), 1.0)
-        ax, ay = tangent[j, 0] + tangent[max(j - 1, 0), 0], tangent[j, 1] + tangent[max(j - 1, 0), 1]
-        bx, by = tangent[j, 0] + tangent[min(j + 1, n_seg - 1), 0], tangent[j, 1] + tangent[min(j + 1, n_seg - 1), 1]
-        tx, ty = (1.0 - frac) * ax + frac * bx, (1.0 - frac) * ay + frac * by
-        norm = np.hypot(tx, ty)
-        tx, ty = tx / norm, ty / norm
-        scale = max(1.0 - kappa_ref * d, 0.1)
+        x, y, path_heading, kappa_ref, scale = _pose(points, tangent, seg_start, seg_len, curvature, n_seg, s0 + s, d)
         speed2 = sd * sd + dd * dd
         if speed2 > 1e-4:
             relative = np.arctan2(dd, sd * scale)
-        out[n, 0] = points[j, 0] + along * tangent[j, 0] - d * ty
-        out[n, 1] = points[j, 1] + along * tangent[j, 1] + d * tx
-        out[n, 2] = (np.arctan2(ty, tx) + relative + np.pi) % (2.0 * np.pi) - np.pi
+        out[n, 0] = x
+        out[n, 1] = y
+        out[n, 2] = (path_heading + relative + np.pi) % (2.0 * np.pi) - np.pi
         out[n, 3] = np.sqrt((sd * scale) ** 2 + dd * dd)
         out[n, 4] = sdd * np.cos(relative) + ddd * np.sin(relative)
         out[n, 5] = ((sd * ddd - dd * sdd) / speed2**1.5 if speed2 > LOW_SPEED * LOW_SPEED else 0.0) + kappa_ref / scale

@@ -16,7 +16,10 @@ import numba
 import numpy as np
 import shapely
 import sumolib
+from scipy.ndimage import maximum_filter1d, uniform_filter1d
 
+from ..config import VehicleConfig
+from ..geometry.collision import box_corners
 from ..geometry.frenet import PathSet, smooth_polyline
 
 BUNDLED_NETWORKS = ("roundabout", "intersection")
@@ -24,6 +27,16 @@ DEFAULT_AGENTS = {"roundabout": 40, "intersection": 30}
 """Paper defaults for the AVs kept active on each bundled network."""
 FALLBACK_AGENTS = 30
 """AVs kept active on a user's network when --agents is not given."""
+PATH_MAX_CURVATURE = 0.85 * np.tan(VehicleConfig().max_steer) / VehicleConfig().wheelbase
+"""Tightest bend of a reference path [1/m]: 85 % of the car's own limit tan(40 deg) / 2.5 m (a 3.5 m
+radius), so a car on the path keeps some steering to correct with. Junction lanes that bend tighter are
+widened by the smoothing (`smooth_polyline`); the car then uses the junction's area beside the lane."""
+FIT_PASSES = 8
+"""Most passes of `Network._fit_body`."""
+FIT_MARGIN = 0.15
+"""Room kept between a fitted path's car body and the edge of the drivable area [m]."""
+FIT_REACH = 3.0
+"""A fitted path's sideways move ramps in and out over this distance [m]."""
 ROAD_CELL = 1.0
 """Cell size of the grid that answers most on-road queries without shapely [m]."""
 ROAD_SUBCELLS = 4
@@ -130,9 +143,12 @@ class Network:
                 f"{self.path}: no connected entry->exit route for passenger cars "
                 "(needs fringe edges in and out, and connections between them)"
             )
-        smoothed = [smooth_polyline(p) for p in polylines]
+        smoothed = [self._fit_body(*smooth_polyline(p, max_curvature=PATH_MAX_CURVATURE)) for p in polylines]
+        self.centrelines = PathSet(polylines)
+        """The routes' lane centrelines as SUMO draws them (the reference paths before smoothing)."""
         self.paths = PathSet([p for p, _ in smoothed], [k for _, k in smoothed])
-        """Reference paths, one per route: the lane centrelines, smoothed to continuous curvature."""
+        """Reference paths, one per route: the lane centrelines, smoothed to continuous curvature of at most
+        PATH_MAX_CURVATURE."""
         self.route_index = {route.id: i for i, route in enumerate(self.routes)}
         # Per route: lane boundaries on the path and the edge id / lane index to hint moveToXY with.
         n_lanes = max(len(r.lanes) for r in self.routes)
@@ -152,6 +168,43 @@ class Network:
                 self.hint_lanes[i, k] = len(lane.getEdge().getLanes())
                 self.hint_width[i, k] = lane.getWidth()
         self.lane_start[:, 0] = -np.inf
+
+    def _fit_body(self, points: np.ndarray, curvature: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Move a smoothed lane centreline sideways where a car whose rear axle follows it (heading along
+        it) would put a corner off the drivable area, and smooth it again; up to FIT_PASSES times.
+
+        On a bend tighter than the lane allows for a 4.5 m car (a 3.2 m lane turning on a 5 m radius), the
+        outer front corner overhangs the lane's edge; the path moves away from the side that is out, by
+        the overhang plus FIT_MARGIN, ramped over FIT_REACH either side, into the room that lanes beside
+        it or the junction's area give. Where both sides are out (no room) it stays."""
+        vehicle = VehicleConfig()
+        for _ in range(FIT_PASSES):
+            tangent = np.gradient(points, axis=0)
+            tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
+            heading = np.arctan2(tangent[:, 1], tangent[:, 0])
+            centre = points + vehicle.rear_to_centre * tangent
+            corners = box_corners(centre, heading, 0.5 * vehicle.length, 0.5 * vehicle.width)  # FL, FR, RR, RL
+            off = ~self.on_road(corners)
+            # a body that reaches past either end of the path leaves the lanes there: not a bend to fit
+            arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+            off[(arc < vehicle.rear_overhang + FIT_REACH) | (arc > arc[-1] - vehicle.rear_to_front - FIT_REACH)] = False
+            if not off.any():
+                break
+            out = np.zeros(off.shape)
+            out[off] = shapely.distance(self.drivable, shapely.points(corners[off]))
+            left, right = np.maximum(out[:, 0], out[:, 3]), np.maximum(out[:, 1], out[:, 2])
+            to_left = np.where((right > 0) & (left == 0), right + FIT_MARGIN, 0.0)
+            to_right = np.where((left > 0) & (right == 0), left + FIT_MARGIN, 0.0)
+            window = 2 * int(FIT_REACH / np.median(np.linalg.norm(np.diff(points, axis=0), axis=1))) + 1
+            # a plateau over the stretch that is out, ramped in and out over FIT_REACH
+            shift = uniform_filter1d(maximum_filter1d(to_left, 2 * window), window) - uniform_filter1d(
+                maximum_filter1d(to_right, 2 * window), window
+            )
+            points, curvature = smooth_polyline(
+                points + shift[:, None] * np.column_stack([-tangent[:, 1], tangent[:, 0]]),
+                max_curvature=PATH_MAX_CURVATURE,
+            )
+        return points, curvature
 
     @property
     def default_agents(self) -> int:
@@ -200,7 +253,8 @@ class Network:
         """Lateral range of the lanes beside each reference path: (lo, hi), each (paths, samples) [m],
         at s = k * CORRIDOR_SPACING. At each s the path runs on one lane of an edge (a normal edge, or
         inside a junction an internal edge whose lanes are parallel connections); the corridor spans that
-        edge's lanes, so lanes that do not exist beside the path, and the oncoming lanes, are outside."""
+        edge's lanes, so lanes that do not exist beside the path, and the oncoming lanes, are outside. The
+        bounds are measured from the path, which may run beside the lane centreline (`_fit_body`)."""
         n_samples = int(np.ceil(np.max(self.paths.length) / self.CORRIDOR_SPACING)) + 1
         s = np.arange(n_samples) * self.CORRIDOR_SPACING
         lo = np.zeros((len(self.routes), n_samples))
@@ -214,8 +268,42 @@ class Network:
                 bounds.append((-(widths[k] / 2 + sum(widths[:k])), widths[k] / 2 + sum(widths[k + 1 :])))
             bounds = np.array(bounds)
             lane = self.lane_on_path(np.full(n_samples, i), s)
-            lo[i], hi[i] = bounds[lane, 0], bounds[lane, 1]
+            # the lanes' bounds are about their centreline; the smoothed, body-fitted path runs beside it
+            xy, _ = self.paths.to_cartesian(np.full(n_samples, i), s, np.zeros(n_samples))
+            beside = self.centrelines.to_frenet(np.full(n_samples, i), xy).d
+            lo[i], hi[i] = bounds[lane, 0] - beside, bounds[lane, 1] - beside
         return lo, hi
+
+    def speed_limits(self, max_lateral_accel: float | None, decel: float) -> np.ndarray:
+        """(paths, samples) speed cap [m/s] at s = k * CORRIDOR_SPACING on each reference path: the lane's
+        speed limit and sqrt(max_lateral_accel [m/s^2] / |curvature|) (None: no bend limit), whichever is
+        lower, lowered ahead of each drop so that braking at `decel` [m/s^2] reaches it:
+        v(s) <= sqrt(v(s')^2 + 2 decel (s' - s)) for every s' > s."""
+        n_samples = self.corridor[0].shape[1]
+        s = np.arange(n_samples) * self.CORRIDOR_SPACING
+        paths = np.repeat(np.arange(len(self.routes)), n_samples)
+        lane = self.lane_on_path(paths, np.tile(s, len(self.routes))).reshape(len(self.routes), n_samples)
+        lane_speed = np.full(self.lane_start.shape, np.inf)
+        for i, route in enumerate(self.routes):
+            lane_speed[i, : len(route.lanes)] = [self.net.getLane(lane_id).getSpeed() for lane_id in route.lanes]
+        limit = np.take_along_axis(lane_speed, lane, axis=1)
+        kappa = np.abs(self.paths.curvature_at(paths, np.tile(s, len(self.routes)))).reshape(limit.shape)
+        if max_lateral_accel is not None:
+            limit = np.minimum(limit, np.sqrt(max_lateral_accel / np.maximum(kappa, 1e-9)))
+        for k in range(n_samples - 2, -1, -1):  # backwards: brake ahead of each drop
+            limit[:, k] = np.minimum(limit[:, k], np.sqrt(limit[:, k + 1] ** 2 + 2.0 * decel * self.CORRIDOR_SPACING))
+        return limit
+
+    @cached_property
+    def corridor_in_junction(self) -> np.ndarray:
+        """(paths, samples) bool: the path runs on a junction's internal lane at s = k * CORRIDOR_SPACING."""
+        n_samples = self.corridor[0].shape[1]
+        s = np.arange(n_samples) * self.CORRIDOR_SPACING
+        out = np.zeros((len(self.routes), n_samples), dtype=np.bool_)
+        for i, route in enumerate(self.routes):
+            internal = np.array([lane.startswith(":") for lane in route.lanes])
+            out[i] = internal[self.lane_on_path(np.full(n_samples, i), s)]
+        return out
 
     @cached_property
     def drivable(self) -> shapely.Geometry:
@@ -253,6 +341,11 @@ class Network:
         if len(border):
             inside[border] = shapely.contains_xy(area, px[border], py[border])
         return inside.reshape(xy.shape[:-1])
+
+    @cached_property
+    def clearance(self) -> "RoadClearance":
+        """Signed distance to the edge of the drivable area, for the planner's footprint check."""
+        return RoadClearance.of(self.drivable, self.road_area(0.0)[1])
 
     def road_area(self, tolerance: float) -> tuple[shapely.Geometry, RoadGrid]:
         """The drivable area grown by `tolerance` [m] (prepared) and its cell grid, made once each."""
@@ -298,6 +391,55 @@ class RoadGrid:
         fx, fy = np.broadcast_arrays(fx, fy)
         fine = _classify(area, fx, fy, sub) if len(border_rows) else np.zeros((0, ROAD_SUBCELLS, ROAD_SUBCELLS))
         return RoadGrid(kinds, fine_index, fine.astype(np.int8), float(x0), float(y0))
+
+
+@dataclass(frozen=True)
+class RoadClearance:
+    """Signed distance [m] to the edge of an area (positive inside) on the border cells of its `RoadGrid`,
+    sampled on their subcell corners (every ROAD_CELL / ROAD_SUBCELLS m) and bilinear in between: exact on
+    straight edges, within 6 cm near the edges' vertices. `road_clearance` answers a point."""
+
+    grid: RoadGrid
+    distance: np.ndarray
+    """(border cells, ROAD_SUBCELLS + 1, ROAD_SUBCELLS + 1) signed distance [m], row = y."""
+
+    @staticmethod
+    def of(area: shapely.Geometry, grid: RoadGrid) -> "RoadClearance":
+        rows, columns = np.nonzero(grid.fine_index >= 0)
+        order = np.argsort(grid.fine_index[rows, columns])
+        rows, columns = rows[order], columns[order]
+        offset = ROAD_CELL / ROAD_SUBCELLS * np.arange(ROAD_SUBCELLS + 1)
+        x = grid.x0 + ROAD_CELL * columns[:, None, None] + offset[None, None, :]
+        y = grid.y0 + ROAD_CELL * rows[:, None, None] + offset[None, :, None]
+        x, y = np.broadcast_arrays(x, y)
+        distance = shapely.distance(area.boundary, shapely.points(x, y))
+        distance = np.where(shapely.contains_xy(area, x, y), distance, -distance)
+        return RoadClearance(grid, np.ascontiguousarray(distance, dtype=np.float64))
+
+
+@numba.njit(cache=True)
+def road_clearance(kinds, fine_index, distance, x0, y0, px, py):
+    """Signed distance [m] from point (px, py) to the area's edge where the point lies in a border cell;
+    in a cell wholly inside it, ROAD_CELL (at least 0), wholly outside, -ROAD_CELL (less than 0)."""
+    u = (px - x0) / ROAD_CELL
+    v = (py - y0) / ROAD_CELL
+    if not (u >= 0.0 and v >= 0.0):
+        return -ROAD_CELL
+    column, row = int(u), int(v)
+    if column >= kinds.shape[1] or row >= kinds.shape[0]:
+        return -ROAD_CELL
+    kind = kinds[row, column]
+    if kind == ROAD_INSIDE:
+        return ROAD_CELL
+    if kind == ROAD_OUTSIDE:
+        return -ROAD_CELL
+    table = distance[fine_index[row, column]]
+    fu, fv = (u - column) * ROAD_SUBCELLS, (v - row) * ROAD_SUBCELLS
+    i, j = min(int(fu), ROAD_SUBCELLS - 1), min(int(fv), ROAD_SUBCELLS - 1)
+    a, b = fu - i, fv - j
+    return (1.0 - b) * ((1.0 - a) * table[j, i] + a * table[j, i + 1]) + b * (
+        (1.0 - a) * table[j + 1, i] + a * table[j + 1, i + 1]
+    )
 
 
 def _classify(area: shapely.Geometry, x: np.ndarray, y: np.ndarray, size: float) -> np.ndarray:

@@ -116,3 +116,29 @@ def test_frenet_state_of_a_car_on_a_circular_path():
         paths, np.array([0]), s, np.zeros(1), heading, np.array([v]), np.zeros(1), curvature=np.zeros(1)
     )
     assert straight.d_ddot[0] == pytest.approx(-(v**2) / radius, rel=0.02)
+
+
+def test_the_body_corners_must_stay_on_the_drivable_area():
+    """A straight road 3.2 m wide (y in [-1.6, 1.6]) under a corridor that would allow anything: with the
+    rear axle at offset d and the car heading along the road, the corners are at d +- 0.925 m (half the
+    1.85 m width), so a car keeping to d = 0.674 m keeps them on and moving to 0.70 m puts the left
+    corners 0.025 m off. A car already that near the edge may stay there, no nearer (it is never trapped).
+    Without the drivable area every one is feasible."""
+    import shapely
+
+    from mach3_sumo.geometry.frenet import PathSet
+    from mach3_sumo.sim.network import RoadClearance, RoadGrid
+
+    road = shapely.box(-20.0, -1.6, 520.0, 1.6)
+    shapely.prepare(road)
+    clearance = RoadClearance.of(road, RoadGrid.of(road))
+    paths = PathSet([np.array([[0.0, 0.0], [500.0, 0.0]])])
+    corridor = (np.full((1, 1001), -10.0), np.full((1, 1001), 10.0))
+    free = LatticePlanner(paths, corridor, 0.5)
+    kerbed = LatticePlanner(paths, corridor, 0.5, clearance=clearance)
+    cases = [(0.0, 0.0, True), (0.674, 0.674, True), (0.0, 0.70, False), (0.0, -0.70, False)]
+    cases += [(0.70, 0.70, True), (0.70, 0.80, False)]
+    for d0, d_f, on_road in cases:
+        start = FrenetState(*(np.array([x]) for x in (50.0, 5.0, 0.0, d0, 0.0, 0.0)))
+        assert free.plan(np.array([0]), start, np.array([d_f]), np.array([5.0])).valid[0]
+        assert kerbed.plan(np.array([0]), start, np.array([d_f]), np.array([5.0])).valid[0] == on_road, (d0, d_f)

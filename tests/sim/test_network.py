@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 from itertools import pairwise
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -171,3 +172,82 @@ def test_road_grid_answers_exactly_as_shapely(network):
     exact = shapely.contains_xy(area, points[:, 0], points[:, 1])
     assert exact.any() and not exact.all()
     np.testing.assert_array_equal(network.on_road(points.reshape(-1, 4, 2), 0.1).reshape(-1), exact)
+
+
+LAYOUTS = Path(__file__).resolve().parents[2] / "evaluation" / "layouts"
+
+
+def test_road_clearance_is_the_signed_distance_to_the_edge(roundabout):
+    """Bilinear in the border cells: within 6 cm (near the edge's vertices; exact on straight edges) of
+    shapely's distance to the drivable area's edge (positive inside); the right sign elsewhere."""
+    import shapely
+
+    from mach3_sumo.sim.network import road_clearance
+
+    clearance = roundabout.clearance
+    grid = clearance.grid
+    x_min, y_min, x_max, y_max = roundabout.drivable.bounds
+    points = np.random.default_rng(1).uniform([x_min, y_min], [x_max, y_max], (20_000, 2))
+    got = np.array(
+        [road_clearance(grid.kinds, grid.fine_index, clearance.distance, grid.x0, grid.y0, *p) for p in points]
+    )
+    exact = shapely.distance(roundabout.drivable.boundary, shapely.points(points))
+    exact = np.where(shapely.contains_xy(roundabout.drivable, points[:, 0], points[:, 1]), exact, -exact)
+    near = np.abs(got) < 1.0  # border cells; the others answer +-1 m for "wholly inside / outside"
+    assert near.sum() > 300
+    np.testing.assert_allclose(got[near], exact[near], atol=0.06)
+    assert np.all((got[~near] > 0) == (exact[~near] > 0))
+
+
+@pytest.mark.parametrize("layout", ["t-skewed-1to3", "star-5arm", "roundabout-1lane-r20"])
+def test_reference_paths_bend_no_tighter_than_a_car_can_follow(layout):
+    """netconvert's junction lanes on these layouts turn on radii down to 0.8 m (curvature 1.25 1/m); the
+    car turns on 2.98 m at most (tan 40 deg / 2.5 m = 0.336 1/m). The reference paths stay below 85 % of
+    that."""
+    from mach3_sumo.sim.network import PATH_MAX_CURVATURE
+
+    network = Network(LAYOUTS / f"{layout}.net.xml")
+    assert PATH_MAX_CURVATURE == pytest.approx(0.85 * np.tan(np.radians(40)) / 2.5)
+    assert np.abs(network.paths.curvature).max() <= PATH_MAX_CURVATURE * 1.01
+
+
+@pytest.mark.parametrize("layout", ["roundabout-3lane-r40", "cross-1to2-turnlanes", "star-5arm"])
+def test_a_car_placed_on_the_reference_path_is_on_the_road(layout):
+    """A 4.5 x 1.85 m box with its rear axle on the path, heading along it, every 0.5 m: every corner on the
+    drivable area (the entry and exit ends aside, where the body reaches past the lanes). The lane
+    centrelines themselves put the outer front corner up to 0.3 m off on these layouts' tight entries.
+    (On the one-lane roundabout of 20 m the fit leaves corners up to 0.19 m off: the planner's own corner
+    check and the tracker keep the car on there.)"""
+    from mach3_sumo.geometry.collision import box_corners
+
+    network = Network(LAYOUTS / f"{layout}.net.xml")
+    vehicle = VehicleConfig()
+    for i in range(len(network.routes)):
+        s = np.arange(8.0, network.paths.length[i] - 8.0, 0.5)
+        xy, heading = network.paths.to_cartesian(np.full(len(s), i), s, np.zeros(len(s)))
+        centre = xy + vehicle.rear_to_centre * np.column_stack([np.cos(heading), np.sin(heading)])
+        corners = box_corners(centre, heading, 0.5 * vehicle.length, 0.5 * vehicle.width)
+        assert network.on_road(corners).all(), network.routes[i].id
+
+
+def test_speed_limits_from_bends_and_lanes():
+    # lanes only: 13.89 m/s on the arms, netconvert's turn speeds on the junction lanes
+    network = Network(resolve_net("intersection"))
+    lanes_only = network.speed_limits(None, 2.0)
+    turn_speeds = [network.net.getLane(lane).getSpeed() for route in network.routes for lane in route.lanes]
+    assert lanes_only.max() == pytest.approx(13.89) and lanes_only.min() == pytest.approx(min(turn_speeds))
+    """The intersection's tightest turn (curvature 0.239 1/m, a 4.2 m radius) is capped at
+    sqrt(4 m/s^2 * 4.2 m) = 4.1 m/s; ahead of it the cap rises as braking at 2 m/s^2 allows,
+    v(s) <= sqrt(v(s')^2 + 2 * 2 * (s' - s)); far from bends it is the lane's limit (13.89 m/s)."""
+    network = Network(resolve_net("intersection"))
+    limits = network.speed_limits(4.0, 2.0)
+    spacing = network.CORRIDOR_SPACING
+    s = np.arange(limits.shape[1]) * spacing
+    for i in range(len(network.routes)):
+        kappa = np.abs(network.paths.curvature_at(np.full(len(s), i), s))
+        assert np.all(limits[i] <= np.sqrt(4.0 / np.maximum(kappa, 1e-9)) + 1e-9)
+        ahead = np.sqrt(limits[i, 1:] ** 2 + 2 * 2.0 * spacing)
+        assert np.all(limits[i, :-1] <= ahead + 1e-9)
+    assert limits.min() == pytest.approx(np.sqrt(4.0 / np.abs(network.paths.curvature).max()), rel=0.01)
+    assert limits.min() == pytest.approx(4.1, abs=0.05)
+    assert limits[:, 0].max() == pytest.approx(13.89)
