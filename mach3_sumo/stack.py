@@ -139,7 +139,11 @@ class HierarchicalDriver:
         steer, accel = np.zeros(sim.n_agents), np.zeros(sim.n_agents)
         driving = np.flatnonzero(sim.active)
         if len(driving):
-            window = self.plan_step[driving, None] + np.arange(self.tracker_config.horizon_steps + 1)
+            # a plan followed past its end holds its last sample (the env replans every D steps)
+            window = np.minimum(
+                self.plan_step[driving, None] + np.arange(self.tracker_config.horizon_steps + 1),
+                self.planner_config.horizon_steps,
+            )
             reference = self.plan[driving[:, None], window]
             state = np.column_stack([sim.x[driving], sim.y[driving], sim.heading[driving], sim.speed[driving]])
             controls = self.tracker.track(state, reference)
