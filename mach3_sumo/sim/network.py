@@ -276,16 +276,22 @@ class Network:
 
     def speed_limits(self, max_lateral_accel: float | None, decel: float) -> np.ndarray:
         """(paths, samples) speed cap [m/s] at s = k * CORRIDOR_SPACING on each reference path: the lane's
-        speed limit and sqrt(max_lateral_accel [m/s^2] / |curvature|) (None: no bend limit), whichever is
-        lower, lowered ahead of each drop so that braking at `decel` [m/s^2] reaches it:
-        v(s) <= sqrt(v(s')^2 + 2 decel (s' - s)) for every s' > s."""
+        speed limit (inside a junction, the limit of the lane before it) and sqrt(max_lateral_accel [m/s^2]
+        / |curvature|) (None: no bend limit), whichever is lower, lowered ahead of each drop so that
+        braking at `decel` [m/s^2] reaches it: v(s) <= sqrt(v(s')^2 + 2 decel (s' - s)) for every s' > s."""
         n_samples = self.corridor[0].shape[1]
         s = np.arange(n_samples) * self.CORRIDOR_SPACING
         paths = np.repeat(np.arange(len(self.routes)), n_samples)
         lane = self.lane_on_path(paths, np.tile(s, len(self.routes))).reshape(len(self.routes), n_samples)
         lane_speed = np.full(self.lane_start.shape, np.inf)
         for i, route in enumerate(self.routes):
-            lane_speed[i, : len(route.lanes)] = [self.net.getLane(lane_id).getSpeed() for lane_id in route.lanes]
+            posted = np.inf
+            for k, lane_id in enumerate(route.lanes):
+                # a junction's internal lanes carry netconvert's estimate of a comfortable turning speed,
+                # not a posted limit: they keep the limit of the lane they come from
+                if not lane_id.startswith(":"):
+                    posted = self.net.getLane(lane_id).getSpeed()
+                lane_speed[i, k] = posted
         limit = np.take_along_axis(lane_speed, lane, axis=1)
         kappa = np.abs(self.paths.curvature_at(paths, np.tile(s, len(self.routes)))).reshape(limit.shape)
         if max_lateral_accel is not None:

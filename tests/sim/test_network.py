@@ -231,11 +231,10 @@ def test_a_car_placed_on_the_reference_path_is_on_the_road(layout):
 
 
 def test_speed_limits_from_bends_and_lanes():
-    # lanes only: 13.89 m/s on the arms, netconvert's turn speeds on the junction lanes
+    # lanes only: 13.89 m/s on every arm, and inside the junction too (its lanes carry netconvert's turning
+    # speeds, down to 6.6 m/s here, which are not posted limits)
     network = Network(resolve_net("intersection"))
-    lanes_only = network.speed_limits(None, 2.0)
-    turn_speeds = [network.net.getLane(lane).getSpeed() for route in network.routes for lane in route.lanes]
-    assert lanes_only.max() == pytest.approx(13.89) and lanes_only.min() == pytest.approx(min(turn_speeds))
+    assert np.all(network.speed_limits(None, 2.0) == pytest.approx(13.89))
     """The intersection's tightest turn (curvature 0.239 1/m, a 4.2 m radius) is capped at
     sqrt(4 m/s^2 * 4.2 m) = 4.1 m/s; ahead of it the cap rises as braking at 2 m/s^2 allows,
     v(s) <= sqrt(v(s')^2 + 2 * 2 * (s' - s)); far from bends it is the lane's limit (13.89 m/s)."""
