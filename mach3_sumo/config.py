@@ -115,10 +115,11 @@ class PlannerConfig:
     [min(v_f, v_b) t_min, max(v_f, v_b) t_max] ahead of the start [m]."""
     lane_width: float = 3.5
     """w: lateral distance between lane centres [m]."""
-    lateral_t_min: float = 0.4
+    lateral_t_min: float = 1.0
     """Shortest duration of the lateral move [s]: a candidate with terminal time T moves sideways over
     max(T, lateral_t_min) while its speed profile keeps T. The paper's lattice has one T for both
-    (lateral_t_min <= t_min)."""
+    (lateral_t_min <= t_min, e.g. 0.4): its cost then picks the shortest lateral move nearly always and the
+    steering chatters (a documented deviation; measured in the README)."""
     max_lateral_accel: float | None = None
     """Target speeds are capped at each lane's speed limit from the network and, if set, where the
     reference path bends: v <= sqrt(max_lateral_accel / |kappa|) [m/s^2] (not in the paper). Off by

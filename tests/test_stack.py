@@ -45,6 +45,14 @@ def test_yield_stays_on_the_road_at_the_intersection():
     assert counts["offroad"] == 0 and counts["success"] > 0
 
 
+def test_yield_does_not_lock_the_intersection():
+    """Seed 3 once locked 25 of the intersection's AVs for good: one queued behind an AV inside the junction
+    that gave way to a later one, which gave way to the first queue's member. With the queue's order
+    inherited by its leader every wait points to an earlier AV, so the junction always clears."""
+    counts, _ = outcomes("intersection", "yield", seed=3)
+    assert counts["timeout"] <= 2 and counts["success"] > 0
+
+
 def test_yield_collides_less_than_cruise():
     cruise, _ = outcomes("roundabout", "cruise")
     yielding, _ = outcomes("roundabout", "yield")

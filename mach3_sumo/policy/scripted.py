@@ -89,8 +89,10 @@ class YieldHLL:
       (distance / max(speed, 1 m/s); 0 once inside). Two vehicles conflict when, moving straight on at
       max(speed, `probe_speed`), they would come within `clearance` m of each other within `horizon` s.
       The ego gives way to every conflicting vehicle with a smaller key (ties: lower slot first). One
-      order for all, so the first vehicle always goes and the rule cannot deadlock; background cars,
-      whose route we do not know, count as inside the junction.
+      order for all, so the first vehicle always goes; a vehicle that others queue behind takes the
+      earliest order among them, so a queue cannot wait on a vehicle that waits on a later one (every
+      wait then points to an earlier order: no deadlock). Background cars, whose route we do not know,
+      count as inside the junction.
     * Otherwise head for v_max as the cruise rule does; where a wish has no valid trajectory, settle for
       a gentler speed change.
     """
@@ -140,34 +142,39 @@ class YieldHLL:
         rank = np.concatenate([active, np.full(len(sim.background_pose), -1)])
         key = np.concatenate([self._junction_keys(sim, active), np.zeros(len(sim.background_pose))])
         ego_key = key[np.searchsorted(active, slots)]
+        ego_index = np.searchsorted(active, slots)  # rows of the deciding AVs among all vehicles
         same = slots[:, None] == rank[None]
-        # queue behind a vehicle ahead in the lane
-        rel = centre[None] - ego[:, None]
-        cos, sin = np.cos(sim.heading[slots])[:, None], np.sin(sim.heading[slots])[:, None]
+        # queue behind a vehicle ahead in the lane: leads[a, b], b is a's leader (every vehicle, every other)
+        rel = centre[None] - centre[:, None]
+        cos, sin = np.cos(heading)[:, None], np.sin(heading)[:, None]
         ahead = rel[..., 0] * cos + rel[..., 1] * sin
         beside = -rel[..., 0] * sin + rel[..., 1] * cos
-        limit = sim.vehicle.length + self.gap + self.headway * sim.speed[slots, None]
+        limit = sim.vehicle.length + self.gap + self.headway * speed[:, None]
         # Two cars standing inside a junction across each other's path are a conflict, ordered below, not
         # leaders: queueing behind each other locked AVs that had both entered the junction.
-        along = np.cos(heading[None] - sim.heading[slots, None]) > np.cos(np.radians(self.leader_angle))
+        along = np.cos(heading[None] - heading[:, None]) > np.cos(np.radians(self.leader_angle))
         standing = speed < self.standing_speed
-        crossing_inside = (
-            ~along
-            & (ego_key[:, None] == 0)
-            & (key[None] == 0)
-            & standing[np.searchsorted(active, slots)][:, None]
-            & standing[None]
-        )
-        blocked = np.any(~same & ~crossing_inside & (ahead > 0) & (ahead < limit) & (np.abs(beside) < 2.0), axis=1)
-        # junction conflicts, first come first served
+        crossing_inside = ~along & (key[:, None] == 0) & (key[None] == 0) & standing[:, None] & standing[None]
+        leads = ~np.eye(len(centre), dtype=bool) & ~crossing_inside & (ahead > 0) & (ahead < limit)
+        leads &= np.abs(beside) < 2.0
+        blocked = np.any(leads[ego_index], axis=1)
+        # junction conflicts, first come first served: the order is (key, slot); a vehicle that others
+        # queue behind takes the earliest order among them (priority inheritance), or a queue behind a
+        # vehicle that gives way to a later one would wait for ever
+        order = key + 1e-6 * rank
+        for _ in range(len(order)):
+            inherited = np.minimum(order, np.min(np.where(leads, order[:, None], np.inf), axis=0))
+            if np.array_equal(inherited, order):
+                break
+            order = inherited
         probe = np.maximum(speed, self.probe_speed)
         velocity = probe[:, None] * np.stack([np.cos(heading), np.sin(heading)], -1)
-        ego_velocity = velocity[np.searchsorted(active, slots)]
+        ego_velocity = velocity[ego_index]
         times = np.linspace(0.0, self.horizon, 16)[None, None, :, None]
         ego_path = ego[:, None, None] + times * ego_velocity[:, None, None]
         other_path = centre[None, :, None] + times * velocity[None, :, None]
         conflict = ~same & (np.min(np.linalg.norm(ego_path - other_path, axis=-1), axis=2) < self.clearance)
-        before = (key[None] < ego_key[:, None]) | ((key[None] == ego_key[:, None]) & (rank[None] < slots[:, None]))
+        before = order[None] < order[ego_index][:, None]
         give_way = np.any(conflict & before & np.isfinite(ego_key)[:, None], axis=1)
         speed_now = sim.speed[slots]
         go = keep_lane(sim, [speed_now + SPEED_STEP, speed_now, speed_now - SPEED_STEP, 0.0 * speed_now])
