@@ -180,6 +180,20 @@ def measure(name: str, episodes: int, agents: int, out: Path, config: str | None
     return {"layout": name, **{k: round(float(summary[k]), 2) for k in ("SR", "OR", "WR", "TR", "CR", "Avg SCR")}}
 
 
+def write_table(table: pd.DataFrame, agents: int, episodes: int) -> None:
+    """table.md: each KPI now, with the value of before.csv (measured at the start of issue 7's work,
+    commit 77a50d2) after an arrow."""
+    before = pd.read_csv(OUT / "before.csv").set_index("layout")
+    shown = table.set_index("layout").copy()
+    for kpi in ("OR", "WR", "CR"):
+        shown[kpi] = [f"{before.loc[name, kpi]} -> {value}" for name, value in shown[kpi].items()]
+    header = (
+        f"`yield`, {agents} AVs, seeds 0-{episodes - 1} (`.venv/bin/python evaluation/layouts.py`); "
+        "OR, WR and CR as before -> now (before: commit 77a50d2)"
+    )
+    (OUT / "table.md").write_text(header + "\n\n" + _markdown(shown.reset_index()) + "\n")
+
+
 def _markdown(table: pd.DataFrame) -> str:
     lines = ["| " + " | ".join(table.columns) + " |", "|" + "---|" * len(table.columns)]
     lines += ["| " + " | ".join(str(v) for v in row) + " |" for row in table.itertuples(index=False)]
@@ -206,8 +220,7 @@ def main() -> None:
     table = pd.DataFrame(rows)
     if set(args.only) == set(LAYOUTS) and not args.config:
         table.to_csv(OUT / "summary.csv", index=False)
-        header = f"`yield`, {args.agents} AVs, seeds 0-{args.episodes - 1} (`.venv/bin/python evaluation/layouts.py`)"
-        (OUT / "table.md").write_text(header + "\n\n" + _markdown(table) + "\n")
+        write_table(table, args.agents, args.episodes)
     print(table.to_string(index=False))
 
 
