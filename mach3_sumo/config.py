@@ -113,8 +113,9 @@ class PlannerConfig:
     n_terminal_positions: int = 17
     """N^nu terminal longitudinal positions, evenly spaced in
     [min(v_f, v_b) t_min, max(v_f, v_b) t_max] ahead of the start [m]."""
-    lane_width: float = 3.5
-    """w: lateral distance between lane centres [m]."""
+    lane_width: float | None = None
+    """w: lateral distance between lane centres [m]; None reads each lane's width from the network (3.5 m
+    on the bundled networks, the paper's)."""
     lateral_t_min: float = 1.0
     """Shortest duration of the lateral move [s]: a candidate with terminal time T moves sideways over
     max(T, lateral_t_min) while its speed profile keeps T. The paper's lattice has one T for both
@@ -136,7 +137,7 @@ class PlannerConfig:
         """Raise ConfigError naming the first unusable value; return self."""
         _check(
             [
-                (_finite(self.t_min, self.t_max, self.lane_width), "planner: t_min, t_max, lane_width must be finite"),
+                (_finite(self.t_min, self.t_max), "planner: t_min and t_max must be finite"),
                 (self.horizon_steps >= 1, f"planner.horizon_steps = {self.horizon_steps} must be at least 1"),
                 (self.n_terminal_times >= 1, f"planner.n_terminal_times = {self.n_terminal_times} must be at least 1"),
                 (
@@ -147,7 +148,10 @@ class PlannerConfig:
                     0 < self.t_min <= self.t_max,
                     f"planner: need 0 < t_min <= t_max, not {self.t_min} and {self.t_max} s",
                 ),
-                (self.lane_width > 0, f"planner.lane_width = {self.lane_width} m must be positive"),
+                (
+                    self.lane_width is None or (_finite(self.lane_width) and self.lane_width > 0),
+                    f"planner.lane_width = {self.lane_width} m must be positive",
+                ),
                 (
                     _finite(self.lateral_t_min) and self.lateral_t_min >= 0,
                     f"planner.lateral_t_min = {self.lateral_t_min} s must be >= 0",

@@ -26,8 +26,9 @@ REPLAN_TOLERANCE = 0.3
 """Largest distance from the current plan [m] at which a new plan continues its lateral motion."""
 
 
-def waypoint(u: np.ndarray, d: np.ndarray, lane_width: float, max_speed: float) -> tuple[np.ndarray, np.ndarray]:
-    """Macro-actions (M, 2) and current lateral offsets d (M,) [m] -> target offset d_f [m], speed v_f [m/s]."""
+def waypoint(u: np.ndarray, d: np.ndarray, lane_width, max_speed: float) -> tuple[np.ndarray, np.ndarray]:
+    """Macro-actions (M, 2), current lateral offsets d (M,) [m] and lane widths (scalar or (M,)) [m] ->
+    target offset d_f [m], speed v_f [m/s]."""
     u = np.clip(u, 0.0, 1.0)
     current = np.round(d / lane_width)
     change = np.where(u[:, 0] < 1 / 3, -1.0, np.where(u[:, 0] > 2 / 3, 1.0, 0.0))
@@ -86,7 +87,8 @@ class HierarchicalDriver:
                 break
             rows = slots[pending]
             choice = u[pending, option]
-            d_f, v_f = waypoint(choice, sim.d[rows], self.planner_config.lane_width, sim.vehicle.max_speed)
+            width = sim.network.lane_width_at(sim.route[rows], sim.s[rows], self.planner_config.lane_width)
+            d_f, v_f = waypoint(choice, sim.d[rows], width, sim.vehicle.max_speed)
             v_f = np.minimum(v_f, self.speed_cap(rows))
             plan = self.planner.plan(sim.route[rows], type(state)(*(a[pending] for a in state)), d_f, v_f)
             ok = rows[plan.valid]

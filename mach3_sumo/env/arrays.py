@@ -271,7 +271,8 @@ class Mach3ArrayEnv:
         sim = self.sim
         ds = np.where(drove, sim.s - prev_s, 0.0)
         kappa = sim.network.paths.curvature_at(sim.route, np.where(drove, 0.5 * (sim.s + prev_s), 0.0))
-        progress = lane_progress(ds, sim.d, kappa, self.config.planner.lane_width)
+        width = sim.network.lane_width_at(sim.route, sim.s, self.config.planner.lane_width)
+        progress = lane_progress(ds, sim.d, kappa, width)
         return step_rewards(
             self.config.reward,
             progress,

@@ -48,7 +48,7 @@ LIDAR_RANGE = 50.0
 class Observer:
     """Builds observations for slots of one co-simulation."""
 
-    def __init__(self, sim: CoSimulation, lane_width: float = 3.5):
+    def __init__(self, sim: CoSimulation, lane_width: float | None = None):
         self.sim = sim
         self.lane_width = lane_width
         network = sim.network
@@ -61,7 +61,7 @@ class Observer:
         """(len(slots), 93) float32 observations; `last_action` (len(slots), 2) in [0, 1] or [-1, 1].
         `present` (N,) says which slots' boxes the LiDAR sees (default: the active ones); a slot whose AV
         ended in the last step still holds its box there, for the final observations of that step."""
-        sim, w = self.sim, self.lane_width
+        sim = self.sim
         v = sim.vehicle
         slots = np.asarray(slots, dtype=np.int64)
         m = len(slots)
@@ -70,6 +70,7 @@ class Observer:
             return out.astype(np.float32)
         paths = sim.network.paths
         route, s, d = sim.route[slots], sim.s[slots], sim.d[slots]
+        w = sim.network.lane_width_at(route, s, self.lane_width)
         heading, speed, steer = sim.heading[slots], sim.speed[slots], sim.steer[slots]
         lane = np.round(d / w)
         k = np.clip(np.floor(np.maximum(s, 0.0) / self.spacing).astype(np.int64), 0, self.corridor_lo.shape[1] - 1)

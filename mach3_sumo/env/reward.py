@@ -38,7 +38,7 @@ def terminal_rewards(config: RewardConfig) -> np.ndarray:
     return table
 
 
-def lane_progress(ds: np.ndarray, d: np.ndarray, curvature: np.ndarray, lane_width: float) -> np.ndarray:
+def lane_progress(ds: np.ndarray, d: np.ndarray, curvature: np.ndarray, lane_width) -> np.ndarray:
     """Progress [m] along the current lane for a step ds [m] along the reference path: ds (1 - kappa d_lane),
     with d_lane = round(d / w) w the offset of the lane the AV is in [m] and kappa the path's signed
     curvature [1/m] (left turns positive, d positive to the left)."""

@@ -211,6 +211,14 @@ class Network:
         """The paper's number of active AVs for this network."""
         return DEFAULT_AGENTS.get(self.name, FALLBACK_AGENTS)
 
+    def lane_width_at(self, route: np.ndarray, s: np.ndarray, override: float | None = None) -> np.ndarray:
+        """Width [m] of the lane each path runs on at arc length s (`override` instead, if given): the
+        spacing of the lane centres beside the path on the edges it crosses."""
+        if override is not None:
+            return np.full(np.shape(s), float(override))
+        route = np.asarray(route)
+        return self.hint_width[route, self.lane_on_path(route, s)]
+
     def lane_on_path(self, route: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Index into `routes[route].lanes` of the lane that holds arc length s [m] on each path."""
         return np.sum(self.lane_start[route] <= np.asarray(s)[:, None], axis=1) - 1

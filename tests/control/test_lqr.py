@@ -8,7 +8,8 @@ import pytest
 
 from mach3_sumo.config import PlannerConfig, TrackerConfig, VehicleConfig
 from mach3_sumo.control.lqr import LqrTracker, linearise, riccati_gains
-from mach3_sumo.planning.lattice import LatticePlanner, frenet_state
+from mach3_sumo.planning.lattice import D_DDOT, D_DOT, LatticePlanner, frenet_state
+from mach3_sumo.stack import REPLAN_TOLERANCE
 from mach3_sumo.vehicle import bicycle_step
 
 CAR = VehicleConfig()
@@ -57,6 +58,9 @@ def closed_loop(
             break
         if k % 4 == 0:
             state = frenet_state(network.paths, path, f.s, f.d, np.array([th]), np.array([v]), np.array([a]))
+            if plan is not None and np.hypot(*(plan.trajectory[0, m, :2] - [x, y])) < REPLAN_TOLERANCE:
+                # as the driver does (`HierarchicalDriver.start_state`): keep the plan's lateral rates
+                state = state._replace(d_dot=plan.trajectory[:, m, D_DOT], d_ddot=plan.trajectory[:, m, D_DDOT])
             plan = planner.plan(path, state, np.array([d_target]), np.array([v_target]))
             assert plan.valid[0]
             m = 0
