@@ -11,8 +11,9 @@ reference path and a waypoint (target lateral offset d_f, target speed v_f):
   * cost J = sum_t (s'(t) - v_f)^2 + sum_t (d(t) - d_f)^2 over the H + 1 samples (Frenet frame only);
   * feasibility, after the start sample: s' >= 0, speed <= v_max, -decel_max <= s'' <= accel_max,
     |curvature| <= tan(delta_max) / L
-    (checked above 0.5 m/s, where the heading is defined); the rear axle inside the corridor of lanes
-    beside the path (`Network.corridor`), so a target lane that does not exist admits no trajectory; and
+    (checked above 0.5 m/s, where the heading is defined); the body inside the corridor of lanes beside
+    the path (`Network.corridor`; its sideways reach at the rear axle on normal lanes, the rear axle alone
+    inside junctions), so a target lane that does not exist admits no trajectory; and
     the body's four corners, placed in Cartesian coordinates at each sample (rear axle at (s, d), heading
     along the sampled velocity), at least `footprint_clearance` inside the drivable area, lanes and junction
     areas alike (`Network.clearance`): where a lane bends tighter than the car can follow, the car may use
