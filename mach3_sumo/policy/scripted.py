@@ -76,6 +76,30 @@ class CruiseHLL:
 
     name = "cruise"
 
+    @staticmethod
+    def _lane_leaders(sim: WorldView, active: np.ndarray, limit: np.ndarray) -> np.ndarray:
+        """(n, n) AV b leads AV a: b is ahead of a on a's lane or on a's next route lane, its rear axle less
+        than limit[a] [m] ahead of a's along the lanes."""
+        network = sim.network
+        route, s = sim.route[active], sim.s[active]
+        k = network.lane_on_path(route, s)
+        lane_ids = network.route_lane_ids
+        start = np.maximum(network.lane_start[route, k], 0.0)  # the table holds -inf for the first lane
+        lane, position = lane_ids[route, k], s - start
+        last = lane_ids.shape[1] - 1
+        following = np.where(k < last, lane_ids[route, np.minimum(k + 1, last)], -1)
+        remaining = np.where(k < last, network.lane_start[route, np.minimum(k + 1, last)] - s, np.inf)
+        gap = np.where(
+            lane[None] == lane[:, None],
+            position[None] - position[:, None],
+            np.where(
+                (following[:, None] == lane[None]) & (following[:, None] >= 0),
+                remaining[:, None] + position[None],
+                -1.0,
+            ),
+        )
+        return (gap > 0) & (gap < limit[:, None]) & ~np.eye(len(active), dtype=bool)
+
     def macro_actions(self, observation: np.ndarray, previous: np.ndarray, world: WorldView) -> np.ndarray:
         speed = world.speed[world.slots]
         return keep_lane(world, [speed + SPEED_STEP, speed])
@@ -86,7 +110,8 @@ class YieldHLL:
 
     * Queue: stop (u_nu = 0) for a vehicle ahead in the lane closer than length + `gap` + `headway` v.
     * Junctions: every vehicle gets a key, its time to the entry of the next junction on its route
-      (distance / max(speed, 1 m/s); 0 once inside). Two vehicles conflict when, moving straight on at
+      (distance / max(speed, 1 m/s); 0 once inside), `minor_delay` later on a minor link (SUMO's link
+      state: a roundabout's entries give way to the ring). Two vehicles conflict when, moving straight on at
       max(speed, `probe_speed`), they would come within `clearance` m of each other within `horizon` s.
       The ego gives way to every conflicting vehicle with a smaller key (ties: lower slot first). One
       order for all, so the first vehicle always goes; a vehicle that others queue behind takes the
@@ -108,6 +133,7 @@ class YieldHLL:
         probe_speed: float = 4.0,
         leader_angle: float = 100.0,
         standing_speed: float = 0.5,
+        minor_delay: float = 3.0,
     ):
         self.gap = gap
         """Distance kept to a vehicle ahead beyond one length at standstill [m]."""
@@ -124,12 +150,39 @@ class YieldHLL:
         queues behind when both stand."""
         self.standing_speed = standing_speed
         """Below this speed a vehicle stands [m/s]."""
+        self.minor_delay = minor_delay
+        """Added to the junction key of a vehicle approaching on a minor link [s]."""
+
+    def _junction_keys(self, sim: WorldView, slots: np.ndarray) -> np.ndarray:
+        """Time [s] to the entry of the next junction on each AV's route (0 inside, inf past the last),
+        `minor_delay` s later for an AV that enters it on a minor link (a roundabout's entry), so the
+        major road goes first, as SUMO's drivers expect."""
+        distance, minor = sim.network.next_junction(sim.route[slots], sim.s[slots] + sim.vehicle.rear_to_front)
+        return distance / np.maximum(sim.speed[slots], 1.0) + np.where(minor & (distance > 0), self.minor_delay, 0.0)
 
     @staticmethod
-    def _junction_keys(sim: WorldView, slots: np.ndarray) -> np.ndarray:
-        """Time [s] to the entry of the next junction on each AV's route (0 inside, inf past the last)."""
-        distance = sim.network.distance_to_junction(sim.route[slots], sim.s[slots] + sim.vehicle.rear_to_front)
-        return distance / np.maximum(sim.speed[slots], 1.0)
+    def _lane_leaders(sim: WorldView, active: np.ndarray, limit: np.ndarray) -> np.ndarray:
+        """(n, n) AV b leads AV a: b is ahead of a on a's lane or on a's next route lane, its rear axle less
+        than limit[a] [m] ahead of a's along the lanes."""
+        network = sim.network
+        route, s = sim.route[active], sim.s[active]
+        k = network.lane_on_path(route, s)
+        lane_ids = network.route_lane_ids
+        start = np.maximum(network.lane_start[route, k], 0.0)  # the table holds -inf for the first lane
+        lane, position = lane_ids[route, k], s - start
+        last = lane_ids.shape[1] - 1
+        following = np.where(k < last, lane_ids[route, np.minimum(k + 1, last)], -1)
+        remaining = np.where(k < last, network.lane_start[route, np.minimum(k + 1, last)] - s, np.inf)
+        gap = np.where(
+            lane[None] == lane[:, None],
+            position[None] - position[:, None],
+            np.where(
+                (following[:, None] == lane[None]) & (following[:, None] >= 0),
+                remaining[:, None] + position[None],
+                -1.0,
+            ),
+        )
+        return (gap > 0) & (gap < limit[:, None]) & ~np.eye(len(active), dtype=bool)
 
     def macro_actions(self, observation: np.ndarray, previous: np.ndarray, world: WorldView) -> np.ndarray:
         sim, slots = world, world.slots
@@ -157,6 +210,10 @@ class YieldHLL:
         crossing_inside = ~along & (key[:, None] == 0) & (key[None] == 0) & standing[:, None] & standing[None]
         leads = ~np.eye(len(centre), dtype=bool) & ~crossing_inside & (ahead > 0) & (ahead < limit)
         leads &= np.abs(beside) < 2.0
+        # ... and, among AVs, a leader along the lanes themselves: round a tight bend a car 5 m ahead in
+        # the same lane is 2 m to the side of the straight line
+        n = len(active)
+        leads[:n, :n] |= self._lane_leaders(sim, active, limit[:n, 0]) & ~crossing_inside[:n, :n]
         blocked = np.any(leads[ego_index], axis=1)
         # junction conflicts, first come first served: the order is (key, slot); a vehicle that others
         # queue behind takes the earliest order among them (priority inheritance), or a queue behind a

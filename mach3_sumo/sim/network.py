@@ -92,6 +92,9 @@ class Route:
     """Index of the reference lane on the entry edge (where AVs on this route are inserted)."""
     turn: str
     """Movement at the junction(s): SUMO connection directions joined, e.g. `s`, `l`, `r`, `rssr`."""
+    link_states: tuple[str, ...] = ()
+    """Per lane of `lanes`: SUMO's state of the connection an internal lane belongs to (`M` major, `m`
+    minor: give way, `=`, `s` stop, `w` all-way stop, ...); '' for normal lanes."""
 
     @property
     def entry(self) -> str:
@@ -121,7 +124,7 @@ class Network:
             found = _route_lanes(self.net, entry, exit_)
             if found is None:
                 continue
-            edges, lanes, turn = found
+            edges, lanes, turn, link_states = found
             shapes = [np.asarray(self.net.getLane(lane).getShape(), dtype=np.float64) for lane in lanes]
             lane_start = np.concatenate([[0.0], np.cumsum([_poly_length(s) for s in shapes])[:-1]])
             polyline = np.concatenate(
@@ -135,6 +138,7 @@ class Network:
                     lane_start=tuple(float(x) for x in lane_start),
                     entry_lane=self.net.getLane(lanes[0]).getIndex(),
                     turn=turn,
+                    link_states=link_states,
                 )
             )
             polylines.append(polyline)
@@ -219,6 +223,16 @@ class Network:
         route = np.asarray(route)
         return self.hint_width[route, self.lane_on_path(route, s)]
 
+    @cached_property
+    def route_lane_ids(self) -> np.ndarray:
+        """(routes, lanes) integer id of each route lane (the same SUMO lane has the same id on every
+        route; -1 pads), for comparing where vehicles on different routes are."""
+        ids: dict[str, int] = {}
+        table = np.full(self.lane_start.shape, -1, dtype=np.int64)
+        for i, route in enumerate(self.routes):
+            table[i, : len(route.lanes)] = [ids.setdefault(lane, len(ids)) for lane in route.lanes]
+        return table
+
     def lane_on_path(self, route: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Index into `routes[route].lanes` of the lane that holds arc length s [m] on each path."""
         return np.sum(self.lane_start[route] <= np.asarray(s)[:, None], axis=1) - 1
@@ -246,12 +260,30 @@ class Network:
     def distance_to_junction(self, route: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Distance [m] from arc length s to the entry of the next junction on each route (0 inside one,
         inf past the last)."""
-        table = self._junction_table[np.asarray(route)]  # (N, J, 2)
+        return self.next_junction(route, s)[0]
+
+    def next_junction(self, route: np.ndarray, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Distance [m] from arc length s to the next junction on each route (as `distance_to_junction`)
+        and whether the route enters it on a minor link (SUMO's link state `m` or `s`: give way to the
+        major road, as a roundabout's entries do); False past the last."""
+        route = np.asarray(route)
+        table = self._junction_table[route]  # (N, J, 2)
         s = np.asarray(s, dtype=np.float64)
         ahead = table[..., 1] > s[:, None]  # stretches not yet left
         first = np.argmax(ahead, axis=1)
         start = table[np.arange(len(s)), first, 0]
-        return np.where(ahead.any(axis=1), np.maximum(start - s, 0.0), np.inf)
+        found = ahead.any(axis=1)
+        return np.where(found, np.maximum(start - s, 0.0), np.inf), found & self._junction_minor[route, first]
+
+    @cached_property
+    def _junction_minor(self) -> np.ndarray:
+        """(routes, J) the route enters junction stretch j on a minor link, padded with False."""
+        table = np.zeros(self._junction_table.shape[:2], dtype=bool)
+        for i, route in enumerate(self.routes):
+            pairs = zip(route.lanes, route.link_states, strict=True)
+            minor = [state in ("m", "s") for lane, state in pairs if lane.startswith(":")]
+            table[i, : len(minor)] = minor
+        return table
 
     CORRIDOR_SPACING = 0.5
     """Spacing of the corridor samples along each path [m]."""
@@ -553,9 +585,10 @@ def _route_lanes(net, entry, exit_):
         if not best[k]:
             return None
     lane = min(best[0], key=lambda la: best[0][la][0])
-    lanes, turn = [], []
+    lanes, turn, states = [], [], []
     for k in range(len(edges)):
         lanes.append(lane.getID())
+        states.append("")
         conn = best[k][lane][1]
         if conn is None:
             break
@@ -563,7 +596,8 @@ def _route_lanes(net, entry, exit_):
         via = conn.getViaLaneID()
         while via:  # a connection can cross several internal lanes
             lanes.append(via)
+            states.append(conn.getState())
             outs = net.getLane(via).getOutgoing()
             via = outs[0].getViaLaneID() if outs else ""
         lane = conn.getToLane()
-    return edges, lanes, "".join(turn)
+    return edges, lanes, "".join(turn), tuple(states)
