@@ -338,7 +338,6 @@ def _time_our_planner_one_agent(net: str, repeats: int = 200) -> dict:
         SimConfig().vehicle,
         0.1,
         network.clearance,
-        network.corridor_in_junction,
     )
     path = np.zeros(1, dtype=np.int64)
     state = FrenetState(*(np.array([value]) for value in (20.0, 8.0, 0.0, 0.0, 0.0, 0.0)))

@@ -58,7 +58,6 @@ class HierarchicalDriver:
             sim.vehicle,
             sim.config.step_length,
             network.clearance,
-            network.corridor_in_junction,
         )
         self.tracker = LqrTracker(tracker, sim.vehicle, sim.config.step_length)
         self.speed_limit = network.speed_limits(planner.max_lateral_accel, planner.curve_decel)

@@ -11,9 +11,8 @@ reference path and a waypoint (target lateral offset d_f, target speed v_f):
   * cost J = sum_t (s'(t) - v_f)^2 + sum_t (d(t) - d_f)^2 over the H + 1 samples (Frenet frame only);
   * feasibility, after the start sample: s' >= 0, speed <= v_max, -decel_max <= s'' <= accel_max,
     |curvature| <= tan(delta_max) / L
-    (checked above 0.5 m/s, where the heading is defined); the body inside the corridor of lanes beside
-    the path (`Network.corridor`; its sideways reach at the rear axle on normal lanes, the rear axle alone
-    inside junctions), so a target lane that does not exist admits no trajectory; and
+    (checked above 0.5 m/s, where the heading is defined); the rear axle inside the corridor of lanes
+    beside the path (`Network.corridor`), so a target lane that does not exist admits no trajectory; and
     the body's four corners, placed in Cartesian coordinates at each sample (rear axle at (s, d), heading
     along the sampled velocity), at least `footprint_clearance` inside the drivable area, lanes and junction
     areas alike (`Network.clearance`): where a lane bends tighter than the car can follow, the car may use
@@ -112,8 +111,6 @@ class LatticePlanner:
         config, vehicle, step_length: lattice, limits and sampling step [s].
         clearance: the drivable area's signed distance (`Network.clearance`) on which the body's corners
             must stay; None leaves only the corridor check.
-        corridor_junction: (paths, samples) bool, the corridor samples inside junctions
-            (`Network.corridor_in_junction`), where only the rear axle must keep to the corridor.
     """
 
     def __init__(
@@ -125,7 +122,6 @@ class LatticePlanner:
         vehicle: VehicleConfig = VehicleConfig(),
         step_length: float = 0.1,
         clearance: RoadClearance | None = None,
-        corridor_junction: np.ndarray | None = None,
     ):
         self.paths = paths
         if clearance is None:  # no drivable area given: every corner is on it
@@ -145,11 +141,6 @@ class LatticePlanner:
         self.corridor_lo = np.ascontiguousarray(corridor[0])
         self.corridor_hi = np.ascontiguousarray(corridor[1])
         self.corridor_spacing = corridor_spacing
-        self.corridor_junction = (
-            np.zeros(self.corridor_lo.shape, dtype=np.bool_)
-            if corridor_junction is None
-            else np.ascontiguousarray(corridor_junction, dtype=np.bool_)
-        )
         self.times = np.linspace(config.t_min, config.t_max, config.n_terminal_times)
         self._limits = np.array(
             [
@@ -175,7 +166,6 @@ class LatticePlanner:
             *self._geometry(),
             self.corridor_lo,
             self.corridor_hi,
-            self.corridor_junction,
             self.corridor_spacing,
             self.road,
             np.ascontiguousarray(path, dtype=np.int64),
@@ -199,7 +189,6 @@ class LatticePlanner:
             *self._geometry(),
             self.corridor_lo,
             self.corridor_hi,
-            self.corridor_junction,
             self.corridor_spacing,
             self.road,
             np.ascontiguousarray(path, dtype=np.int64),
@@ -292,15 +281,6 @@ def _corridor(lo_row, hi_row, spacing, s):
 
 
 @numba.njit(cache=True)
-def _in_junction(junction_row, spacing, s):
-    """Is s inside a junction? Either neighbouring corridor sample being in one counts."""
-    k = int(np.floor(s / spacing))
-    k0 = min(max(k, 0), len(junction_row) - 1)
-    k1 = min(max(k + 1, 0), len(junction_row) - 1)
-    return junction_row[k0] or junction_row[k1]
-
-
-@numba.njit(cache=True)
 def _feasible(
     lon,
     lat,
@@ -320,7 +300,6 @@ def _feasible(
     n_seg,
     lo_row,
     hi_row,
-    junction_row,
     spacing,
     road,
 ):
@@ -346,20 +325,10 @@ def _feasible(
             kappa = (sd * ddd - dd * sdd) / speed2**1.5 + kappa_ref / max(1.0 - kappa_ref * d, 0.1)
             if abs(kappa) > kappa_max:
                 return False
-        # the body stays on the lanes beside the path, so a lane that is not there cannot be a target and the
-        # car keeps to its side of the road: its sideways reach at the rear axle (as if the lane ran straight
-        # under the car) on normal lanes; inside a junction, where lanes fan out and the car may use the
-        # junction's area, the rear axle alone ...
+        # the rear axle stays on the lanes beside the path, so a lane that is not there cannot be a target and
+        # the car keeps to its side of the road ...
         lo, hi = _corridor(lo_row, hi_row, spacing, s0 + s)
-        if _in_junction(junction_row, spacing, s0 + s):
-            left = right = 0.0
-        else:
-            relative = np.arctan2(dd, sd) if speed2 > LOW_SPEED * LOW_SPEED else 0.0
-            sin, cos = np.sin(relative), np.cos(relative)
-            reach, rear_overhang = limits[5] + limits[7], limits[5] - limits[7]
-            left = max(reach * sin, -rear_overhang * sin) + limits[4] * cos
-            right = max(-reach * sin, rear_overhang * sin) + limits[4] * cos
-        if d - right < lo - eps or d + left > hi + eps:
+        if d < lo - eps or d > hi + eps:
             return False
         # ... and the body's four corners, where they really are, on the drivable area (lanes and junctions),
         # until the front bumper reaches the path's end (the exit lane ends there; the AV has arrived)
@@ -437,7 +406,6 @@ def _plan_batch(
     seg_len,
     corridor_lo,
     corridor_hi,
-    corridor_junction,
     spacing,
     road,
     path,
@@ -488,7 +456,6 @@ def _plan_batch(
                 n_segments[p],
                 corridor_lo[p],
                 corridor_hi[p],
-                corridor_junction[p],
                 spacing,
                 road,
             ):
@@ -528,7 +495,6 @@ def _evaluate_all(
     seg_len,
     corridor_lo,
     corridor_hi,
-    corridor_junction,
     spacing,
     road,
     path,
@@ -577,7 +543,6 @@ def _evaluate_all(
                 n_segments[p],
                 corridor_lo[p],
                 corridor_hi[p],
-                corridor_junction[p],
                 spacing,
                 road,
             )

@@ -341,17 +341,6 @@ class Network:
         return limit
 
     @cached_property
-    def corridor_in_junction(self) -> np.ndarray:
-        """(paths, samples) bool: the path runs on a junction's internal lane at s = k * CORRIDOR_SPACING."""
-        n_samples = self.corridor[0].shape[1]
-        s = np.arange(n_samples) * self.CORRIDOR_SPACING
-        out = np.zeros((len(self.routes), n_samples), dtype=np.bool_)
-        for i, route in enumerate(self.routes):
-            internal = np.array([lane.startswith(":") for lane in route.lanes])
-            out[i] = internal[self.lane_on_path(np.full(n_samples, i), s)]
-        return out
-
-    @cached_property
     def drivable(self) -> shapely.Geometry:
         """Union of every lane (normal and internal) and junction polygon, prepared for fast queries."""
         parts = []
