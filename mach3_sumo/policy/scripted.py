@@ -76,30 +76,6 @@ class CruiseHLL:
 
     name = "cruise"
 
-    @staticmethod
-    def _lane_leaders(sim: WorldView, active: np.ndarray, limit: np.ndarray) -> np.ndarray:
-        """(n, n) AV b leads AV a: b is ahead of a on a's lane or on a's next route lane, its rear axle less
-        than limit[a] [m] ahead of a's along the lanes."""
-        network = sim.network
-        route, s = sim.route[active], sim.s[active]
-        k = network.lane_on_path(route, s)
-        lane_ids = network.route_lane_ids
-        start = np.maximum(network.lane_start[route, k], 0.0)  # the table holds -inf for the first lane
-        lane, position = lane_ids[route, k], s - start
-        last = lane_ids.shape[1] - 1
-        following = np.where(k < last, lane_ids[route, np.minimum(k + 1, last)], -1)
-        remaining = np.where(k < last, network.lane_start[route, np.minimum(k + 1, last)] - s, np.inf)
-        gap = np.where(
-            lane[None] == lane[:, None],
-            position[None] - position[:, None],
-            np.where(
-                (following[:, None] == lane[None]) & (following[:, None] >= 0),
-                remaining[:, None] + position[None],
-                -1.0,
-            ),
-        )
-        return (gap > 0) & (gap < limit[:, None]) & ~np.eye(len(active), dtype=bool)
-
     def macro_actions(self, observation: np.ndarray, previous: np.ndarray, world: WorldView) -> np.ndarray:
         speed = world.speed[world.slots]
         return keep_lane(world, [speed + SPEED_STEP, speed])
