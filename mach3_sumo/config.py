@@ -127,8 +127,10 @@ class PlannerConfig:
     default: measured over 20 seeds of `yield` on the roundabout, a cap of 4 or 6 m/s^2 raised CR from
     16.9 to 21 % (slower entries crowd the ring), and the real-world layouts stay on the road without it."""
     footprint_clearance: float = 0.0
-    """Least distance [m] from each body corner to the edge of the drivable area (lanes and junction
-    areas) along a feasible plan; the off-road check's tolerance is left for tracking errors."""
+    """Least signed distance [m] from each body corner to the edge of the drivable area (lanes and junction
+    areas) along a feasible plan: 0 keeps the corners on it, leaving the off-road check's tolerance for
+    tracking errors; a negative value lets them that far off. At most 0: the distance table is exact only
+    near the edge (cells wholly inside read as 1 m)."""
     curve_decel: float = 2.0
     """Deceleration [m/s^2] by which the speed cap falls ahead of a bend or a lower limit, so an AV slows
     down before it rather than in it."""
@@ -161,8 +163,8 @@ class PlannerConfig:
                     f"planner.max_lateral_accel = {self.max_lateral_accel} m/s^2 must be positive",
                 ),
                 (
-                    _finite(self.footprint_clearance),
-                    f"planner.footprint_clearance = {self.footprint_clearance} m must be a finite number",
+                    _finite(self.footprint_clearance) and self.footprint_clearance <= 0,
+                    f"planner.footprint_clearance = {self.footprint_clearance} m must be a finite number <= 0",
                 ),
                 (
                     _finite(self.curve_decel) and self.curve_decel > 0,

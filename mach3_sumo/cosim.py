@@ -398,7 +398,11 @@ class CoSimulation:
         centre = self.box_centres()[k]
         return bool(
             struck_from_behind(
-                centre, self.heading[k : k + 1], self.background_pose[j, :2], self.background_pose[j, 2:3]
+                centre,
+                self.heading[k : k + 1],
+                self.background_pose[j, :2],
+                self.background_pose[j, 2:3],
+                self.vehicle.width,
             )[0]
         )
 

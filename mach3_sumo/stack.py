@@ -7,7 +7,8 @@ gives every active AV a macro-action u = (u_lambda, u_nu) in [0, 1]^2, which bec
     d_f = (lambda_f - lambda_ref) w,   v_f = min(v_max u_nu, speed cap)
 
 (lambda_c the lane the AV is in, counted from the reference lane; lanes are w apart; the speed cap is the
-lane's speed limit, lowered in and ahead of bends, `Network.speed_limits`). The MLL plans a
+lane's posted speed limit, lowered ahead of a lower one, and of bends if `max_lateral_accel` is set,
+`Network.speed_limits`). The MLL plans a
 trajectory to it (`decide`); the AVs for which none is feasible are returned, to end with outcome WR.
 Every primitive step the LLL tracks the current plan (`act`). A scripted HLL may give (M, K, 2)
 alternatives, tried in order until one has a valid trajectory.

@@ -52,17 +52,18 @@ REAR_END_HEADING = np.radians(45.0)
 """Largest heading difference [rad] at which a collision counts as one car running into the other."""
 
 
-def struck_from_behind(centre_a, heading_a, centre_b, heading_b) -> np.ndarray:
+def struck_from_behind(centre_a, heading_a, centre_b, heading_b, width: float = 1.85) -> np.ndarray:
     """Element-wise: was box a hit from behind by box b? True where both travel the same way (headings
-    within REAR_END_HEADING) and b's centre lies behind a's, along a's heading. (P,) bool; centres (P, 2)
-    [m], headings (P,) [rad]; scalars broadcast."""
+    within REAR_END_HEADING), b's centre lies behind a's along a's heading and less than `width` [m] to
+    its side (a side-swipe or a cut-in beside the other car is not a rear-end). (P,) bool; centres
+    (P, 2) [m], headings (P,) [rad]; scalars broadcast."""
     centre_a, centre_b = np.atleast_2d(centre_a), np.atleast_2d(centre_b)
     heading_a, heading_b = np.asarray(heading_a, dtype=np.float64), np.asarray(heading_b, dtype=np.float64)
-    behind = (centre_b[:, 0] - centre_a[:, 0]) * np.cos(heading_a) + (centre_b[:, 1] - centre_a[:, 1]) * np.sin(
-        heading_a
-    )
+    rel_x, rel_y = centre_b[:, 0] - centre_a[:, 0], centre_b[:, 1] - centre_a[:, 1]
+    behind = rel_x * np.cos(heading_a) + rel_y * np.sin(heading_a)
+    beside = -rel_x * np.sin(heading_a) + rel_y * np.cos(heading_a)
     turn = np.abs((heading_b - heading_a + np.pi) % (2.0 * np.pi) - np.pi)
-    return (behind < 0.0) & (turn < REAR_END_HEADING)
+    return (behind < 0.0) & (np.abs(beside) < width) & (turn < REAR_END_HEADING)
 
 
 def boxes_overlap(

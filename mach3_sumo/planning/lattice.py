@@ -44,6 +44,12 @@ LOW_SPEED = 0.5
 """Below this speed [m/s] the curvature limit is not checked (the path's heading is undefined at rest)."""
 
 
+CLEARANCE_SLACK = 0.03
+"""[m] An AV that starts nearer the road's edge than `footprint_clearance` may come this much nearer still:
+the signed-distance table is bilinear (off by up to 6 cm at the edge's vertices), so "no nearer" is only
+as exact as that."""
+
+
 class Plan(NamedTuple):
     """Planned trajectories of a batch of AVs."""
 
@@ -124,13 +130,13 @@ class LatticePlanner:
         clearance: RoadClearance | None = None,
     ):
         self.paths = paths
-        if clearance is None:  # no drivable area given: every corner is on it
+        if clearance is None:  # no drivable area given: a placeholder table, and no corner check (below)
             self.road = (
                 np.full((1, 1), ROAD_INSIDE, dtype=np.int8),
                 np.full((1, 1), -1, dtype=np.int64),
                 np.zeros((0, ROAD_SUBCELLS + 1, ROAD_SUBCELLS + 1)),
-                -1e9,
-                -1e9,
+                0.0,
+                0.0,
             )
         else:
             grid = clearance.grid
@@ -152,7 +158,7 @@ class LatticePlanner:
                 0.5 * vehicle.length,
                 step_length,
                 vehicle.rear_to_centre,
-                config.footprint_clearance,
+                config.footprint_clearance if clearance is not None else -np.inf,
             ]
         )
 
@@ -308,10 +314,10 @@ def _feasible(
     eps = 1e-6
     path_end = seg_start[n_seg - 1] + seg_len[n_seg - 1]
     # corners that are nearer the edge than min_clearance at the start (the AV is in a tight spot) may stay
-    # that near, no nearer: so an AV is never trapped where it stands
+    # that near (within CLEARANCE_SLACK), no nearer: so an AV is never trapped where it stands
     candidate = (lon, lat, T, T_lat, s0, s_end, v_f, d_f)
     geometry = (points, tangent, seg_start, seg_len, curvature, n_seg)
-    floor = min(min_clearance, _clearance(candidate, 0, limits, geometry, road))
+    floor = min(min_clearance, _clearance(candidate, 0, limits, geometry, road) - CLEARANCE_SLACK)
     for n in range(1, H + 1):  # the start sample is the AV's current state
         s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, T_lat, n * dt, s_end, v_f, d_f)
         kappa_ref, _ = _path_curvature(seg_start, seg_len, curvature, n_seg, s0 + s)

@@ -191,15 +191,21 @@ class YieldHLL:
         n = len(active)
         leads[:n, :n] |= self._lane_leaders(sim, active, limit[:n, 0]) & ~crossing_inside[:n, :n]
         blocked = np.any(leads[ego_index], axis=1)
-        # junction conflicts, first come first served: the order is (key, slot); a vehicle that others
-        # queue behind takes the earliest order among them (priority inheritance), or a queue behind a
-        # vehicle that gives way to a later one would wait for ever
-        order = key + 1e-6 * rank
-        for _ in range(len(order)):
-            inherited = np.minimum(order, np.min(np.where(leads, order[:, None], np.inf), axis=0))
-            if np.array_equal(inherited, order):
+        # junction conflicts, first come first served: the order is (key, slot); an AV that AVs queue
+        # behind goes just before the earliest of them (priority inheritance: whoever stands in the way of
+        # an AV goes first), or a queue behind a vehicle that gives way to a later one would wait for
+        # ever. Background cars pass no order on (a SUMO car following an AV would otherwise put it before
+        # everyone); what ties is left falls to the vehicles' own order.
+        base = key + 1e-6 * rank
+        passes = leads[:n, :n]
+        order = base.copy()
+        for _ in range(n):
+            ahead_of_followers = np.min(np.where(passes, order[:n, None], np.inf), axis=0) - 1e-9
+            inherited = np.minimum(order[:n], ahead_of_followers)
+            if np.array_equal(inherited, order[:n]):
                 break
-            order = inherited
+            order[:n] = inherited
+        order = order + 1e-12 * np.argsort(np.argsort(base))
         probe = np.maximum(speed, self.probe_speed)
         velocity = probe[:, None] * np.stack([np.cos(heading), np.sin(heading)], -1)
         ego_velocity = velocity[ego_index]

@@ -200,7 +200,7 @@ class Network:
             to_left = np.where((right > 0) & (left == 0), right + FIT_MARGIN, 0.0)
             to_right = np.where((left > 0) & (right == 0), left + FIT_MARGIN, 0.0)
             window = 2 * int(FIT_REACH / np.median(np.linalg.norm(np.diff(points, axis=0), axis=1))) + 1
-            # a plateau over the stretch that is out, ramped in and out over FIT_REACH
+            # a plateau over the stretch that is out and FIT_REACH beyond it, ramped in and out over FIT_REACH
             shift = uniform_filter1d(maximum_filter1d(to_left, 2 * window), window) - uniform_filter1d(
                 maximum_filter1d(to_right, 2 * window), window
             )
@@ -216,8 +216,8 @@ class Network:
         return DEFAULT_AGENTS.get(self.name, FALLBACK_AGENTS)
 
     def lane_width_at(self, route: np.ndarray, s: np.ndarray, override: float | None = None) -> np.ndarray:
-        """Width [m] of the lane each path runs on at arc length s (`override` instead, if given): the
-        spacing of the lane centres beside the path on the edges it crosses."""
+        """Width [m] of the lane each path runs on at arc length s (`override` instead, if given), taken as
+        the spacing of the lane centres beside the path (exact where an edge's lanes are equally wide)."""
         if override is not None:
             return np.full(np.shape(s), float(override))
         route = np.asarray(route)

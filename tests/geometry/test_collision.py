@@ -83,5 +83,6 @@ def test_struck_from_behind_only_by_a_car_behind_going_the_same_way():
     assert not hit((4.4, 0.0), 0.0)  # the AV ran into the car ahead
     assert not hit((-4.0, 1.0), np.radians(60))  # crossing traffic, not a rear-end
     assert not hit((-4.4, 0.0), np.pi)  # head-on
+    assert not hit((-2.0, 1.9), 0.0)  # a side-swipe from the next lane: 1.9 m to the side
     # headings wrap: an AV heading -179 deg struck by a car heading +179 deg from behind (its +x side)
     assert hit((4.4, 0.0), np.radians(179), ha=np.radians(-179))

@@ -10,23 +10,24 @@ from mach3_sumo.policy.scripted import YieldHLL
 
 
 def test_yield_finds_its_leader_along_the_lanes_round_a_bend(roundabout):
-    """Queueing by the lanes, not by a straight line: with a 17 m limit, 1.5 m ahead on the same lane
-    leads, 3 m into the next lane with 2 m of the ego's lane left (5 m along the lanes) leads, 18 m into it
-    (20 m along the lanes) does not, a vehicle behind does not."""
+    """Queueing by the lanes, not by a straight line: with a 6 m limit and the ego 2 m before the end of
+    its lane, a car 1.5 m ahead on the same lane leads, one 3 m into the next (junction) lane, 5 m along the
+    lanes, leads, one 7 m into it (9 m along the lanes, still on that 9.1 m lane) does not, nor one behind;
+    the ego leads a car 4 m behind it."""
     network = roundabout
     i = next(k for k, r in enumerate(network.routes) if any(lane.startswith(":") for lane in r.lanes))
     route = network.routes[i]
     junction = next(k for k, lane in enumerate(route.lanes) if lane.startswith(":"))
     start = route.lane_start[junction]  # the junction lane begins here, the approach lane ends here
-    # ego 2 m before the end of its lane; 1.5 m ahead on it; 18 m into the junction lane; 3 m into it; behind
-    s = np.array([start - 2.0, start - 0.5, start + 18.0, start + 3.0, start - 12.0])
+    assert route.lane_start[junction + 1] - start > 9.0
+    s = np.array([start - 2.0, start - 0.5, start + 7.0, start + 3.0, start - 6.0])
     sim = SimpleNamespace(network=network, route=np.full(5, i), s=s)
-    leads = YieldHLL._lane_leaders(sim, np.arange(5), np.full(5, 17.0))
+    leads = YieldHLL._lane_leaders(sim, np.arange(5), np.full(5, 6.0))
     assert leads[0, 1]  # same lane, 1.5 m ahead
     assert leads[0, 3]  # next lane: 2 m + 3 m ahead along the lanes
-    assert not leads[0, 2]  # 20 m ahead along the lanes: beyond the limit
+    assert not leads[0, 2]  # 9 m ahead along the lanes: beyond the limit
     assert not leads[0, 4]  # behind
-    assert leads[4, 0] and not leads[1, 0]  # ego leads the one behind it, not the one ahead
+    assert leads[4, 0] and not leads[1, 0]  # the ego leads the car 4 m behind it, not the one ahead
 
 
 def test_yield_shares_lanes_across_routes(roundabout):

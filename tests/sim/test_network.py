@@ -231,14 +231,13 @@ def test_a_car_placed_on_the_reference_path_is_on_the_road(layout):
 
 
 def test_speed_limits_from_bends_and_lanes():
-    # lanes only: 13.89 m/s on every arm, and inside the junction too (its lanes carry netconvert's turning
-    # speeds, down to 6.6 m/s here, which are not posted limits)
-    network = Network(resolve_net("intersection"))
-    assert np.all(network.speed_limits(None, 2.0) == pytest.approx(13.89))
     """The intersection's tightest turn (curvature 0.239 1/m, a 4.2 m radius) is capped at
     sqrt(4 m/s^2 * 4.2 m) = 4.1 m/s; ahead of it the cap rises as braking at 2 m/s^2 allows,
     v(s) <= sqrt(v(s')^2 + 2 * 2 * (s' - s)); far from bends it is the lane's limit (13.89 m/s)."""
     network = Network(resolve_net("intersection"))
+    # lanes only: 13.89 m/s on every arm, and inside the junction too (its lanes carry netconvert's turning
+    # speeds, down to 6.6 m/s here, which are not posted limits)
+    assert np.all(network.speed_limits(None, 2.0) == pytest.approx(13.89))
     limits = network.speed_limits(4.0, 2.0)
     spacing = network.CORRIDOR_SPACING
     s = np.arange(limits.shape[1]) * spacing
