@@ -74,6 +74,18 @@ def test_sumo_drivers_never_run_into_an_av_from_behind():
     assert not any(r.rear_ended for r in with_background)
 
 
+def test_yield_does_not_wait_for_every_background_car():
+    """Background cars (route unknown) once counted as inside a junction, first in every order: among
+    600 veh/h of them `yield`'s AVs waited until they timed out (TR 72 %). They now get the time to the
+    nearest junction area, like an AV's key."""
+    env = Mach3ArrayEnv(Config(sim=SimConfig(net="intersection", agents=10, horizon=400, background=600.0)))
+    try:
+        counts = collections.Counter(r.outcome for r in run_hll_episode(env, make_policy("yield"), 0, drain=True))
+    finally:
+        env.close()
+    assert counts["success"] > 2 * counts["timeout"]
+
+
 def test_a_new_episode_plans_afresh():
     """AV ids restart at av0 after a reset: the driver must not reuse the last episode's plans."""
     hll = make_policy("cruise")

@@ -93,7 +93,8 @@ class YieldHLL:
       order for all, so the first vehicle always goes; a vehicle that others queue behind takes the
       earliest order among them, so a queue cannot wait on a vehicle that waits on a later one (every
       wait then points to an earlier order: no deadlock). Background cars, whose route we do not know,
-      count as inside the junction.
+      get the time to the nearest junction area (counting them as always inside made AVs wait for
+      every one of them: TR 72-79 % among 600 veh/h).
     * Otherwise head for v_max as the cruise rule does; where a wish has no valid trajectory, settle for
       a gentler speed change.
     """
@@ -169,7 +170,11 @@ class YieldHLL:
         heading = np.concatenate([sim.heading[active], sim.background_pose[:, 2]])
         speed = np.concatenate([sim.speed[active], sim.background_pose[:, 3]])
         rank = np.concatenate([active, np.full(len(sim.background_pose), -1)])
-        key = np.concatenate([self._junction_keys(sim, active), np.zeros(len(sim.background_pose))])
+        # background cars: route unknown, so the time to the nearest junction area (0 inside one)
+        background_key = sim.network.distance_to_junction_area(sim.background_pose[:, :2]) / np.maximum(
+            sim.background_pose[:, 3], 1.0
+        )
+        key = np.concatenate([self._junction_keys(sim, active), background_key])
         ego_key = key[np.searchsorted(active, slots)]
         ego_index = np.searchsorted(active, slots)  # rows of the deciding AVs among all vehicles
         same = slots[:, None] == rank[None]

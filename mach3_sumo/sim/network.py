@@ -238,6 +238,23 @@ class Network:
         return np.sum(self.lane_start[route] <= np.asarray(s)[:, None], axis=1) - 1
 
     @cached_property
+    def junction_area(self) -> shapely.Geometry:
+        """Union of the junction polygons (prepared)."""
+        shapes = [
+            shapely.make_valid(shapely.Polygon(n.getShape())) for n in self.net.getNodes() if len(n.getShape()) >= 3
+        ]
+        area = shapely.union_all(shapes) if shapes else shapely.Polygon()
+        shapely.prepare(area)
+        return area
+
+    def distance_to_junction_area(self, xy: np.ndarray) -> np.ndarray:
+        """Distance [m] from each (N, 2) point to the nearest junction polygon (0 inside one), for vehicles
+        whose route is unknown (SUMO's own)."""
+        if not len(xy):
+            return np.zeros(0)
+        return shapely.distance(self.junction_area, shapely.points(np.asarray(xy, dtype=np.float64)))
+
+    @cached_property
     def junction_stretches(self) -> list[np.ndarray]:
         """Per route, (J, 2) arc lengths [m] at which its path enters and leaves each junction (runs on
         internal lanes)."""
