@@ -308,16 +308,15 @@ def _feasible(
     hi_row,
     spacing,
     road,
+    floor,
 ):
+    """Is the candidate feasible? `floor` [m] is the least corner clearance allowed (`_floor`)."""
     v_max, a_max, decel_max, kappa_max = limits[0], limits[1], limits[2], limits[3]
-    dt, min_clearance = limits[6], limits[8]
+    dt = limits[6]
     eps = 1e-6
     path_end = seg_start[n_seg - 1] + seg_len[n_seg - 1]
-    # corners that are nearer the edge than min_clearance at the start (the AV is in a tight spot) may stay
-    # that near (within CLEARANCE_SLACK), no nearer: so an AV is never trapped where it stands
     candidate = (lon, lat, T, T_lat, s0, s_end, v_f, d_f)
     geometry = (points, tangent, seg_start, seg_len, curvature, n_seg)
-    floor = min(min_clearance, _clearance(candidate, 0, limits, geometry, road) - CLEARANCE_SLACK)
     for n in range(1, H + 1):  # the start sample is the AV's current state
         s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, T_lat, n * dt, s_end, v_f, d_f)
         kappa_ref, _ = _path_curvature(seg_start, seg_len, curvature, n_seg, s0 + s)
@@ -342,6 +341,14 @@ def _feasible(
         if ahead < path_end and _clearance(candidate, n, limits, geometry, road) < floor:
             return False
     return True
+
+
+@numba.njit(cache=True)
+def _floor(candidate, limits, geometry, road):
+    """Least corner clearance [m] a plan from this start may reach: `footprint_clearance`, or, for an AV
+    already nearer the edge (in a tight spot), its clearance now less CLEARANCE_SLACK, so that it is never
+    trapped where it stands. Sample 0 of every candidate is the start state, so one candidate serves all."""
+    return min(limits[8], _clearance(candidate, 0, limits, geometry, road) - CLEARANCE_SLACK)
 
 
 @numba.njit(cache=True)
@@ -441,6 +448,9 @@ def _plan_batch(
             s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i], times, n_pos, H, dt, lateral_t_min
         )
         order = np.argsort(cost, kind="mergesort")  # stable: ties go to the lower index, as argmin
+        geometry = (points[p], tangent[p], seg_start[p], seg_len[p], curvature[p], n_segments[p])
+        start = (lon[0], lat[0], T_of[0], T_lat[0], s0[i], s_end[0], v_f[i], d_f[i])
+        floor = _floor(start, limits, geometry, road)
         for c in order:
             j = c // n_pos
             if _feasible(
@@ -464,6 +474,7 @@ def _plan_batch(
                 corridor_hi[p],
                 spacing,
                 road,
+                floor,
             ):
                 valid[i] = True
                 best[i] = c
@@ -529,6 +540,9 @@ def _evaluate_all(
             s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i], times, n_pos, H, dt, lateral_t_min
         )
         costs[i] = cost
+        geometry = (points[p], tangent[p], seg_start[p], seg_len[p], curvature[p], n_segments[p])
+        start = (lon[0], lat[0], T_of[0], T_lat[0], s0[i], s_end[0], v_f[i], d_f[i])
+        floor = _floor(start, limits, geometry, road)
         for c in range(count):
             feasible[i, c] = _feasible(
                 lon[c],
@@ -551,6 +565,7 @@ def _evaluate_all(
                 corridor_hi[p],
                 spacing,
                 road,
+                floor,
             )
     return costs, feasible
 

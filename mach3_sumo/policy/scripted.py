@@ -175,8 +175,8 @@ class YieldHLL:
             sim.background_pose[:, 3], 1.0
         )
         key = np.concatenate([self._junction_keys(sim, active), background_key])
-        ego_key = key[np.searchsorted(active, slots)]
         ego_index = np.searchsorted(active, slots)  # rows of the deciding AVs among all vehicles
+        ego_key = key[ego_index]
         same = slots[:, None] == rank[None]
         # queue behind a vehicle ahead in the lane: leads[a, b], b is a's leader (every vehicle, every other)
         rel = centre[None] - centre[:, None]

@@ -350,8 +350,8 @@ class Network:
                     posted = self.net.getLane(lane_id).getSpeed()
                 lane_speed[i, k] = posted
         limit = np.take_along_axis(lane_speed, lane, axis=1)
-        kappa = np.abs(self.paths.curvature_at(paths, np.tile(s, len(self.routes)))).reshape(limit.shape)
         if max_lateral_accel is not None:
+            kappa = np.abs(self.paths.curvature_at(paths, np.tile(s, len(self.routes)))).reshape(limit.shape)
             limit = np.minimum(limit, np.sqrt(max_lateral_accel / np.maximum(kappa, 1e-9)))
         for k in range(n_samples - 2, -1, -1):  # backwards: brake ahead of each drop
             limit[:, k] = np.minimum(limit[:, k], np.sqrt(limit[:, k + 1] ** 2 + 2.0 * decel * self.CORRIDOR_SPACING))
