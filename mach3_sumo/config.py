@@ -185,8 +185,14 @@ class TrackerConfig:
     leaves the road on 3.2 m lanes. 1000 holds the plan within a few centimetres and halves Avg SCR on
     the bundled networks (a documented deviation; `position_weight = 5.0` in `[tracker]` gives the
     paper's)."""
+    heading_weight: float = 10000.0
+    """Q entry of the heading [1/rad^2]. The paper has 7; with it the heading lags the plan's where the
+    bend tightens fast, and a 3 degree lag swings the front corner 0.2 m out, 3.6 m ahead of the rear
+    axle: on a one-lane 20 m ring drawn as chords, 3 % of `yield`'s AVs left the road with the plans
+    themselves on it (0.6 % at 1000, none at 10000; a documented deviation, `heading_weight = 7.0` in
+    `[tracker]` gives the paper's)."""
     other_weight: float = 7.0
-    """Q entries of the seven other outputs (heading, velocities, accelerations)."""
+    """Q entries of the six other outputs (velocities, yaw rate, accelerations)."""
     input_weight: float = 0.01
     """R entries of steering [1/rad^2] and acceleration [s^4/m^2]."""
     horizon_steps: int = 4
@@ -201,10 +207,19 @@ class TrackerConfig:
         _check(
             [
                 (
-                    _finite(self.position_weight, self.other_weight, self.input_weight, self.tolerance),
+                    _finite(
+                        self.position_weight,
+                        self.heading_weight,
+                        self.other_weight,
+                        self.input_weight,
+                        self.tolerance,
+                    ),
                     "tracker: weights and tolerance must be finite",
                 ),
-                (self.position_weight >= 0 and self.other_weight >= 0, "tracker: Q weights must be >= 0"),
+                (
+                    min(self.position_weight, self.heading_weight, self.other_weight) >= 0,
+                    "tracker: Q weights must be >= 0",
+                ),
                 (self.input_weight > 0, f"tracker.input_weight = {self.input_weight} must be positive (R > 0)"),
                 (self.horizon_steps >= 1, f"tracker.horizon_steps = {self.horizon_steps} must be at least 1"),
                 (self.iterations >= 1, f"tracker.iterations = {self.iterations} must be at least 1"),

@@ -1,5 +1,6 @@
 """Real-world-style layouts (evaluation/layouts.py, 3.2 m lanes): `yield` keeps every AV on the road and
-finds trajectories on a guessed three-lane roundabout and a skewed junction of a 1-lane and a 3-lane road.
+finds trajectories on a guessed three-lane roundabout, a one-lane 20 m ring drawn as chords and a skewed
+junction of a 1-lane and a 3-lane road.
 The full table over every layout is evaluation/layouts/table.md."""
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from mach3_sumo.policy.registry import make_policy
 LAYOUTS = Path(__file__).resolve().parents[1] / "evaluation" / "layouts"
 
 
-@pytest.mark.parametrize("layout", ["roundabout-3lane-r40", "t-skewed-1to3"])
+@pytest.mark.parametrize("layout", ["roundabout-3lane-r40", "roundabout-1lane-r20", "t-skewed-1to3"])
 def test_yield_stays_on_the_road_on_a_real_world_layout(layout):
     env = Mach3ArrayEnv(Config(sim=SimConfig(net=str(LAYOUTS / f"{layout}.net.xml"), agents=10, horizon=400)))
     try:

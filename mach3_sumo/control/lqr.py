@@ -1,8 +1,8 @@
 """LLL: a time-varying LQR tracker of the planned trajectory (paper §3.3), batched over AVs.
 
 The paper weights the 9-vector s = (x, y, theta, x', y', theta', x'', y'', theta'') with
-Q = diag(5 I2, 7 I7) and the inputs with R = 0.01 I2 (our default position weight is 1000, see
-`TrackerConfig.position_weight`). Our vehicle model (the kinematic bicycle of
+Q = diag(5 I2, 7 I7) and the inputs with R = 0.01 I2 (our defaults weight position by 1000 and heading
+by 10000, see `TrackerConfig`). Our vehicle model (the kinematic bicycle of
 `vehicle.py`) has the smaller state z = (x, y, theta, v) of the rear axle and inputs u = (delta, a), so the
 tracker is an output-tracking LQR: the 9 outputs are
 
@@ -65,7 +65,7 @@ class LqrTracker:
         self.config = config
         self.vehicle = vehicle
         self.step_length = step_length
-        self.Q = np.diag([config.position_weight] * 2 + [config.other_weight] * 7)
+        self.Q = np.diag([config.position_weight] * 2 + [config.heading_weight] + [config.other_weight] * 6)
         self.R = np.diag([config.input_weight] * 2)
         self._params = np.array(
             [step_length, vehicle.wheelbase, vehicle.max_steer, vehicle.max_accel, vehicle.max_decel, vehicle.max_speed]

@@ -31,8 +31,12 @@ PATH_MAX_CURVATURE = 0.85 * np.tan(VehicleConfig().max_steer) / VehicleConfig().
 """Tightest bend of a reference path [1/m]: 85 % of the car's own limit tan(40 deg) / 2.5 m (a 3.5 m
 radius), so a car on the path keeps some steering to correct with. Junction lanes that bend tighter are
 widened by the smoothing (`smooth_polyline`); the car then uses the junction's area beside the lane."""
-FIT_PASSES = 8
+FIT_PASSES = 24
 """Most passes of `Network._fit_body`."""
+FIT_DAMPING = 0.5
+"""Share of a corner's overhang that one pass of `Network._fit_body` moves the path by (plus FIT_MARGIN):
+moving by all of it overshot on a ring drawn as chords (one side in, the other out a few metres on) and
+never settled."""
 FIT_MARGIN = 0.15
 """Room kept between a fitted path's car body and the edge of the drivable area [m]."""
 FIT_REACH = 3.0
@@ -179,8 +183,8 @@ class Network:
 
         On a bend tighter than the lane allows for a 4.5 m car (a 3.2 m lane turning on a 5 m radius), the
         outer front corner overhangs the lane's edge; the path moves away from the side that is out, by
-        the overhang plus FIT_MARGIN, ramped over FIT_REACH either side, into the room that lanes beside
-        it or the junction's area give. Where both sides are out (no room) it stays."""
+        FIT_DAMPING of the overhang plus FIT_MARGIN per pass, ramped over FIT_REACH either side, into the
+        room that lanes beside it or the junction's area give. Where both sides are out (no room) it stays."""
         vehicle = VehicleConfig()
         for _ in range(FIT_PASSES):
             tangent = np.gradient(points, axis=0)
@@ -197,8 +201,8 @@ class Network:
             out = np.zeros(off.shape)
             out[off] = shapely.distance(self.drivable, shapely.points(corners[off]))
             left, right = np.maximum(out[:, 0], out[:, 3]), np.maximum(out[:, 1], out[:, 2])
-            to_left = np.where((right > 0) & (left == 0), right + FIT_MARGIN, 0.0)
-            to_right = np.where((left > 0) & (right == 0), left + FIT_MARGIN, 0.0)
+            to_left = np.where((right > 0) & (left == 0), FIT_DAMPING * right + FIT_MARGIN, 0.0)
+            to_right = np.where((left > 0) & (right == 0), FIT_DAMPING * left + FIT_MARGIN, 0.0)
             window = 2 * int(FIT_REACH / np.median(np.linalg.norm(np.diff(points, axis=0), axis=1))) + 1
             # a plateau over the stretch that is out and FIT_REACH beyond it, ramped in and out over FIT_REACH
             shift = uniform_filter1d(maximum_filter1d(to_left, 2 * window), window) - uniform_filter1d(
@@ -371,7 +375,11 @@ class Network:
         for node in self.net.getNodes():
             shape = node.getShape()
             if len(shape) >= 3:
-                parts.append(shapely.make_valid(shapely.Polygon(shape)))
+                # a self-touching junction outline is made valid as polygons plus stray lines; only
+                # polygons are area (a line in the union left it a collection without a boundary, and
+                # every clearance of the planner's corner check NaN, which passes)
+                valid = shapely.get_parts(shapely.make_valid(shapely.Polygon(shape)))
+                parts += [g for g in valid if g.geom_type in ("Polygon", "MultiPolygon")]
         area = shapely.union_all(parts)
         if area.is_empty:
             raise NetworkError(f"{self.path}: nothing drivable (no lanes for passenger cars)")

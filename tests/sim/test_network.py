@@ -199,6 +199,16 @@ def test_road_clearance_is_the_signed_distance_to_the_edge(roundabout):
     assert np.all((got[~near] > 0) == (exact[~near] > 0))
 
 
+@pytest.mark.parametrize("layout", ["grid-netgenerate", "star-5arm", "t-skewed-1to3"])
+def test_drivable_area_is_polygons_with_a_clearance_everywhere(layout):
+    """netconvert's outline of some junctions touches itself; made valid it is polygons plus stray lines.
+    Kept as they were, the union was a geometry collection without a boundary, and every clearance of the
+    planner's corner check NaN (which passes: no corner check at all on these layouts)."""
+    network = Network(LAYOUTS / f"{layout}.net.xml")
+    assert network.drivable.geom_type in ("Polygon", "MultiPolygon")
+    assert np.isfinite(network.clearance.distance).all()
+
+
 @pytest.mark.parametrize("layout", ["t-skewed-1to3", "star-5arm", "roundabout-1lane-r20"])
 def test_reference_paths_bend_no_tighter_than_a_car_can_follow(layout):
     """netconvert's junction lanes on these layouts turn on radii down to 0.8 m (curvature 1.25 1/m); the
@@ -211,13 +221,17 @@ def test_reference_paths_bend_no_tighter_than_a_car_can_follow(layout):
     assert np.abs(network.paths.curvature).max() <= PATH_MAX_CURVATURE * 1.01
 
 
-@pytest.mark.parametrize("layout", ["roundabout-3lane-r40", "cross-1to2-turnlanes", "star-5arm"])
-def test_a_car_placed_on_the_reference_path_is_on_the_road(layout):
+@pytest.mark.parametrize(
+    "layout, tolerance",
+    [("roundabout-3lane-r40", 0.0), ("cross-1to2-turnlanes", 0.0), ("star-5arm", 0.0), ("roundabout-1lane-r20", 0.01)],
+)
+def test_a_car_placed_on_the_reference_path_is_on_the_road(layout, tolerance):
     """A 4.5 x 1.85 m box with its rear axle on the path, heading along it, every 0.5 m: every corner on the
     drivable area (the entry and exit ends aside, where the body reaches past the lanes). The lane
-    centrelines themselves put the outer front corner up to 0.3 m off on these layouts' tight entries.
-    (On the one-lane roundabout of 20 m the fit leaves corners up to 0.19 m off: the planner's own corner
-    check and the tracker keep the car on there.)"""
+    centrelines themselves put the outer front corner up to 0.3 m off on these layouts' tight entries. On
+    the one-lane 20 m ring drawn as chords an undamped fit swung from side to side and left corners 0.19 m
+    off; damped, it stops within 1 cm of the edge (the fit looks only at the path's own points, these
+    boxes are 0.5 m apart)."""
     from mach3_sumo.geometry.collision import box_corners
 
     network = Network(LAYOUTS / f"{layout}.net.xml")
@@ -227,7 +241,7 @@ def test_a_car_placed_on_the_reference_path_is_on_the_road(layout):
         xy, heading = network.paths.to_cartesian(np.full(len(s), i), s, np.zeros(len(s)))
         centre = xy + vehicle.rear_to_centre * np.column_stack([np.cos(heading), np.sin(heading)])
         corners = box_corners(centre, heading, 0.5 * vehicle.length, 0.5 * vehicle.width)
-        assert network.on_road(corners).all(), network.routes[i].id
+        assert network.on_road(corners, tolerance).all(), network.routes[i].id
 
 
 def test_speed_limits_from_bends_and_lanes():
