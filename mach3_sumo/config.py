@@ -187,14 +187,18 @@ class TrackerConfig:
     paper's)."""
     heading_weight: float = 10000.0
     """Q entry of the heading [1/rad^2]. The paper has 7; with it the heading lags the plan's where the
-    bend tightens fast, and a 3 degree lag swings the front corner 0.2 m out, 3.6 m ahead of the rear
-    axle: on a one-lane 20 m ring drawn as chords, 3 % of `yield`'s AVs left the road with the plans
-    themselves on it (0.6 % at 1000, none at 10000; a documented deviation, `heading_weight = 7.0` in
-    `[tracker]` gives the paper's)."""
+    bend tightens fast, and a 3 degree lag swings the front corner 0.1 m out, 3.6 m ahead of the rear
+    axle: on a one-lane 20 m ring drawn as chords, 3 % of `yield`'s AVs left the road with their plans on
+    it (none with this weight and `steer_weight`; a documented deviation, measured in the README)."""
     other_weight: float = 7.0
     """Q entries of the six other outputs (velocities, yaw rate, accelerations)."""
+    steer_weight: float = 1000.0
+    """R entry of steering [1/rad^2], on its deviation from the plan's nominal steering. The paper has 0.01;
+    with the heading weight alone the steering chattered (Avg SCR of `yield` on the roundabout 0.05 ->
+    0.11 rad/s over 20 seeds), and 1000 brings it back (a documented deviation)."""
     input_weight: float = 0.01
-    """R entries of steering [1/rad^2] and acceleration [s^4/m^2]."""
+    """R entry of acceleration [s^4/m^2] (the paper's 0.01; at 1000 too, AVs braked late and `yield`'s CR
+    on the skewed T junction rose from 5.6 to 9.5 % over 20 seeds)."""
     horizon_steps: int = 4
     """N^P: prediction and control horizon [primitive steps]."""
     iterations: int = 3
@@ -211,6 +215,7 @@ class TrackerConfig:
                         self.position_weight,
                         self.heading_weight,
                         self.other_weight,
+                        self.steer_weight,
                         self.input_weight,
                         self.tolerance,
                     ),
@@ -220,7 +225,11 @@ class TrackerConfig:
                     min(self.position_weight, self.heading_weight, self.other_weight) >= 0,
                     "tracker: Q weights must be >= 0",
                 ),
-                (self.input_weight > 0, f"tracker.input_weight = {self.input_weight} must be positive (R > 0)"),
+                (
+                    self.input_weight > 0 and self.steer_weight > 0,
+                    f"tracker: steer_weight = {self.steer_weight}, input_weight = {self.input_weight} must be "
+                    "positive (R > 0)",
+                ),
                 (self.horizon_steps >= 1, f"tracker.horizon_steps = {self.horizon_steps} must be at least 1"),
                 (self.iterations >= 1, f"tracker.iterations = {self.iterations} must be at least 1"),
                 (self.tolerance >= 0, f"tracker.tolerance = {self.tolerance} must be >= 0"),

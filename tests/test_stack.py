@@ -63,10 +63,11 @@ def test_yield_collides_less_than_cruise():
 def test_sumo_drivers_never_run_into_an_av_from_behind():
     """With background traffic, the AV-background collisions are the AVs' own (the SUMO car ahead or
     crossing), never a SUMO car running into an AV from behind: SUMO's drivers see the AVs where they are.
-    The episode table counts them in `rear_ended_by_sumo`."""
+    The episode table counts them in `rear_ended_by_sumo`. `cruise` gives way to no one, so it meets SUMO's
+    cars often (`yield` no longer collides with them at all here)."""
     env = Mach3ArrayEnv(Config(sim=SimConfig(net="roundabout", agents=20, horizon=400, background=900.0)))
     try:
-        records = [r for seed in (0, 1) for r in run_hll_episode(env, make_policy("yield"), seed, drain=True)]
+        records = [r for seed in (0, 1) for r in run_hll_episode(env, make_policy("cruise"), seed, drain=True)]
     finally:
         env.close()
     with_background = [r for r in records if r.collided_with_kind == "background"]

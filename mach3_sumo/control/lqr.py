@@ -66,7 +66,7 @@ class LqrTracker:
         self.vehicle = vehicle
         self.step_length = step_length
         self.Q = np.diag([config.position_weight] * 2 + [config.heading_weight] + [config.other_weight] * 6)
-        self.R = np.diag([config.input_weight] * 2)
+        self.R = np.diag([config.steer_weight, config.input_weight])
         self._params = np.array(
             [step_length, vehicle.wheelbase, vehicle.max_steer, vehicle.max_accel, vehicle.max_decel, vehicle.max_speed]
         )

@@ -42,6 +42,10 @@ X, Y, HEADING, SPEED, ACCEL, CURVATURE, S, D, S_DOT, D_DOT, S_DDOT, D_DDOT = ran
 TRAJECTORY_FIELDS = 12
 LOW_SPEED = 0.5
 """Below this speed [m/s] the curvature limit is not checked (the path's heading is undefined at rest)."""
+HEADING_SPEED = 0.1
+"""Below this speed [m/s] a sample's heading is not the direction of its (s', d'), which turns at random
+as both vanish (a stopping plan's last samples pointed 83 degrees off, and the tracker steered to full
+lock after them), but the last faster sample's (the path's at the start)."""
 
 
 CLEARANCE_SLACK = 0.03
@@ -359,7 +363,7 @@ def _clearance(candidate, n, limits, geometry, road):
     half_width, half_length, dt, rear_to_centre = limits[4], limits[5], limits[6], limits[7]
     s, sd, _, d, dd, _ = _sample(lon, lat, T, T_lat, n * dt, s_end, v_f, d_f)
     x, y, path_heading, _, scale = _pose(*geometry, s0 + s, d)
-    heading = path_heading + (np.arctan2(dd, sd * scale) if sd * sd + dd * dd > 1e-4 else 0.0)
+    heading = path_heading + (np.arctan2(dd, sd * scale) if sd * sd + dd * dd > HEADING_SPEED**2 else 0.0)
     cos_h, sin_h = np.cos(heading), np.sin(heading)
     cx, cy = x + rear_to_centre * cos_h, y + rear_to_centre * sin_h
     least = np.inf
@@ -596,7 +600,7 @@ def _fill(out, lon, lat, T, T_lat, s0, s_end, v_f, d_f, H, dt, points, tangent, 
         s, sd, sdd, d, dd, ddd = _sample(lon, lat, T, T_lat, n * dt, s_end, v_f, d_f)
         x, y, path_heading, kappa_ref, scale = _pose(points, tangent, seg_start, seg_len, curvature, n_seg, s0 + s, d)
         speed2 = sd * sd + dd * dd
-        if speed2 > 1e-4:
+        if speed2 > HEADING_SPEED**2:  # else the heading of the last sample that moved
             relative = np.arctan2(dd, sd * scale)
         out[n, 0] = x
         out[n, 1] = y

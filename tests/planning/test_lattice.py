@@ -142,3 +142,22 @@ def test_the_body_corners_must_stay_on_the_drivable_area():
         start = FrenetState(*(np.array([x]) for x in (50.0, 5.0, 0.0, d0, 0.0, 0.0)))
         assert free.plan(np.array([0]), start, np.array([d_f]), np.array([5.0])).valid[0]
         assert kerbed.plan(np.array([0]), start, np.array([d_f]), np.array([5.0])).valid[0] == on_road, (d0, d_f)
+
+
+def test_a_stopping_plan_keeps_its_heading_as_it_comes_to_rest(planner, network):
+    """A car at 2 m/s, 0.3 m beside the path and moving back to it, stops: near rest s' and d' both vanish
+    and the direction of (s', d') turns at random (a stopping plan's last samples pointed 83 degrees off,
+    and the tracker steered to full lock). The heading turns smoothly (a 0.1 s sample apart, by less than
+    3 degrees) and holds once the car is at rest."""
+    from mach3_sumo.planning.lattice import HEADING
+
+    state = FrenetState(*(np.array([x]) for x in (40.0, 2.0, -1.0, 0.3, -0.3, 0.0)))
+    plan = planner.plan(np.array([0]), state, np.array([0.0]), np.array([0.0]))
+    assert plan.valid[0]
+    traj = plan.trajectory[0]
+    assert traj[-1, SPEED] < 0.05  # at rest by the end
+    _, path_heading = network.paths.to_cartesian(np.zeros(len(traj), dtype=np.int64), traj[:, S], np.zeros(len(traj)))
+    relative = (traj[:, HEADING] - path_heading + np.pi) % (2 * np.pi) - np.pi
+    assert np.abs(np.diff(relative)).max() < np.radians(3)
+    at_rest = traj[:, SPEED] < 0.1
+    assert at_rest.any() and np.ptp(relative[at_rest]) < 1e-3
