@@ -2,9 +2,9 @@
 
 Builds each layout with netgenerate / netconvert into evaluation/layouts/NAME.net.xml (3.2 m lanes, as
 many real networks have), then runs `mach3-sumo evaluate --policy yield --agents 10` on each over seeds
-0-4 and writes evaluation/layouts/summary.csv and table.md (OR, WR, CR, SR, Avg SCR per layout).
+0-19 and writes evaluation/layouts/summary.csv and table.md (OR, WR, CR, SR, Avg SCR per layout).
 
-    .venv/bin/python evaluation/layouts.py            # build and measure every layout (~10 min)
+    .venv/bin/python evaluation/layouts.py            # build and measure every layout (~4 min)
     .venv/bin/python evaluation/layouts.py --build    # only (re)build the networks
     .venv/bin/python evaluation/layouts.py --only roundabout-1lane-r20 --episodes 2
 
@@ -204,7 +204,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", action="store_true", help="only build the networks")
     parser.add_argument("--only", nargs="*", default=LAYOUTS, choices=LAYOUTS, help="layouts to run")
-    parser.add_argument("--episodes", type=int, default=5)
+    parser.add_argument("--episodes", type=int, default=20)
     parser.add_argument("--agents", type=int, default=10)
     parser.add_argument("--config", help="a TOML config for every run (e.g. planner or tracker variants)")
     parser.add_argument("--runs", default=str(ROOT / "evaluation" / "runs" / "layouts"), help="per-run tables")

@@ -87,8 +87,9 @@ class YieldHLL:
     * Queue: stop (u_nu = 0) for a vehicle ahead in the lane closer than length + `gap` + `headway` v.
     * Junctions: every vehicle gets a key, its time to the entry of the next junction on its route
       (distance / max(speed, 1 m/s); 0 once inside), `minor_delay` later on a minor link (SUMO's link
-      state: a roundabout's entries give way to the ring). Two vehicles conflict when, moving straight on at
-      max(speed, `probe_speed`), they would come within `clearance` m of each other within `horizon` s.
+      state: a roundabout's entries give way to the ring). Two vehicles conflict when, moving on at
+      max(speed, `probe_speed`) (straight on, or an AV along its route), they would come within
+      `clearance` m of each other within `horizon` s.
       The ego gives way to every conflicting vehicle with a smaller key (ties: lower slot first). One
       order for all, so the first vehicle always goes; a vehicle that others queue behind takes the
       earliest order among them, so a queue cannot wait on a vehicle that waits on a later one (every
@@ -161,11 +162,28 @@ class YieldHLL:
         )
         return (gap > 0) & (gap < limit[:, None]) & ~np.eye(len(active), dtype=bool)
 
+    @staticmethod
+    def _predict(sim: WorldView, active: np.ndarray, centre, heading, probe, times) -> tuple[np.ndarray, np.ndarray]:
+        """Two predictions of the body centres [m] at `times` [s], (vehicles, times, 2) each, every vehicle
+        at its probe speed [m/s]: all straight on, and the AVs along their own reference paths (keeping
+        their offsets from them; background cars, whose routes we do not know, straight on). A conflict in
+        either counts: straight on alone missed the conflict of an AV turning left across the oncoming
+        lanes until it was in them (most of the collisions on a T junction), along the paths alone missed
+        the roundabout's (CR 4 -> 18 % over 20 seeds)."""
+        paths, n = sim.network.paths, len(active)
+        velocity = probe[:, None] * np.stack([np.cos(heading), np.sin(heading)], -1)
+        straight = centre[:, None] + times[None, :, None] * velocity[:, None]
+        route, s, d = sim.route[active], sim.s[active], sim.d[active]
+        ahead = np.minimum(s[:, None] + probe[:n, None] * times[None], paths.length[route][:, None])
+        xy, path_heading = paths.to_cartesian(np.repeat(route, len(times)), ahead.ravel(), np.repeat(d, len(times)))
+        rear_to_centre = sim.vehicle.rear_to_centre
+        along = xy + rear_to_centre * np.column_stack([np.cos(path_heading), np.sin(path_heading)])
+        return straight, np.concatenate([along.reshape(n, len(times), 2), straight[n:]])
+
     def macro_actions(self, observation: np.ndarray, previous: np.ndarray, world: WorldView) -> np.ndarray:
         sim, slots = world, world.slots
         active = np.flatnonzero(sim.active)
         centres = sim.box_centres()
-        ego = centres[slots]
         centre = np.concatenate([centres[active], sim.background_pose[:, :2]])
         heading = np.concatenate([sim.heading[active], sim.background_pose[:, 2]])
         speed = np.concatenate([sim.speed[active], sim.background_pose[:, 3]])
@@ -212,12 +230,12 @@ class YieldHLL:
             order[:n] = inherited
         order = order + 1e-12 * np.argsort(np.argsort(base))
         probe = np.maximum(speed, self.probe_speed)
-        velocity = probe[:, None] * np.stack([np.cos(heading), np.sin(heading)], -1)
-        ego_velocity = velocity[ego_index]
-        times = np.linspace(0.0, self.horizon, 16)[None, None, :, None]
-        ego_path = ego[:, None, None] + times * ego_velocity[:, None, None]
-        other_path = centre[None, :, None] + times * velocity[None, :, None]
-        conflict = ~same & (np.min(np.linalg.norm(ego_path - other_path, axis=-1), axis=2) < self.clearance)
+        times = np.linspace(0.0, self.horizon, 16)
+        near = np.zeros(same.shape, dtype=bool)
+        for predicted in self._predict(sim, active, centre, heading, probe, times):
+            ego_path = predicted[ego_index][:, None]
+            near |= np.min(np.linalg.norm(ego_path - predicted[None], axis=-1), axis=2) < self.clearance
+        conflict = ~same & near
         before = order[None] < order[ego_index][:, None]
         give_way = np.any(conflict & before & np.isfinite(ego_key)[:, None], axis=1)
         speed_now = sim.speed[slots]
