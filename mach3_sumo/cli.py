@@ -15,6 +15,8 @@ from . import __version__
 # Everything heavier is imported inside main(), so that Ctrl-C during start-up ends cleanly too.
 
 EXIT_USAGE = 2
+DEFAULT_EPISODES = 20
+"""Episodes per network and policy of `evaluate`, as the paper's tables."""
 DEFAULT_POLICY = "yield"
 """Best of our own controllers until a learned policy ships (SUMO's drivers, `sumo`, are the human
 reference, not our controller)."""
@@ -51,10 +53,18 @@ def _rate(text: str) -> float:
     return value
 
 
-def _add_scenario_options(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument(
-        "--net", help="bundled network (roundabout, intersection) or a .net.xml path [default: roundabout]"
-    )
+def _add_scenario_options(parser: argparse.ArgumentParser, several_nets: bool = False) -> None:
+    if several_nets:
+        parser.add_argument(
+            "--net",
+            nargs="+",
+            action="extend",
+            help="bundled networks (roundabout, intersection) or .net.xml paths, one or more [default: roundabout]",
+        )
+    else:
+        parser.add_argument(
+            "--net", help="bundled network (roundabout, intersection) or a .net.xml path [default: roundabout]"
+        )
     parser.add_argument(
         "--agents", type=_positive_int, help="AVs kept active at once [default: roundabout 40, intersection 30]"
     )
@@ -102,21 +112,38 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"mach3-sumo {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    evaluate = commands.add_parser("evaluate", help="run episodes and write the ten KPIs to CSV")
-    _add_scenario_options(evaluate)
-    evaluate.add_argument(
-        "--policy", default=DEFAULT_POLICY, help=f"one of {', '.join(names())} [default: {DEFAULT_POLICY}]"
+    evaluate = commands.add_parser(
+        "evaluate", help="run episodes of one or more policies on one or more networks; the ten KPIs to CSV"
     )
-    evaluate.add_argument("--checkpoint", type=Path, help="weights of a learned policy (a file written by train)")
-    evaluate.add_argument("--episodes", type=_positive_int, default=5, help="episodes to run [default: 5]")
+    _add_scenario_options(evaluate, several_nets=True)
     evaluate.add_argument(
-        "--seed", type=_int, default=0, help="seed of the first episode; episode k uses seed + k [default: 0]"
+        "--policy",
+        nargs="+",
+        action="extend",
+        help=f"one or more of {', '.join(names())} [default: {DEFAULT_POLICY}]",
+    )
+    evaluate.add_argument(
+        "--checkpoint", type=Path, help="weights of the learned policy given (a file written by train)"
+    )
+    evaluate.add_argument(
+        "--suite",
+        type=Path,
+        help="a TOML file naming nets, policies, episodes, seed, config and checkpoints (evaluation/*.toml)",
+    )
+    evaluate.add_argument(
+        "--episodes", type=_positive_int, help=f"episodes per network and policy [default: {DEFAULT_EPISODES}]"
+    )
+    evaluate.add_argument("--seed", type=_int, help="seed of the first episode; episode k uses seed + k [default: 0]")
+    evaluate.add_argument(
+        "--workers", type=_positive_int, default=1, help="processes running episodes, one SUMO each [default: 1]"
     )
     evaluate.add_argument(
         "--out",
         type=Path,
         default=Path("results"),
-        help="folder for vehicles.csv, episodes.csv, summary.csv [default: results]",
+        help="folder for vehicles.csv, episodes.csv, summary.csv; with several networks or policies one "
+        "folder per network and policy inside it, and summary.csv, table.md, table.tex comparing them "
+        "[default: results]",
     )
     evaluate.add_argument("--quiet", action="store_true", help="no progress bar")
     again = evaluate.add_mutually_exclusive_group()
@@ -195,28 +222,98 @@ def build_parser() -> argparse.ArgumentParser:
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from .config import ConfigError
-    from .env.arrays import SEED_LIMIT
+    from .env.arrays import TRAIN_SEED_START
     from .evaluate import evaluate
     from .kpi import format_summary
-    from .policy.registry import make_policy
+    from .policy.registry import REGISTRY, make_policy
+    from .suite import Suite, load_suite
+    from .tables import comparison, latex, markdown
 
-    if not 0 <= args.seed or args.seed + args.episodes - 1 >= SEED_LIMIT:
+    if args.suite is not None:
+        given = [name for name in ("net", "policy", "checkpoint") if getattr(args, name) is not None]
+        if given:
+            what = {"net": "networks", "policy": "policies", "checkpoint": "checkpoints"}[given[0]]
+            raise ConfigError(f"--suite: give the {what} in the suite file, not also as --{given[0]}")
+        suite = load_suite(args.suite)
+        if args.config is None and suite.config is not None:
+            args.config = suite.config
+    else:
+        policies = tuple(args.policy or [DEFAULT_POLICY])
+        learned = [p for p in policies if p in REGISTRY and REGISTRY[p].needs_checkpoint]
+        if args.checkpoint is not None and len(learned) != 1:
+            raise ConfigError(
+                "--checkpoint: give it with exactly one learned policy (several: a --suite file's "
+                f"[checkpoints]; learned here: {', '.join(learned) or 'none'})"
+            )
+        checkpoints = {learned[0]: args.checkpoint} if args.checkpoint is not None else {}
+        suite = Suite(tuple(args.net or [None]), policies, checkpoints=checkpoints)
+    episodes = args.episodes or suite.episodes or DEFAULT_EPISODES
+    seed = args.seed if args.seed is not None else suite.seed if suite.seed is not None else 0
+    if not 0 <= seed or seed + episodes - 1 >= TRAIN_SEED_START:
         raise ConfigError(
-            f"--seed {args.seed}: episode seeds seed .. seed + episodes - 1 must lie in 0 .. "
-            f"{SEED_LIMIT - 1} (SUMO's range)"
+            f"--seed {seed}: evaluation seeds seed .. seed + episodes - 1 must lie in 0 .. {TRAIN_SEED_START - 1} "
+            "(training episodes use the seeds from there on)"
         )
-    policy = make_policy(args.policy, args.checkpoint)
-    config = _config(args)
+    args.net = None
+    base = _config(args)
+    for policy in suite.policies:  # unknown names fail before anything runs
+        if policy not in REGISTRY:
+            make_policy(policy)
     mode = "resume" if args.resume else "overwrite" if args.overwrite else "new"
-    checkpoint = str(args.checkpoint.resolve()) if args.checkpoint is not None else None
-    summary = evaluate(
-        config, policy, args.episodes, args.seed, args.out, progress=not args.quiet, mode=mode, policy_file=checkpoint
-    )
-    print(summary.attrs["title"])
-    print(format_summary(summary))
-    written = ", ".join(str(args.out / name) for name in ("vehicles.csv", "episodes.csv", "summary.csv", "run.json"))
-    print(f"wrote {written}")
+    combinations = [(net, policy) for net in suite.nets for policy in suite.policies]
+    several = len(combinations) > 1
+    runs, written = [], []
+    for net, policy_name in combinations:
+        config = base if net is None else dataclasses.replace(base, sim=dataclasses.replace(base.sim, net=net))
+        config = config.validate()
+        checkpoint = suite.checkpoints.get(policy_name)
+        policy = make_policy(policy_name, checkpoint)
+        network = _network_name(config.sim.net)
+        out = args.out / network / policy_name if several else args.out
+        summary = evaluate(
+            config,
+            policy,
+            episodes,
+            seed,
+            out,
+            progress=not args.quiet,
+            mode=mode,
+            policy_file=str(Path(checkpoint).resolve()) if checkpoint is not None else None,
+            workers=args.workers,
+        )
+        print(summary.attrs["title"])
+        print(format_summary(summary))
+        runs.append((network, policy_name, summary))
+        written.append(out)
+    if several:
+        names = [(network, policy) for network, policy, _ in runs]
+        if len(set(names)) != len(names):
+            raise ConfigError("--net: two networks of the same name; give each its own file name")
+        table = comparison(runs)
+        _write_tables(args.out, table, markdown(table, episodes), latex(table))
+        print(markdown(table, episodes))
+        print(
+            f"wrote {len(runs)} runs under {args.out}/<network>/<policy>/ and the comparison in "
+            f"{args.out}/summary.csv, table.md, table.tex"
+        )
+    else:
+        names = ("vehicles.csv", "episodes.csv", "summary.csv", "run.json")
+        print(f"wrote {', '.join(str(written[0] / name) for name in names)}")
     return 0
+
+
+def _network_name(net: str) -> str:
+    """A network's name as its result folder: the bundled name, or the file name without .net.xml."""
+    name = Path(net).name
+    return name[: -len(".net.xml")] if name.endswith(".net.xml") else Path(net).stem
+
+
+def _write_tables(out: Path, table, markdown_text: str, latex_text: str) -> None:
+    from .io import atomic_write_text
+
+    atomic_write_text(out / "summary.csv", table.to_csv(index=False))
+    atomic_write_text(out / "table.md", markdown_text)
+    atomic_write_text(out / "table.tex", latex_text)
 
 
 def cmd_train(args: argparse.Namespace) -> int:
@@ -305,6 +402,7 @@ def _interrupted(error: BaseException | None) -> bool:
 
 def _run(argv: list[str] | None) -> int:
     from .config import ConfigError
+    from .evaluate import EvaluationError
     from .sim.bridge import BridgeError
     from .sim.network import NetworkError
 
@@ -312,7 +410,7 @@ def _run(argv: list[str] | None) -> int:
     handlers = {"evaluate": cmd_evaluate, "train": cmd_train, "net": cmd_net, "bench": cmd_bench}
     try:
         return handlers[args.command](args)
-    except (ConfigError, NetworkError, BridgeError, OSError) as error:
+    except (ConfigError, NetworkError, BridgeError, EvaluationError, OSError) as error:
         print(f"mach3-sumo: error: {error}", file=sys.stderr)
         return EXIT_USAGE
 

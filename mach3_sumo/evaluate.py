@@ -8,9 +8,16 @@ episode drains until every AV has ended (or the hard cap).
 
 from __future__ import annotations
 
+import atexit
 import dataclasses
+import hashlib
+import multiprocessing
+import subprocess
 import sys
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
+from typing import Iterator, NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -23,6 +30,7 @@ from .env.arrays import Mach3ArrayEnv
 from .kpi import VehicleRecord
 from .policy.registry import is_hierarchical
 from .results import ResultWriter
+from .sim.bridge import sumo_version
 
 
 class _Progress:
@@ -95,6 +103,162 @@ def kernels_compiled() -> bool:
     return any(Path(__file__).parent.rglob("*.nbi"))
 
 
+class EpisodeResult(NamedTuple):
+    """What one episode gives the tables."""
+
+    records: list[VehicleRecord]
+    steps: int
+    """The episode's real length [primitive steps]."""
+    extra: dict[str, object]
+    """Extra columns of its episodes.csv row."""
+
+
+class EpisodeRunner:
+    """One SUMO and one policy that run episodes by seed: in this process, or in a worker of `run_episodes`.
+    An episode depends on its seed only (the co-simulation is reset), so any process gives the same one."""
+
+    def __init__(self, config: Config, policy):
+        self.policy = policy
+        self.hierarchical = is_hierarchical(policy)
+        self.env = Mach3ArrayEnv(config) if self.hierarchical else None
+        self.sim = self.env.sim if self.hierarchical else CoSimulation(config.sim, sumo_driven=policy.sumo_driven)
+
+    def run(self, seed: int, progress: _Progress | None = None) -> EpisodeResult:
+        if self.hierarchical:
+            records = run_hll_episode(self.env, self.policy, seed, progress)
+        else:
+            records = run_episode(self.sim, self.policy, seed, progress)
+        extra = {
+            "sumo_collision_reports": self.sim.sumo_collision_reports,
+            "rear_ended_by_sumo": sum(r.rear_ended for r in records),
+        }
+        return EpisodeResult(records, self.sim.step_count, extra)
+
+    def close(self) -> None:
+        self.sim.close()
+
+
+MAX_ATTEMPTS = 3
+"""Times an episode is started before a run gives up on it (its worker process died each time)."""
+
+_worker: EpisodeRunner | None = None
+
+
+def _start_worker(config: Config, policy_name: str, checkpoint: str | None) -> None:
+    """Initializer of a worker process: one SUMO and the policy, kept for every episode it is given."""
+    global _worker
+    if "torch" in sys.modules or policy_name not in ("cruise", "yield", "sumo", "track"):
+        import torch
+
+        torch.set_num_threads(1)  # the workers share the cores; one thread each
+    from .policy.registry import make_policy
+
+    _worker = EpisodeRunner(config, make_policy(policy_name, checkpoint))
+    atexit.register(_worker.close)
+
+
+def _worker_episode(seed: int) -> EpisodeResult:
+    return _worker.run(seed)
+
+
+def run_episodes(
+    runner: EpisodeRunner,
+    config: Config,
+    policy_name: str,
+    checkpoint: str | None,
+    seeds: list[int],
+    workers: int = 1,
+    progress: _Progress | None = None,
+) -> Iterator[EpisodeResult]:
+    """The episodes of `seeds`, in that order: run by `runner` here (workers = 1), or spread over `workers`
+    processes (one SUMO each) and handed back in order, so the tables are those of a serial run. When a
+    worker process dies, the pool is started again and the episodes it had not returned run again
+    (each counted once); an episode whose worker died MAX_ATTEMPTS times ends the run with EvaluationError."""
+    if workers <= 1:
+        for seed in seeds:
+            yield runner.run(seed, progress)
+            if progress is not None:
+                progress.episode_done()
+        return
+    done: dict[int, EpisodeResult] = {}
+    attempts = dict.fromkeys(range(len(seeds)), 0)
+    next_out = 0
+    context = multiprocessing.get_context("spawn")
+    while next_out < len(seeds):
+        pending = [k for k in range(len(seeds)) if k not in done]
+        for k in pending:
+            attempts[k] += 1
+            if attempts[k] > MAX_ATTEMPTS:
+                raise EvaluationError(
+                    f"episode with seed {seeds[k]}: its worker process died {MAX_ATTEMPTS} times; giving up"
+                )
+        pool = ProcessPoolExecutor(
+            max_workers=min(workers, len(pending)),
+            mp_context=context,
+            initializer=_start_worker,
+            initargs=(config, policy_name, checkpoint),
+        )
+        try:
+            futures = {k: pool.submit(_worker_episode, seeds[k]) for k in pending}
+            for k in pending:
+                try:
+                    done[k] = futures[k].result()
+                except BrokenProcessPool:  # a worker died: a fresh pool for what is left
+                    left = len(seeds) - sum(1 for k in done if done[k] is not None) - next_out
+                    print(
+                        f"mach3-sumo: a worker process died; running the {left} episodes not yet returned again",
+                        file=sys.stderr,
+                        flush=True,
+                    )
+                    break
+                while next_out in done:
+                    if progress is not None:
+                        progress.episode_done()
+                    yield done.pop(next_out)
+                    done[next_out] = None  # taken; keeps it out of `pending`
+                    next_out += 1
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)
+
+
+class EvaluationError(RuntimeError):
+    """An evaluation could not finish (a worker process kept dying)."""
+
+
+def provenance(network_path: Path, checkpoint: str | None) -> dict[str, object]:
+    """Where a result comes from: package, git commit of the source tree (None outside a checkout),
+    SUMO version, SHA-256 of the network file and of the checkpoint."""
+    return {
+        "package_version": __version__,
+        "git_commit": _git_commit(),
+        "sumo_version": sumo_version(),
+        "network_sha256": _file_sha256(network_path),
+        "checkpoint_sha256": _file_sha256(Path(checkpoint)) if checkpoint else None,
+    }
+
+
+def _git_commit() -> str | None:
+    root = Path(__file__).resolve().parents[1]
+    try:
+        result = subprocess.run(
+            ["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True, timeout=10, check=True
+        )
+    except (OSError, subprocess.SubprocessError):
+        return None
+    dirty = subprocess.run(
+        ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True
+    )
+    return result.stdout.strip() + ("-dirty" if dirty.stdout.strip() else "")
+
+
+def _file_sha256(path: Path) -> str:
+    digest = hashlib.sha256()
+    with open(path, "rb") as handle:
+        for block in iter(lambda: handle.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
 def evaluate(
     config: Config,
     policy,
@@ -104,25 +268,30 @@ def evaluate(
     progress: bool = True,
     mode: str = "new",
     policy_file: str | None = None,
+    workers: int = 1,
 ) -> pd.DataFrame:
-    """Run `episodes` episodes (episode k with seed + k) of `policy` (an object from `policy.registry`); the
-    tables in `out_dir` are rewritten after every episode (`results`). `mode` is `new`, `overwrite` or
-    `resume` (go on after the last finished episode of the same run). Returns the summary table, whose
-    `attrs["title"]` says what made it."""
+    """Run `episodes` episodes (episode k with seed + k) of `policy` (an object from `policy.registry`),
+    in `workers` processes; the tables in `out_dir` are rewritten after every episode (`results`), and are
+    the same for any number of workers. `mode` is `new`, `overwrite` or `resume` (go on after the last
+    finished episode of the same run). Returns the summary table, whose `attrs["title"]` says what made
+    it."""
     config = dataclasses.replace(config, sim=dataclasses.replace(config.sim, drain=True))
-    hierarchical = is_hierarchical(policy)
-    env = Mach3ArrayEnv(config) if hierarchical else None
-    sim = env.sim if hierarchical else CoSimulation(config.sim, sumo_driven=policy.sumo_driven)
+    runner = EpisodeRunner(config, policy)
+    sim = runner.sim
     try:
+        network_path = sim.network.path.resolve()
         identity = {
             "package_version": __version__,
             "policy": policy.name,
             "checkpoint": policy_file,
-            "network": str(sim.network.path.resolve()),
+            "network": str(network_path),
             "seed": seed,
             "agents": sim.n_agents,
             "config": dataclasses.asdict(config),
         }
+        source = provenance(network_path, policy_file)
+        identity["network_sha256"] = source.pop("network_sha256")
+        identity["checkpoint_sha256"] = source.pop("checkpoint_sha256")
         writer = ResultWriter(
             out_dir,
             {
@@ -133,9 +302,10 @@ def evaluate(
             },
             identity,
             mode,
+            {**source, "seeds": [seed, seed + episodes - 1]},
         )
     except BaseException:
-        sim.close()
+        runner.close()
         raise
     label = f"{policy.name} on {sim.network.name}"
     title = (
@@ -145,36 +315,30 @@ def evaluate(
     if progress and not kernels_compiled():
         print("compiling kernels (once, about a minute)", file=sys.stderr, flush=True)
     if writer.finished > episodes:
-        sim.close()
+        runner.close()
         raise ConfigError(
             f"--resume: {out_dir} holds {writer.finished} finished episodes, more than --episodes {episodes}"
         )
     start = writer.finished
+    steps_per_episode = config.sim.horizon if workers <= 1 else 1
     bar = tqdm(
-        total=episodes * config.sim.horizon,
-        initial=start * config.sim.horizon,
-        unit="step",
+        total=episodes * steps_per_episode,
+        initial=start * steps_per_episode,
+        unit="step" if workers <= 1 else "episode",
         desc=label,
         disable=not progress,
         leave=False,
     )
-    tracker = _Progress(bar if progress else None, config.sim.horizon, label)
+    tracker = _Progress(bar if progress else None, steps_per_episode, label)
+    seeds = [seed + episode for episode in range(start, episodes)]
     try:
-        for episode in range(start, episodes):
-            if hierarchical:
-                records = run_hll_episode(env, policy, seed + episode, tracker)
-            else:
-                records = run_episode(sim, policy, seed + episode, tracker)
-            tracker.episode_done()
-            extra = {
-                "sumo_collision_reports": sim.sumo_collision_reports,
-                "rear_ended_by_sumo": sum(r.rear_ended for r in records),
-            }
-            kpis = writer.add_episode(episode, seed + episode, records, sim.step_count, extra)
+        results = run_episodes(runner, config, policy.name, policy_file, seeds, workers, tracker)
+        for episode, result in zip(range(start, episodes), results, strict=True):
+            kpis = writer.add_episode(episode, seed + episode, result.records, result.steps, result.extra)
             bar.set_postfix(episode=episode, SR=f"{kpis['SR']:.1f}%", CR=f"{kpis['CR']:.1f}%")
     finally:
         bar.close()
-        sim.close()
+        runner.close()
     summary = writer.summary()
     summary.attrs["title"] = title
     return summary

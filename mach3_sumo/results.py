@@ -1,11 +1,12 @@
 """Result tables on disk: vehicles.csv, episodes.csv, summary.csv and the manifest run.json.
 
 After every episode the three tables are rewritten, each atomically (a temporary file, then a rename), in
-that order, and then `run.json`, which names the run (policy, network, seed, resolved configuration),
-counts the finished episodes and holds the SHA-256 of each table. SIGINT and SIGTERM wait until the four
-renames are done, so an interrupted run always leaves tables that agree with each other. A SIGKILL can
-fall between two renames: then the hashes in run.json let a reader tell (they no longer match), and
-`--resume` cuts the tables back to the episodes the manifest counts before it goes on.
+that order, and then `run.json`, which names the run (policy, network, seed, resolved configuration,
+hashes of the network file and the checkpoint) and where it comes from (package version, git commit,
+SUMO version, seeds), counts the finished episodes and holds the SHA-256 of each table. SIGINT and
+SIGTERM wait until the four renames are done, so an interrupted run always leaves tables that agree with
+each other. A SIGKILL can fall between two renames: then the hashes in run.json let a reader tell (they
+no longer match), and `--resume` cuts the tables back to the episodes the manifest counts before it goes on.
 
 An output folder that holds results is refused unless the run overwrites it (`overwrite`) or continues it
 (`resume`: the same run, from the episode after the last finished one, giving the same tables as an
@@ -57,15 +58,23 @@ class ResultWriter:
         meta: columns every episode row carries (network, policy, agents, background).
         identity: what makes two runs the same run (compared on --resume).
         mode: `new` (refuse a folder with results), `overwrite`, or `resume`.
+        provenance: written into the manifest, not compared (git commit, SUMO version, seeds: a run
+            resumed under another commit says the commit of its last part).
     """
 
     def __init__(
-        self, out_dir: str | Path, meta: dict[str, object], identity: dict[str, object] | None = None, mode: str = "new"
+        self,
+        out_dir: str | Path,
+        meta: dict[str, object],
+        identity: dict[str, object] | None = None,
+        mode: str = "new",
+        provenance: dict[str, object] | None = None,
     ):
         self.out_dir = Path(out_dir)
         check_out_dir(self.out_dir)
         self.meta = meta
         self.identity = identity or {}
+        self.provenance = provenance or {}
         self.vehicles: list[dict] = []
         self.episodes: list[dict] = []
         for name in (*TABLES, MANIFEST):  # temporary files a killed run left
@@ -121,6 +130,7 @@ class ResultWriter:
             "summary.csv": self.summary().to_csv(index=False),
         }
         manifest = {
+            **self.provenance,
             **self.identity,
             "episodes_finished": len(self.episodes),
             "sha256": {name: _sha256(text) for name, text in texts.items()},

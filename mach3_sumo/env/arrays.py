@@ -34,6 +34,8 @@ from .reward import OUTCOME_CODES, TERMINAL_OUTCOMES, global_step_reward, lane_p
 
 SEED_LIMIT = 2**31
 """SUMO's seeds are 0 <= seed < 2^31."""
+TRAIN_SEED_START = 1_000_000
+"""SUMO seed of the first training episode; evaluation seeds are 0, 1, ... below it (never the same)."""
 _TERMINAL_CODES = np.array([OUTCOME_CODES[name] for name in TERMINAL_OUTCOMES])
 _TRUNCATION_CODES = np.array([OUTCOME_CODES["timeout"], OUTCOME_CODES["cut"]])
 

@@ -26,7 +26,7 @@ import torch
 from tqdm import tqdm
 
 from ..config import Config, ConfigError
-from ..env.arrays import Mach3ArrayEnv
+from ..env.arrays import TRAIN_SEED_START, Mach3ArrayEnv
 from ..evaluate import run_hll_episode
 from ..io import atomic_write_text
 from ..kpi import episode_kpis
@@ -35,8 +35,6 @@ from . import checkpoint
 from .buffer import IntervalBuffer
 from .td3 import Mach3Learner
 
-TRAIN_SEED_START = 1_000_000
-"""SUMO seed of the first training episode; evaluation seeds are 0, 1, ..."""
 COUNTERS = ("steps", "intervals", "transitions", "episodes", "updates", "wall_s", "update_credit")
 
 

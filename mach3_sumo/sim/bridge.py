@@ -12,8 +12,11 @@ and checked inside junctions too. SUMO's collision reports are only a second opi
 
 from __future__ import annotations
 
+import functools
 import os
+import re
 import shutil
+import subprocess
 from pathlib import Path
 from typing import Sequence
 
@@ -61,6 +64,17 @@ class BridgeError(RuntimeError):
 
 _SUMO_ERRORS = (libsumo.TraCIException, traci.exceptions.TraCIException, traci.exceptions.FatalTraCIError)
 """What libsumo and traci raise when SUMO refuses a command or goes away."""
+
+
+@functools.cache
+def sumo_version() -> str:
+    """The version of the `sumo` this package runs (e.g. "1.28.0"), from `sumo --version`."""
+    try:
+        out = subprocess.run([sumo_binary("sumo"), "--version"], capture_output=True, text=True, timeout=30).stdout
+    except (OSError, subprocess.SubprocessError) as error:
+        raise BridgeError(f"sumo --version failed: {error}") from None
+    match = re.search(r"SUMO sumo (?:Version )?v?(\S+)", out)
+    return match.group(1) if match else (out.splitlines() or ["unknown"])[0]
 
 
 def sumo_binary(name: str) -> str:

@@ -1,0 +1,104 @@
+"""Comparison tables of a batch evaluation: one row per (network, policy), rendered as the paper's Table 1.
+
+`comparison` gathers the summaries of several runs into one frame with an avg and a std column per KPI;
+`markdown` and `latex` print it as Table 1 does: one block per network, a row per policy, avg (std) per
+KPI, the best value of each KPI in bold and the second best underlined (higher is better for SR and EFF,
+lower for the rest).
+"""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from .kpi import KPI_UNITS, KPIS
+
+HIGHER_IS_BETTER = ("SR", "EFF")
+"""KPIs where a larger value is better; lower is better for the others."""
+
+
+def comparison(runs: list[tuple[str, str, pd.DataFrame]]) -> pd.DataFrame:
+    """One row per run (network, policy, its `kpi.summarise` table), columns `network`, `policy`, then
+    `<KPI> avg` and `<KPI> std` for each KPI in Table 1 order."""
+    rows = []
+    for network, policy, summary in runs:
+        by_kpi = summary.set_index("kpi")
+        row: dict[str, object] = {"network": network, "policy": policy}
+        for kpi in KPIS:
+            row[f"{kpi} avg"] = float(by_kpi.loc[kpi, "avg"])
+            row[f"{kpi} std"] = float(by_kpi.loc[kpi, "std"])
+        rows.append(row)
+    return pd.DataFrame(rows, columns=["network", "policy", *(f"{k} {s}" for k in KPIS for s in ("avg", "std"))])
+
+
+def ranks(values: list[float], kpi: str) -> list[int | None]:
+    """Rank of each value for `kpi` as printed (2 decimals): 1 for the best (ties share it), 2 for the
+    second best, None for the rest and for missing values."""
+    shown = [round(v, 2) if not math.isnan(v) else None for v in values]
+    distinct = sorted({v for v in shown if v is not None}, reverse=kpi in HIGHER_IS_BETTER)
+    order = {v: i + 1 for i, v in enumerate(distinct[:2])}
+    return [order.get(v) if v is not None else None for v in shown]
+
+
+def _cells(table: pd.DataFrame, bold, underline, missing: str) -> dict[str, list[list[str]]]:
+    """Per network, the rows of formatted cells (policy first)."""
+    blocks: dict[str, list[list[str]]] = {}
+    for network, group in table.groupby("network", sort=False):
+        columns = [[str(p) for p in group["policy"]]]
+        for kpi in KPIS:
+            avg, std = group[f"{kpi} avg"].tolist(), group[f"{kpi} std"].tolist()
+            cells = []
+            for a, s, rank in zip(avg, std, ranks(avg, kpi), strict=True):
+                text = missing if math.isnan(a) else f"{a:.2f} ({s:.2f})"
+                cells.append(bold(text) if rank == 1 else underline(text) if rank == 2 else text)
+            columns.append(cells)
+        blocks[str(network)] = [list(row) for row in zip(*columns, strict=True)]
+    return blocks
+
+
+def _arrow(kpi: str) -> str:
+    return "↑" if kpi in HIGHER_IS_BETTER else "↓"
+
+
+def markdown(table: pd.DataFrame, episodes: int | None = None) -> str:
+    """Table 1 in Markdown: a heading and a table per network; bold best, underlined (`<u>`) second."""
+    lines = []
+    for network, rows in _cells(table, lambda t: f"**{t}**", lambda t: f"<u>{t}</u>", "–").items():
+        lines.append(f"### {network}" + (f" ({episodes} episodes per policy, avg (std))" if episodes else ""))
+        lines.append("")
+        lines.append("| policy | " + " | ".join(f"{k} {_arrow(k)} [{KPI_UNITS[k]}]" for k in KPIS) + " |")
+        lines.append("|---|" + "---|" * len(KPIS))
+        lines += ["| " + " | ".join(row) + " |" for row in rows]
+        lines.append("")
+    return "\n".join(lines)
+
+
+def latex(table: pd.DataFrame) -> str:
+    """Table 1 in LaTeX (booktabs): per network, the five rates, then the five performance and comfort
+    KPIs, as the paper splits them; best in \\textbf, second \\underline."""
+    units = {"%": r"\%", "1/1000 steps": r"1/1000 steps", "steps": "steps"}
+    units.update({"rad/s": r"rad/s", "m/s^2": r"m/s$^2$", "m/s^3": r"m/s$^3$"})
+    arrow = {"↑": r"$\uparrow$", "↓": r"$\downarrow$"}
+    out = []
+    blocks = _cells(table, lambda t: rf"\textbf{{{t}}}", lambda t: rf"\underline{{{t}}}", "--")
+    for network, rows in blocks.items():
+        out.append(r"\begin{tabular}{l" + "c" * 5 + "}")
+        out.append(r"\toprule")
+        out.append(rf"\multicolumn{{6}}{{l}}{{{_escape(network)}}} \\")
+        for half in (KPIS[:5], KPIS[5:]):
+            offset = 1 + KPIS.index(half[0])
+            header = " & ".join(f"{_escape(k)} {arrow[_arrow(k)]} [{units[KPI_UNITS[k]]}]" for k in half)
+            out.append(r"\midrule")
+            out.append(rf"Method & {header} \\")
+            out.append(r"\midrule")
+            for row in rows:
+                out.append(_escape(row[0]) + " & " + " & ".join(row[offset : offset + 5]) + r" \\")
+        out.append(r"\bottomrule")
+        out.append(r"\end{tabular}")
+        out.append("")
+    return "\n".join(out)
+
+
+def _escape(text: str) -> str:
+    return text.replace("_", r"\_").replace("%", r"\%").replace("&", r"\&")
