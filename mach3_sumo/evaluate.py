@@ -204,7 +204,7 @@ def run_episodes(
                 try:
                     done[k] = futures[k].result()
                 except BrokenProcessPool:  # a worker died: a fresh pool for what is left
-                    left = len(seeds) - sum(1 for k in done if done[k] is not None) - next_out
+                    left = len(seeds) - len(done)
                     print(
                         f"mach3-sumo: a worker process died; running the {left} episodes not yet returned again",
                         file=sys.stderr,

@@ -1,0 +1,145 @@
+"""Batch evaluation from the command line: several networks and policies, suite files, worker processes
+(tables identical to a serial run, a killed worker's episode run again and counted once), provenance."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+
+from mach3_sumo.kpi import KPIS
+from mach3_sumo.sim.network import resolve_net
+
+SMALL = ("--agents", "4", "--horizon", "200", "--quiet")
+TABLES = ("vehicles.csv", "episodes.csv", "summary.csv")
+
+
+def cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "mach3_sumo.cli", *args], capture_output=True, text=True)
+
+
+def one_line_error(result: subprocess.CompletedProcess, *fragments: str) -> None:
+    assert result.returncode == 2, result.stderr
+    assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr, result.stderr
+    for fragment in fragments:
+        assert fragment in result.stderr, result.stderr
+
+
+def test_several_networks_and_policies_give_a_folder_each_and_one_comparison(tmp_path):
+    out = tmp_path / "batch"
+    result = cli(
+        "evaluate", "--net", "intersection", "roundabout", "--policy", "track", "cruise", "--episodes", "2",
+        "--out", str(out), *SMALL,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    table = pd.read_csv(out / "summary.csv")
+    assert list(zip(table["network"], table["policy"], strict=True)) == [
+        ("intersection", "track"), ("intersection", "cruise"), ("roundabout", "track"), ("roundabout", "cruise"),
+    ]  # fmt: skip
+    assert list(table.columns) == ["network", "policy", *(f"{k} {s}" for k in KPIS for s in ("avg", "std"))]
+    for row in table.itertuples(index=False):
+        own = pd.read_csv(out / row.network / row.policy / "summary.csv").set_index("kpi")
+        episodes = pd.read_csv(out / row.network / row.policy / "episodes.csv")
+        assert len(episodes) == 2 and (episodes["network"] == row.network).all()
+        assert getattr(row, "_2") == own.loc["SR", "avg"]  # "SR avg"
+    markdown = (out / "table.md").read_text()
+    assert "### intersection" in markdown and "### roundabout" in markdown and "**" in markdown
+    assert r"\begin{tabular}" in (out / "table.tex").read_text()
+
+
+def test_workers_give_the_tables_of_a_serial_run(tmp_path):
+    args = ("evaluate", "--net", "intersection", "--policy", "track", "--episodes", "4", *SMALL)
+    serial = cli(*args, "--out", str(tmp_path / "serial"))
+    parallel = cli(*args, "--workers", "2", "--out", str(tmp_path / "parallel"))
+    assert serial.returncode == 0 and parallel.returncode == 0, parallel.stderr
+    for name in TABLES:
+        assert (tmp_path / "serial" / name).read_bytes() == (tmp_path / "parallel" / name).read_bytes(), name
+
+
+def _workers_of(pid: int) -> list[int]:
+    """Live child processes of `pid` that run episodes (multiprocessing's spawned workers)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+            cmdline = (stat.parent / "cmdline").read_bytes()
+        except OSError:
+            continue
+        if int(fields[1]) == pid and b"spawn_main" in cmdline and fields[0] != "Z":
+            found.append(int(stat.parent.name))
+    return found
+
+
+def test_a_killed_worker_is_replaced_and_its_episode_counted_once(tmp_path):
+    args = ("evaluate", "--net", "intersection", "--policy", "track", "--episodes", "6", *SMALL)
+    serial = cli(*args, "--out", str(tmp_path / "serial"))
+    assert serial.returncode == 0, serial.stderr
+    process = subprocess.Popen(
+        [sys.executable, "-m", "mach3_sumo.cli", *args, "--workers", "2", "--out", str(tmp_path / "parallel")],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    manifest = tmp_path / "parallel" / "run.json"
+    deadline = time.monotonic() + 300
+    killed = None
+    while killed is None and time.monotonic() < deadline and process.poll() is None:
+        workers = _workers_of(process.pid)
+        if manifest.exists() and json.loads(manifest.read_text())["episodes_finished"] >= 1 and workers:
+            killed = workers[0]  # it is running one of the later episodes
+            try:
+                os.kill(killed, signal.SIGKILL)
+            except ProcessLookupError:  # it had just ended: try the next one
+                killed = None
+        time.sleep(0.05)
+    stdout, stderr = process.communicate(timeout=600)
+    assert killed is not None, "the run ended before a worker could be killed"
+    assert process.returncode == 0, stderr
+    assert "a worker process died" in stderr
+    episodes = pd.read_csv(tmp_path / "parallel" / "episodes.csv")
+    assert list(episodes["episode"]) == list(range(6))  # each once, in order
+    for name in TABLES:
+        assert (tmp_path / "serial" / name).read_bytes() == (tmp_path / "parallel" / name).read_bytes(), name
+
+
+def test_run_json_says_where_a_result_comes_from(tmp_path):
+    result = cli("evaluate", "--net", "intersection", "--policy", "track", "--episodes", "1", "--seed", "5",
+                 "--out", str(tmp_path), *SMALL)  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    manifest = json.loads((tmp_path / "run.json").read_text())
+    network = resolve_net("intersection")
+    assert manifest["network_sha256"] == hashlib.sha256(network.read_bytes()).hexdigest()
+    assert manifest["checkpoint_sha256"] is None and manifest["seeds"] == [5, 5]
+    assert re.fullmatch(r"\d+\.\d+\.\d+", manifest["sumo_version"])
+    if (Path(__file__).resolve().parents[1] / ".git").exists():
+        assert re.fullmatch(r"[0-9a-f]{40}(-dirty)?", manifest["git_commit"])
+    assert manifest["config"]["sim"]["net"] == "intersection"
+
+
+def test_a_suite_file_runs_its_combinations(tmp_path):
+    suite = tmp_path / "suite.toml"
+    suite.write_text('nets = ["intersection"]\npolicies = ["track", "cruise"]\nepisodes = 1\nseed = 2\n')
+    result = cli("evaluate", "--suite", str(suite), "--out", str(tmp_path / "o"), *SMALL)
+    assert result.returncode == 0, result.stderr
+    table = pd.read_csv(tmp_path / "o" / "summary.csv")
+    assert list(table["policy"]) == ["track", "cruise"]
+    assert pd.read_csv(tmp_path / "o" / "intersection" / "cruise" / "episodes.csv")["seed"].tolist() == [2]
+
+
+def test_bad_batch_input_is_one_line(tmp_path):
+    suite = tmp_path / "s.toml"
+    suite.write_text('nets = ["intersection"]\n')
+    one_line_error(cli("evaluate", "--suite", str(suite), "--out", str(tmp_path / "a")), "s.toml", "policies")
+    suite.write_text('nets = ["intersection"]\npolicies = ["yield"]\n')
+    one_line_error(cli("evaluate", "--suite", str(suite), "--policy", "cruise"), "--suite", "--policy")
+    one_line_error(cli("evaluate", "--policy", "yield", "nope", "--out", str(tmp_path / "b")), "nope")
+    one_line_error(cli("evaluate", "--seed", "999999", "--episodes", "2"), "--seed", "training")
+    one_line_error(cli("evaluate", "--workers", "0"), "--workers")
