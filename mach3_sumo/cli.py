@@ -240,12 +240,14 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     else:
         policies = tuple(args.policy or [DEFAULT_POLICY])
         learned = [p for p in policies if p in REGISTRY and REGISTRY[p].needs_checkpoint]
-        if args.checkpoint is not None and len(learned) != 1:
+        if args.checkpoint is not None and len(policies) > 1 and len(learned) != 1:
             raise ConfigError(
-                "--checkpoint: give it with exactly one learned policy (several: a --suite file's "
-                f"[checkpoints]; learned here: {', '.join(learned) or 'none'})"
+                "--checkpoint: among several policies, give it with exactly one learned policy (several: a "
+                f"--suite file's [checkpoints]; learned here: {', '.join(learned) or 'none'})"
             )
-        checkpoints = {learned[0]: args.checkpoint} if args.checkpoint is not None else {}
+        checkpoints = {}
+        if args.checkpoint is not None:  # one policy: make_policy says whether it takes one
+            checkpoints = {learned[0] if len(policies) > 1 else policies[0]: args.checkpoint}
         suite = Suite(tuple(args.net or [None]), policies, checkpoints=checkpoints)
     episodes = args.episodes or suite.episodes or DEFAULT_EPISODES
     seed = args.seed if args.seed is not None else suite.seed if suite.seed is not None else 0

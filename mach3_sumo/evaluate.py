@@ -180,11 +180,22 @@ def run_episodes(
             if progress is not None:
                 progress.episode_done()
         return
-    done: dict[int, EpisodeResult] = {}
+    done: dict[int, EpisodeResult | None] = {}  # None: handed back already
     attempts = dict.fromkeys(range(len(seeds)), 0)
-    next_out = 0
+    order = iter(range(len(seeds)))
+    next_out = next(order, None)
     context = multiprocessing.get_context("spawn")
-    while next_out < len(seeds):
+
+    def ready() -> Iterator[EpisodeResult]:
+        nonlocal next_out
+        while next_out is not None and done.get(next_out) is not None:
+            result, done[next_out] = done[next_out], None
+            if progress is not None:
+                progress.episode_done()
+            yield result
+            next_out = next(order, None)
+
+    while next_out is not None:
         pending = [k for k in range(len(seeds)) if k not in done]
         for k in pending:
             attempts[k] += 1
@@ -203,22 +214,21 @@ def run_episodes(
             for k in pending:
                 try:
                     done[k] = futures[k].result()
-                except BrokenProcessPool:  # a worker died: a fresh pool for what is left
-                    left = len(seeds) - len(done)
+                except BrokenProcessPool:  # a worker died: keep what others finished, a fresh pool for the rest
+                    for j in pending:
+                        if j not in done and futures[j].done() and futures[j].exception() is None:
+                            done[j] = futures[j].result()
                     print(
-                        f"mach3-sumo: a worker process died; running the {left} episodes not yet returned again",
+                        f"mach3-sumo: a worker process died; running the {len(seeds) - len(done)} episodes not "
+                        "yet returned again",
                         file=sys.stderr,
                         flush=True,
                     )
                     break
-                while next_out in done:
-                    if progress is not None:
-                        progress.episode_done()
-                    yield done.pop(next_out)
-                    done[next_out] = None  # taken; keeps it out of `pending`
-                    next_out += 1
+                yield from ready()
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
+        yield from ready()
 
 
 class EvaluationError(RuntimeError):

@@ -143,3 +143,6 @@ def test_bad_batch_input_is_one_line(tmp_path):
     one_line_error(cli("evaluate", "--policy", "yield", "nope", "--out", str(tmp_path / "b")), "nope")
     one_line_error(cli("evaluate", "--seed", "999999", "--episodes", "2"), "--seed", "training")
     one_line_error(cli("evaluate", "--workers", "0"), "--workers")
+    checkpoint = tmp_path / "c.pt"
+    checkpoint.write_bytes(b"x")
+    one_line_error(cli("evaluate", "--policy", "yield", "cruise", "--checkpoint", str(checkpoint)), "--checkpoint")

@@ -60,7 +60,8 @@ def test_resume_gives_the_tables_of_an_uninterrupted_run(tmp_path):
 
 def test_resume_of_another_run_is_refused(tmp_path):
     assert cli(*RUN, "--episodes", "1", "--out", str(tmp_path)).returncode == 0
-    result = cli(*RUN, "--episodes", "2", "--policy", "sumo", "--out", str(tmp_path), "--resume")
+    other = tuple("sumo" if arg == "track" else arg for arg in RUN)  # --policy sumo
+    result = cli(*other, "--episodes", "2", "--out", str(tmp_path), "--resume")
     assert result.returncode == 2 and "another run" in result.stderr
 
 
