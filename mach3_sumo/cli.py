@@ -154,6 +154,26 @@ def build_parser() -> argparse.ArgumentParser:
         help="continue the run in --out after its last finished episode (same tables as an uninterrupted run)",
     )
 
+    sweep = commands.add_parser(
+        "sweep", help="zero-shot scalability (Fig. 2): each policy's KPIs against the number of AVs -> CSV, PNG"
+    )
+    sweep.add_argument("--net", default="roundabout", help="bundled network or .net.xml path [default: roundabout]")
+    sweep.add_argument("--agents", required=True, help="AV counts: START:STOP:STEP, both ends included, or a list")
+    sweep.add_argument("--policy", nargs="+", action="extend", help=f"one or more policies [default: {DEFAULT_POLICY}]")
+    sweep.add_argument("--checkpoint", type=Path, help="weights of the one learned policy given")
+    sweep.add_argument(
+        "--episodes", type=_positive_int, default=DEFAULT_EPISODES, help="episodes per policy and count [default: 20]"
+    )
+    sweep.add_argument("--seed", type=_int, default=0, help="seed of the first episode [default: 0]")
+    sweep.add_argument("--workers", type=_positive_int, default=1, help="processes, one SUMO each [default: 1]")
+    sweep.add_argument("--horizon", type=_positive_int, help="insertion horizon in 0.1 s steps [default: 1000]")
+    sweep.add_argument("--config", type=Path, help="TOML file with [sim], [planner], [tracker], [reward] tables")
+    sweep.add_argument(
+        "--out", type=Path, default=Path("results/sweep"), help="folder of the runs, sweep.csv and sweep.png"
+    )
+    sweep.add_argument("--quiet", action="store_true", help="no progress bar")
+    sweep.add_argument("--overwrite", action="store_true", help="replace the results already in --out")
+
     train = commands.add_parser("train", help="learn a cooperative HLL (MACH3, HRL-ITD3, ablations)")
     _add_scenario_options(train)
     train.add_argument("--method", choices=METHODS, help="learning method [default: mach3, or [learner] method]")
@@ -226,6 +246,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     from .evaluate import evaluate
     from .kpi import format_summary
     from .policy.registry import REGISTRY, make_policy
+    from .results import network_name
     from .suite import Suite, load_suite
     from .tables import comparison, latex, markdown
 
@@ -270,7 +291,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         config = config.validate()
         checkpoint = suite.checkpoints.get(policy_name)
         policy = make_policy(policy_name, checkpoint)
-        network = _network_name(config.sim.net)
+        network = network_name(config.sim.net)
         out = args.out / network / policy_name if several else args.out
         summary = evaluate(
             config,
@@ -304,18 +325,50 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
-def _network_name(net: str) -> str:
-    """A network's name as its result folder: the bundled name, or the file name without .net.xml."""
-    name = Path(net).name
-    return name[: -len(".net.xml")] if name.endswith(".net.xml") else Path(net).stem
-
-
 def _write_tables(out: Path, table, markdown_text: str, latex_text: str) -> None:
     from .io import atomic_write_text
 
     atomic_write_text(out / "summary.csv", table.to_csv(index=False))
     atomic_write_text(out / "table.md", markdown_text)
     atomic_write_text(out / "table.tex", latex_text)
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from .config import ConfigError
+    from .env.arrays import TRAIN_SEED_START
+    from .policy.registry import REGISTRY, make_policy
+    from .sweep import parse_agents, sweep
+
+    agents = parse_agents(args.agents)
+    if not 0 <= args.seed or args.seed + args.episodes - 1 >= TRAIN_SEED_START:
+        raise ConfigError(f"--seed {args.seed}: evaluation seeds must lie in 0 .. {TRAIN_SEED_START - 1}")
+    names = list(dict.fromkeys(args.policy or [DEFAULT_POLICY]))
+    learned = [p for p in names if p in REGISTRY and REGISTRY[p].needs_checkpoint]
+    if args.checkpoint is not None and len(names) > 1 and len(learned) != 1:
+        raise ConfigError("--checkpoint: among several policies, give it with exactly one learned policy")
+    policies = []
+    for name in names:
+        owns = args.checkpoint is not None and (name in learned or len(names) == 1)
+        checkpoint = args.checkpoint if owns else None
+        policy = make_policy(name, checkpoint)
+        policies.append((name, policy, str(checkpoint.resolve()) if checkpoint is not None else None))
+    args.agents = args.av_max_steps = args.background = args.backend = args.gui = None
+    config = _config(args)
+    table = sweep(
+        config,
+        policies,
+        agents,
+        args.episodes,
+        args.seed,
+        args.out,
+        progress=not args.quiet,
+        mode="overwrite" if args.overwrite else "new",
+        workers=args.workers,
+    )
+    columns = ["policy", "agents", "SR avg", "SR std", "CR avg", "TR avg"]
+    print(table[columns].to_string(index=False, float_format=lambda v: f"{v:.2f}"))
+    print(f"wrote {args.out / 'sweep.csv'}, {args.out / 'sweep.png'} and one folder per policy and AV count")
+    return 0
 
 
 def cmd_train(args: argparse.Namespace) -> int:
@@ -409,7 +462,13 @@ def _run(argv: list[str] | None) -> int:
     from .sim.network import NetworkError
 
     args = build_parser().parse_args(argv)
-    handlers = {"evaluate": cmd_evaluate, "train": cmd_train, "net": cmd_net, "bench": cmd_bench}
+    handlers = {
+        "evaluate": cmd_evaluate,
+        "sweep": cmd_sweep,
+        "train": cmd_train,
+        "net": cmd_net,
+        "bench": cmd_bench,
+    }
     try:
         return handlers[args.command](args)
     except (ConfigError, NetworkError, BridgeError, EvaluationError, OSError) as error:
