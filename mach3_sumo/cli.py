@@ -246,7 +246,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     from .evaluate import evaluate
     from .kpi import format_summary
     from .policy.registry import REGISTRY, make_policy
-    from .results import network_name
+    from .results import holds_results, network_name
+    from .sim.network import resolve_net
     from .suite import Suite, load_suite
     from .tables import comparison, latex, markdown
 
@@ -259,7 +260,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         if args.config is None and suite.config is not None:
             args.config = suite.config
     else:
-        policies = tuple(args.policy or [DEFAULT_POLICY])
+        policies = tuple(dict.fromkeys(args.policy or [DEFAULT_POLICY]))
         learned = [p for p in policies if p in REGISTRY and REGISTRY[p].needs_checkpoint]
         if args.checkpoint is not None and len(policies) > 1 and len(learned) != 1:
             raise ConfigError(
@@ -277,21 +278,32 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             f"--seed {seed}: evaluation seeds seed .. seed + episodes - 1 must lie in 0 .. {TRAIN_SEED_START - 1} "
             "(training episodes use the seeds from there on)"
         )
+    if args.gui and args.workers > 1:
+        raise ConfigError("--gui: one sumo-gui at a time; not with --workers")
     args.net = None
     base = _config(args)
-    for policy in suite.policies:  # unknown names fail before anything runs
-        if policy not in REGISTRY:
-            make_policy(policy)
     mode = "resume" if args.resume else "overwrite" if args.overwrite else "new"
-    combinations = [(net, policy) for net in suite.nets for policy in suite.policies]
-    several = len(combinations) > 1
-    runs, written = [], []
-    for net, policy_name in combinations:
+    # everything is checked before the first episode runs: networks, policies, checkpoints, folders
+    plans = []
+    for net in suite.nets:
         config = base if net is None else dataclasses.replace(base, sim=dataclasses.replace(base.sim, net=net))
         config = config.validate()
-        checkpoint = suite.checkpoints.get(policy_name)
-        policy = make_policy(policy_name, checkpoint)
-        network = network_name(config.sim.net)
+        resolve_net(config.sim.net)
+        for policy_name in suite.policies:
+            checkpoint = suite.checkpoints.get(policy_name)
+            plans.append((config, policy_name, make_policy(policy_name, checkpoint), checkpoint))
+    several = len(plans) > 1
+    folders = [(network_name(config.sim.net), name) for config, name, _, _ in plans]
+    if len(set(folders)) != len(folders):
+        twice = next(f for f in folders if folders.count(f) > 1)
+        raise ConfigError(f"--net: two networks named {twice[0]!r}; give each its own file name")
+    if several and mode == "new" and holds_results(args.out):
+        raise ConfigError(
+            f"--out {args.out}: holds results already (give --overwrite to replace them or --resume to "
+            "continue that batch)"
+        )
+    runs, written = [], []
+    for (config, policy_name, policy, checkpoint), (network, _) in zip(plans, folders, strict=True):
         out = args.out / network / policy_name if several else args.out
         summary = evaluate(
             config,
@@ -309,9 +321,6 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         runs.append((network, policy_name, summary))
         written.append(out)
     if several:
-        names = [(network, policy) for network, policy, _ in runs]
-        if len(set(names)) != len(names):
-            raise ConfigError("--net: two networks of the same name; give each its own file name")
         table = comparison(runs)
         _write_tables(args.out, table, markdown(table, episodes), latex(table))
         print(markdown(table, episodes))

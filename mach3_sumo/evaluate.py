@@ -9,12 +9,15 @@ episode drains until every AV has ended (or the hard cap).
 from __future__ import annotations
 
 import atexit
+import contextlib
 import dataclasses
+import functools
 import hashlib
 import multiprocessing
+import signal
 import subprocess
 import sys
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 from typing import Iterator, NamedTuple
@@ -115,11 +118,16 @@ class EpisodeResult(NamedTuple):
 
 class EpisodeRunner:
     """One SUMO and one policy that run episodes by seed: in this process, or in a worker of `run_episodes`.
-    An episode depends on its seed only (the co-simulation is reset), so any process gives the same one."""
+    An episode depends on its seed only (the co-simulation is reset), so any process gives the same one. A
+    learned policy runs torch on one thread in every process, so that its sums are the same everywhere."""
 
     def __init__(self, config: Config, policy):
         self.policy = policy
         self.hierarchical = is_hierarchical(policy)
+        if "torch" in sys.modules:
+            import torch
+
+            torch.set_num_threads(1)
         self.env = Mach3ArrayEnv(config) if self.hierarchical else None
         self.sim = self.env.sim if self.hierarchical else CoSimulation(config.sim, sumo_driven=policy.sumo_driven)
 
@@ -142,22 +150,27 @@ MAX_ATTEMPTS = 3
 """Times an episode is started before a run gives up on it (its worker process died each time)."""
 
 _worker: EpisodeRunner | None = None
+_worker_error: BaseException | None = None
 
 
 def _start_worker(config: Config, policy_name: str, checkpoint: str | None) -> None:
-    """Initializer of a worker process: one SUMO and the policy, kept for every episode it is given."""
-    global _worker
-    if "torch" in sys.modules or policy_name not in ("cruise", "yield", "sumo", "track"):
-        import torch
+    """Initializer of a worker process: one SUMO and the policy, kept for every episode it is given. Ctrl-C
+    is the main process's to handle; an error here (SUMO would not start, ...) is raised again with the
+    first episode, so that it reaches the user as it is rather than as a dead worker."""
+    global _worker, _worker_error
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        from .policy.registry import make_policy
 
-        torch.set_num_threads(1)  # the workers share the cores; one thread each
-    from .policy.registry import make_policy
-
-    _worker = EpisodeRunner(config, make_policy(policy_name, checkpoint))
-    atexit.register(_worker.close)
+        _worker = EpisodeRunner(config, make_policy(policy_name, checkpoint))
+        atexit.register(_worker.close)
+    except Exception as error:  # noqa: BLE001 - handed to the main process with the first episode
+        _worker_error = error
 
 
 def _worker_episode(seed: int) -> EpisodeResult:
+    if _worker_error is not None:
+        raise _worker_error
     return _worker.run(seed)
 
 
@@ -171,9 +184,10 @@ def run_episodes(
     progress: _Progress | None = None,
 ) -> Iterator[EpisodeResult]:
     """The episodes of `seeds`, in that order: run by `runner` here (workers = 1), or spread over `workers`
-    processes (one SUMO each) and handed back in order, so the tables are those of a serial run. When a
-    worker process dies, the pool is started again and the episodes it had not returned run again
-    (each counted once); an episode whose worker died MAX_ATTEMPTS times ends the run with EvaluationError."""
+    processes (one SUMO each, at most one episode each at a time) and handed back in order, so the tables
+    are those of a serial run. When a worker process dies, the pool is started again and the episodes that
+    had not come back run again (each counted once); an episode that was running when its worker died
+    MAX_ATTEMPTS times ends the run with EvaluationError. Closing the generator stops the workers."""
     if workers <= 1:
         for seed in seeds:
             yield runner.run(seed, progress)
@@ -196,39 +210,63 @@ def run_episodes(
             next_out = next(order, None)
 
     while next_out is not None:
-        pending = [k for k in range(len(seeds)) if k not in done]
-        for k in pending:
-            attempts[k] += 1
-            if attempts[k] > MAX_ATTEMPTS:
-                raise EvaluationError(
-                    f"episode with seed {seeds[k]}: its worker process died {MAX_ATTEMPTS} times; giving up"
-                )
+        queue = [k for k in range(len(seeds)) if k not in done]
         pool = ProcessPoolExecutor(
-            max_workers=min(workers, len(pending)),
+            max_workers=min(workers, len(queue)),
             mp_context=context,
             initializer=_start_worker,
             initargs=(config, policy_name, checkpoint),
         )
+        running: dict[Future, int] = {}
+        finished = False
         try:
-            futures = {k: pool.submit(_worker_episode, seeds[k]) for k in pending}
-            for k in pending:
-                try:
-                    done[k] = futures[k].result()
-                except BrokenProcessPool:  # a worker died: keep what others finished, a fresh pool for the rest
-                    for j in pending:
-                        if j not in done and futures[j].done() and futures[j].exception() is None:
-                            done[j] = futures[j].result()
+            while queue or running:
+                while queue and len(running) < workers:
+                    k = queue.pop(0)
+                    attempts[k] += 1
+                    if attempts[k] > MAX_ATTEMPTS:
+                        raise EvaluationError(
+                            f"episode with seed {seeds[k]}: its worker process died {MAX_ATTEMPTS} times; giving up"
+                        )
+                    running[pool.submit(_worker_episode, seeds[k])] = k
+                complete, _ = wait(running, return_when=FIRST_COMPLETED)
+                broken = False
+                for future in complete:
+                    k = running.pop(future)
+                    try:
+                        done[k] = future.result()
+                    except BrokenProcessPool:
+                        broken = True
+                if broken:
                     print(
                         f"mach3-sumo: a worker process died; running the {len(seeds) - len(done)} episodes not "
                         "yet returned again",
                         file=sys.stderr,
                         flush=True,
                     )
+                    for future, k in running.items():  # the others died with the pool: not their fault
+                        if future.done() and future.exception() is None:
+                            done[k] = future.result()
+                        else:
+                            attempts[k] -= 1
                     break
                 yield from ready()
+            finished = True
         finally:
-            pool.shutdown(wait=True, cancel_futures=True)
+            _stop(pool, finished)
         yield from ready()
+
+
+def _stop(pool: ProcessPoolExecutor, finished: bool) -> None:
+    """Shut a pool down; after an error or Ctrl-C, without waiting for the episodes still running."""
+    if finished:
+        pool.shutdown(wait=True)
+        return
+    processes = list(getattr(pool, "_processes", {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        if process.is_alive():
+            process.terminate()
 
 
 class EvaluationError(RuntimeError):
@@ -247,18 +285,23 @@ def provenance(network_path: Path, checkpoint: str | None) -> dict[str, object]:
     }
 
 
+@functools.cache
 def _git_commit() -> str | None:
+    """The commit of the source tree this package runs from, "-dirty" if tracked files differ from it;
+    None outside a git checkout of this project. Read once per process, before any result is written."""
     root = Path(__file__).resolve().parents[1]
+
+    def git(*args: str) -> str:
+        return subprocess.run(
+            ["git", "-C", str(root), *args], capture_output=True, text=True, timeout=10, check=True
+        ).stdout.strip()
+
     try:
-        result = subprocess.run(
-            ["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True, timeout=10, check=True
-        )
+        if Path(git("rev-parse", "--show-toplevel")).resolve() != root:
+            return None  # installed inside some other repository
+        return git("rev-parse", "HEAD") + ("-dirty" if git("status", "--porcelain", "--untracked-files=no") else "")
     except (OSError, subprocess.SubprocessError):
         return None
-    dirty = subprocess.run(
-        ["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"], capture_output=True, text=True
-    )
-    return result.stdout.strip() + ("-dirty" if dirty.stdout.strip() else "")
 
 
 def _file_sha256(path: Path) -> str:
@@ -300,8 +343,8 @@ def evaluate(
             "config": dataclasses.asdict(config),
         }
         source = provenance(network_path, policy_file)
-        identity["network_sha256"] = source.pop("network_sha256")
-        identity["checkpoint_sha256"] = source.pop("checkpoint_sha256")
+        for key in ("network_sha256", "checkpoint_sha256", "sumo_version"):  # compared on --resume too
+            identity[key] = source.pop(key)
         writer = ResultWriter(
             out_dir,
             {
@@ -343,9 +386,10 @@ def evaluate(
     seeds = [seed + episode for episode in range(start, episodes)]
     try:
         results = run_episodes(runner, config, policy.name, policy_file, seeds, workers, tracker)
-        for episode, result in zip(range(start, episodes), results, strict=True):
-            kpis = writer.add_episode(episode, seed + episode, result.records, result.steps, result.extra)
-            bar.set_postfix(episode=episode, SR=f"{kpis['SR']:.1f}%", CR=f"{kpis['CR']:.1f}%")
+        with contextlib.closing(results):  # an error or Ctrl-C here stops the workers too
+            for episode, result in zip(range(start, episodes), results, strict=True):
+                kpis = writer.add_episode(episode, seed + episode, result.records, result.steps, result.extra)
+                bar.set_postfix(episode=episode, SR=f"{kpis['SR']:.1f}%", CR=f"{kpis['CR']:.1f}%")
     finally:
         bar.close()
         runner.close()

@@ -49,8 +49,10 @@ def _cells(table: pd.DataFrame, bold, underline, missing: str) -> dict[str, list
         for kpi in KPIS:
             avg, std = group[f"{kpi} avg"].tolist(), group[f"{kpi} std"].tolist()
             cells = []
-            for a, s, rank in zip(avg, std, ranks(avg, kpi), strict=True):
-                text = missing if math.isnan(a) else f"{a:.2f} ({s:.2f})"
+            marks = ranks(avg, kpi) if len(avg) > 1 else [None] * len(avg)  # one policy: nothing to compare
+            for a, s, rank in zip(avg, std, marks, strict=True):
+                spread = missing if math.isnan(s) else f"{s:.2f}"
+                text = missing if math.isnan(a) else f"{a:.2f} ({spread})"
                 cells.append(bold(text) if rank == 1 else underline(text) if rank == 2 else text)
             columns.append(cells)
         blocks[str(network)] = [list(row) for row in zip(*columns, strict=True)]

@@ -143,6 +143,13 @@ def test_bad_batch_input_is_one_line(tmp_path):
     one_line_error(cli("evaluate", "--policy", "yield", "nope", "--out", str(tmp_path / "b")), "nope")
     one_line_error(cli("evaluate", "--seed", "999999", "--episodes", "2"), "--seed", "training")
     one_line_error(cli("evaluate", "--workers", "0"), "--workers")
+    out = tmp_path / "early"
+    late_error = cli("evaluate", "--net", "intersection", str(tmp_path / "nope.net.xml"), "--out", str(out), *SMALL)
+    one_line_error(late_error, "nope.net.xml")
+    assert not (out / "intersection").exists()  # checked before the first combination ran
+    (out / "summary.csv").parent.mkdir(parents=True, exist_ok=True)
+    (out / "summary.csv").write_text("network,policy\n")  # an earlier batch's comparison
+    one_line_error(cli("evaluate", "--net", "intersection", "roundabout", "--out", str(out)), "--out", "--overwrite")
     checkpoint = tmp_path / "c.pt"
     checkpoint.write_bytes(b"x")
     one_line_error(cli("evaluate", "--policy", "yield", "cruise", "--checkpoint", str(checkpoint)), "--checkpoint")

@@ -39,7 +39,7 @@ def test_markdown_puts_the_best_in_bold_and_the_second_underlined_per_network():
     assert "**99.00 (0.00)**" in rows["sumo_like"] and "<u>90.00 (0.00)</u>" in rows["yield"]
     assert "| 50.00 (0.00) |" in rows["cruise"]  # third: plain
     assert "SR ↑ [%]" in roundabout and "CR ↓ [%]" in roundabout
-    assert "**95.00 (0.00)**" in intersection  # alone on its network: best there
+    assert "| 95.00 (0.00) |" in intersection  # alone on its network: nothing to compare, no mark
 
 
 def test_latex_splits_rates_from_performance_and_escapes_names():
@@ -49,3 +49,11 @@ def test_latex_splits_rates_from_performance_and_escapes_names():
     assert r"hrl\_itd3 & \textbf{90.00 (0.00)}" in text
     assert r"\underline{2.00 (0.00)}" in text and r"\textbf{1.00 (0.00)}" in text  # CR: lower is better
     assert r"SR $\uparrow$ [\%]" in text and r"m/s$^3$" in text
+
+
+def test_a_lone_policy_is_not_marked_and_a_missing_spread_is_a_dash():
+    summary = _summary(90.0, 2.0)
+    summary.loc[summary["kpi"] == "ATS", "std"] = float("nan")  # one episode with a success
+    text = markdown(comparison([("roundabout", "yield", summary)]))
+    assert "**" not in text and "<u>" not in text
+    assert "1.00 (–)" in text
