@@ -172,7 +172,11 @@ def build_parser() -> argparse.ArgumentParser:
         "--out", type=Path, default=Path("results/sweep"), help="folder of the runs, sweep.csv and sweep.png"
     )
     sweep.add_argument("--quiet", action="store_true", help="no progress bar")
-    sweep.add_argument("--overwrite", action="store_true", help="replace the results already in --out")
+    again = sweep.add_mutually_exclusive_group()
+    again.add_argument("--overwrite", action="store_true", help="replace the results already in --out")
+    again.add_argument(
+        "--resume", action="store_true", help="continue an interrupted sweep in --out (each run after its last episode)"
+    )
 
     train = commands.add_parser("train", help="learn a cooperative HLL (MACH3, HRL-ITD3, ablations)")
     _add_scenario_options(train)
@@ -274,8 +278,9 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     episodes = args.episodes or suite.episodes or DEFAULT_EPISODES
     seed = args.seed if args.seed is not None else suite.seed if suite.seed is not None else 0
     if not 0 <= seed or seed + episodes - 1 >= TRAIN_SEED_START:
+        where = "--seed" if args.seed is not None or suite.seed is None else f"--suite {args.suite}: seed"
         raise ConfigError(
-            f"--seed {seed}: evaluation seeds seed .. seed + episodes - 1 must lie in 0 .. {TRAIN_SEED_START - 1} "
+            f"{where} {seed}: evaluation seeds seed .. seed + episodes - 1 must lie in 0 .. {TRAIN_SEED_START - 1} "
             "(training episodes use the seeds from there on)"
         )
     if args.gui and args.workers > 1:
@@ -371,7 +376,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         args.seed,
         args.out,
         progress=not args.quiet,
-        mode="overwrite" if args.overwrite else "new",
+        mode="resume" if args.resume else "overwrite" if args.overwrite else "new",
         workers=args.workers,
     )
     columns = ["policy", "agents", "SR avg", "SR std", "CR avg", "TR avg"]

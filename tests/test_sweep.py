@@ -38,6 +38,15 @@ def test_a_sweep_writes_a_run_per_policy_and_count_a_table_and_a_plot(tmp_path):
         assert (episodes["agents"] == row.agents).all()
         assert episodes["SR"].mean() == pytest.approx(getattr(row, "_3"))  # "SR avg"
     assert (tmp_path / "sweep.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    again = subprocess.run(
+        [sys.executable, "-m", "mach3_sumo.cli", "sweep", "--net", "intersection", "--agents", "2:4:2",
+         "--policy", "track", "yield", "--episodes", "2", "--horizon", "150", "--quiet", "--out", str(tmp_path),
+         "--resume"],
+        capture_output=True, text=True,
+    )  # fmt: skip
+    assert again.returncode == 0, again.stderr  # one more episode per run, the first kept
+    longer = pd.read_csv(tmp_path / "track" / "agents-2" / "episodes.csv")
+    assert list(longer["episode"]) == [0, 1]
 
 
 def test_a_bad_agent_range_is_one_line(tmp_path):
