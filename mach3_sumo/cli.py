@@ -246,12 +246,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from .config import ConfigError
-    from .env.arrays import TRAIN_SEED_START
     from .evaluate import evaluate
     from .kpi import format_summary
-    from .policy.registry import REGISTRY, make_policy
-    from .results import holds_results, network_name
-    from .sim.network import resolve_net
+    from .policy.registry import make_policy
+    from .results import holds_results
+    from .sim.network import network_name, resolve_net
     from .suite import Suite, load_suite
     from .tables import comparison, latex, markdown
 
@@ -265,24 +264,13 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             args.config = suite.config
     else:
         policies = tuple(dict.fromkeys(args.policy or [DEFAULT_POLICY]))
-        learned = [p for p in policies if p in REGISTRY and REGISTRY[p].needs_checkpoint]
-        if args.checkpoint is not None and len(policies) > 1 and len(learned) != 1:
-            raise ConfigError(
-                "--checkpoint: among several policies, give it with exactly one learned policy (several: a "
-                f"--suite file's [checkpoints]; learned here: {', '.join(learned) or 'none'})"
-            )
-        checkpoints = {}
-        if args.checkpoint is not None:  # one policy: make_policy says whether it takes one
-            checkpoints = {learned[0] if len(policies) > 1 else policies[0]: args.checkpoint}
+        checkpoints = _checkpoint_owner(policies, args.checkpoint, "several: a --suite file's [checkpoints]; ")
         suite = Suite(tuple(args.net or [None]), policies, checkpoints=checkpoints)
     episodes = args.episodes or suite.episodes or DEFAULT_EPISODES
     seed = args.seed if args.seed is not None else suite.seed if suite.seed is not None else 0
-    if not 0 <= seed or seed + episodes - 1 >= TRAIN_SEED_START:
-        where = "--seed" if args.seed is not None or suite.seed is None else f"--suite {args.suite}: seed"
-        raise ConfigError(
-            f"{where} {seed}: evaluation seeds seed .. seed + episodes - 1 must lie in 0 .. {TRAIN_SEED_START - 1} "
-            "(training episodes use the seeds from there on)"
-        )
+    _check_seeds(
+        seed, episodes, "--seed" if args.seed is not None or suite.seed is None else f"--suite {args.suite}: seed"
+    )
     if args.gui and args.workers > 1:
         raise ConfigError("--gui: one sumo-gui at a time; not with --workers")
     args.net = None
@@ -339,6 +327,38 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _checkpoint_owner(policies, checkpoint: Path | None, hint: str = "") -> dict:
+    """{policy: checkpoint} for --checkpoint: the one policy given (make_policy says whether it takes
+    one), or the one learned policy among several; ConfigError otherwise."""
+    from .config import ConfigError
+    from .policy.registry import REGISTRY
+
+    if checkpoint is None:
+        return {}
+    if len(policies) == 1:
+        return {policies[0]: checkpoint}
+    learned = [p for p in policies if p in REGISTRY and REGISTRY[p].needs_checkpoint]
+    if len(learned) != 1:
+        raise ConfigError(
+            f"--checkpoint: among several policies, give it with exactly one learned policy ({hint}learned "
+            f"here: {', '.join(learned) or 'none'})"
+        )
+    return {learned[0]: checkpoint}
+
+
+def _check_seeds(seed: int, episodes: int, where: str = "--seed") -> None:
+    """Evaluation seeds seed .. seed + episodes - 1 must lie below the training seeds; ConfigError naming
+    `where` otherwise."""
+    from .config import ConfigError
+    from .env.arrays import TRAIN_SEED_START
+
+    if not 0 <= seed or seed + episodes - 1 >= TRAIN_SEED_START:
+        raise ConfigError(
+            f"{where} {seed}: evaluation seeds seed .. seed + episodes - 1 must lie in 0 .. {TRAIN_SEED_START - 1} "
+            "(training episodes use the seeds from there on)"
+        )
+
+
 def _write_tables(out: Path, table, markdown_text: str, latex_text: str) -> None:
     from .io import atomic_write_text
 
@@ -348,22 +368,16 @@ def _write_tables(out: Path, table, markdown_text: str, latex_text: str) -> None
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from .config import ConfigError
-    from .env.arrays import TRAIN_SEED_START
-    from .policy.registry import REGISTRY, make_policy
+    from .policy.registry import make_policy
     from .sweep import parse_agents, sweep
 
     agents = parse_agents(args.agents)
-    if not 0 <= args.seed or args.seed + args.episodes - 1 >= TRAIN_SEED_START:
-        raise ConfigError(f"--seed {args.seed}: evaluation seeds must lie in 0 .. {TRAIN_SEED_START - 1}")
-    names = list(dict.fromkeys(args.policy or [DEFAULT_POLICY]))
-    learned = [p for p in names if p in REGISTRY and REGISTRY[p].needs_checkpoint]
-    if args.checkpoint is not None and len(names) > 1 and len(learned) != 1:
-        raise ConfigError("--checkpoint: among several policies, give it with exactly one learned policy")
+    _check_seeds(args.seed, args.episodes)
+    names = tuple(dict.fromkeys(args.policy or [DEFAULT_POLICY]))
+    checkpoints = _checkpoint_owner(names, args.checkpoint)
     policies = []
     for name in names:
-        owns = args.checkpoint is not None and (name in learned or len(names) == 1)
-        checkpoint = args.checkpoint if owns else None
+        checkpoint = checkpoints.get(name)
         policy = make_policy(name, checkpoint)
         policies.append((name, policy, str(checkpoint.resolve()) if checkpoint is not None else None))
     args.agents = args.av_max_steps = args.background = args.backend = args.gui = None

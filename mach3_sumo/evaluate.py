@@ -11,11 +11,8 @@ from __future__ import annotations
 import atexit
 import contextlib
 import dataclasses
-import functools
-import hashlib
 import multiprocessing
 import signal
-import subprocess
 import sys
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -32,6 +29,7 @@ from .cosim import CoSimulation
 from .env.arrays import Mach3ArrayEnv
 from .kpi import VehicleRecord
 from .policy.registry import is_hierarchical
+from .provenance import file_sha256, git_commit
 from .results import ResultWriter
 from .sim.bridge import sumo_version
 
@@ -278,38 +276,11 @@ def provenance(network_path: Path, checkpoint: str | None) -> dict[str, object]:
     SUMO version, SHA-256 of the network file and of the checkpoint."""
     return {
         "package_version": __version__,
-        "git_commit": _git_commit(),
+        "git_commit": git_commit(),
         "sumo_version": sumo_version(),
-        "network_sha256": _file_sha256(network_path),
-        "checkpoint_sha256": _file_sha256(Path(checkpoint)) if checkpoint else None,
+        "network_sha256": file_sha256(network_path),
+        "checkpoint_sha256": file_sha256(checkpoint) if checkpoint else None,
     }
-
-
-@functools.cache
-def _git_commit() -> str | None:
-    """The commit of the source tree this package runs from, "-dirty" if tracked files differ from it;
-    None outside a git checkout of this project. Read once per process, before any result is written."""
-    root = Path(__file__).resolve().parents[1]
-
-    def git(*args: str) -> str:
-        return subprocess.run(
-            ["git", "-C", str(root), *args], capture_output=True, text=True, timeout=10, check=True
-        ).stdout.strip()
-
-    try:
-        if Path(git("rev-parse", "--show-toplevel")).resolve() != root:
-            return None  # installed inside some other repository
-        return git("rev-parse", "HEAD") + ("-dirty" if git("status", "--porcelain", "--untracked-files=no") else "")
-    except (OSError, subprocess.SubprocessError):
-        return None
-
-
-def _file_sha256(path: Path) -> str:
-    digest = hashlib.sha256()
-    with open(path, "rb") as handle:
-        for block in iter(lambda: handle.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
 
 
 def evaluate(

@@ -46,12 +46,6 @@ def check_out_dir(out_dir: Path) -> None:
         raise ConfigError(f"--out {out_dir}: cannot write there ({error.strerror or error})") from None
 
 
-def network_name(net: str) -> str:
-    """A network's name as results show it: the bundled name, or the file name without .net.xml."""
-    name = Path(net).name
-    return name[: -len(".net.xml")] if name.endswith(".net.xml") else Path(net).stem
-
-
 def holds_results(out_dir: Path) -> bool:
     return any((out_dir / name).exists() for name in (*TABLES, MANIFEST))
 

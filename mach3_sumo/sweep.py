@@ -16,7 +16,7 @@ import pandas as pd
 from .config import Config, ConfigError
 from .evaluate import evaluate
 from .io import atomic_write_bytes, atomic_write_text
-from .results import network_name
+from .sim.network import network_name
 from .tables import comparison
 
 

@@ -4,17 +4,16 @@ package version and commit, counters, and the learner's weights and optimisers. 
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import io
-import subprocess
 from pathlib import Path
 
 import torch
 
-from .. import __version__
+from .. import __version__, provenance
 from ..config import ConfigError
 from ..env.observation import OBSERVATION_SIZE
 from ..io import atomic_write_bytes
+from ..provenance import file_sha256
 
 FORMAT = 1
 """Version of the checkpoint layout."""
@@ -22,19 +21,9 @@ OBSERVATION_LAYOUT = f"mach3-sumo observation v1, {OBSERVATION_SIZE} entries (en
 """What a policy was trained to see; a checkpoint with another layout is refused."""
 
 
-def file_sha256(path: str | Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
-
-
 def git_commit() -> str:
     """The checkout's commit, or '' outside a git checkout."""
-    try:
-        result = subprocess.run(
-            ["git", "rev-parse", "HEAD"], cwd=Path(__file__).parent, capture_output=True, text=True, timeout=5
-        )
-    except (OSError, subprocess.SubprocessError):
-        return ""
-    return result.stdout.strip() if result.returncode == 0 else ""
+    return (provenance.git_commit() or "").removesuffix("-dirty")
 
 
 def describe(config, network) -> dict:

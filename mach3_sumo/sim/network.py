@@ -65,6 +65,12 @@ def data_dir(kind: str) -> Path:
     return package / "data" / kind  # where pyproject.toml maps them in an installed package
 
 
+def network_name(net: str | os.PathLike) -> str:
+    """A network's name, as results show it: the file name without .net.xml (a bundled network's name)."""
+    name = Path(net).name
+    return name[: -len(".net.xml")] if name.endswith(".net.xml") else Path(net).stem
+
+
 def resolve_net(net: str | os.PathLike) -> Path:
     """Map `roundabout`, `roundabout.net.xml` or a path to an existing network file."""
     text = str(net)
@@ -120,7 +126,7 @@ class Network:
 
     def __init__(self, path: str | os.PathLike):
         self.path = Path(path)
-        self.name = self.path.name[: -len(".net.xml")] if self.path.name.endswith(".net.xml") else self.path.stem
+        self.name = network_name(self.path)
         self.net = _read_net(self.path)
         self.routes: list[Route] = []
         polylines = []
