@@ -401,6 +401,24 @@ class LearnerConfig:
     (an actor step every 3), 16 pairs 40-43 ms."""
     updates_per_interval: float = 1.0
     """Replay ratio: critic updates per collected planning interval."""
+    guide: str = "none"
+    """A scripted HLL (`yield` or `cruise`, or `none`) whose preferred macro-action is worked out at every
+    decision and stored with the interval; with a guide the warm-up intervals are driven by it instead of
+    by uniformly random macro-actions. Not in the paper (a deviation, see `guide_weight`)."""
+    guide_weight: float = 0.0
+    """Weight of the guide term of the actor loss (0: the paper's eq. 3). With a weight w > 0 the actor loss
+    is -J / mean|J| + w mean[1{J(u_guide) > J(pi(o))} ||pi(o) - u_guide||^2], J = Q^I_1 + omega_G Q^G_1:
+    eq. 3 scaled as in TD3+BC (Fujimoto and Gu 2021) plus behaviour cloning of the guide where the critics
+    rate its macro-action higher than the actor's (the Q-filter of Nair et al. 2018, with `guide_filter`;
+    without it, everywhere, as TD3+BC's w = 1 / 2.5), so the actor stays near the guide and leaves it
+    where the critics have learned better."""
+    guide_filter: bool = False
+    """Clone the guide only where the critics rate its macro-action above the actor's. Measured on the
+    intersection (weight 1): the actor climbs to maxima of the young critics and the filter never opens
+    (SR 0 % over 6,000 steps after the warm-up), so it is off by default."""
+    pretrain_updates: int = 0
+    """Updates at the end of the warm-up before the actor drives: critic updates as usual and, every
+    update, an actor step that clones the guide on every agent of the batch (needs a guide)."""
 
     @property
     def omega_g(self) -> float:
@@ -440,6 +458,16 @@ class LearnerConfig:
                 (self.actor_pairs >= 1 and self.warmup_intervals >= 0, "learner: actor_pairs >= 1, warmup >= 0"),
                 (self.updates_per_interval > 0, "learner.updates_per_interval must be positive"),
                 (min(self.policy_noise, self.noise_clip, self.exploration_noise) >= 0, "learner: noises must be >= 0"),
+                (self.guide in GUIDES, f"learner.guide must be one of {', '.join(GUIDES)}, not {self.guide!r}"),
+                (_finite(self.guide_weight) and self.guide_weight >= 0, "learner.guide_weight must be >= 0"),
+                (
+                    self.guide_weight == 0 or self.guide != "none",
+                    "learner.guide_weight > 0 needs a learner.guide (yield or cruise)",
+                ),
+                (
+                    self.pretrain_updates >= 0 and (self.pretrain_updates == 0 or self.guide != "none"),
+                    "learner.pretrain_updates must be >= 0 and needs a learner.guide (yield or cruise)",
+                ),
             ]
         )
         return self
@@ -447,6 +475,8 @@ class LearnerConfig:
 
 METHODS = ("mach3", "hrl-itd3", "mach3-nogat", "omega0", "omega1")
 """Learning methods (the paper's MACH3, its HRL-ITD3 baseline and the ablations)."""
+GUIDES = ("none", "yield", "cruise")
+"""Scripted HLLs that can guide the learner (`LearnerConfig.guide`)."""
 
 
 @dataclass(frozen=True)

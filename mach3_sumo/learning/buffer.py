@@ -34,6 +34,8 @@ class IntervalBatch(NamedTuple):
     """(B, N, 9) S_{k+1} over the same AVs."""
     terminal: np.ndarray
     """(B, N) zeta: 1 for success, collision, off-road and WR (no bootstrap), 0 otherwise."""
+    guide_action: np.ndarray
+    """(B, N, 2) the guide's preferred macro-action at o_k (zeros without a guide)."""
 
 
 class IntervalBuffer:
@@ -49,6 +51,7 @@ class IntervalBuffer:
         "next_observation",
         "next_state",
         "terminal",
+        "guide_action",
     )
 
     def __init__(self, capacity: int, n_slots: int):
@@ -63,12 +66,17 @@ class IntervalBuffer:
         self.next_observation = np.zeros((c, n, OBSERVATION_SIZE), np.float32)
         self.next_state = np.zeros((c, n, STATE_SIZE), np.float32)
         self.terminal = np.zeros((c, n), np.float32)
+        self.guide_action = np.zeros((c, n, 2), np.float32)
         self.size = 0
         self.position = 0
 
-    def add(self, observation: np.ndarray, state: np.ndarray, interval: Interval) -> None:
-        """Store one interval: the decision's observations and joint state, and what the interval brought."""
+    def add(
+        self, observation: np.ndarray, state: np.ndarray, interval: Interval, guide_action: np.ndarray | None = None
+    ) -> None:
+        """Store one interval: the decision's observations and joint state, what the interval brought, and
+        the guide's macro-actions (N, 2) for the decision (zeros when None)."""
         k = self.position
+        self.guide_action[k] = 0.0 if guide_action is None else guide_action
         self.observation[k], self.state[k] = observation, state
         self.action[k], self.mask[k] = interval.macro_action, interval.acted
         self.reward[k], self.global_reward[k] = interval.reward, interval.global_reward

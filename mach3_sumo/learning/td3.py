@@ -67,8 +67,9 @@ class Mach3Learner:
         return np.clip(u, 0.0, 1.0)
 
     # -- learning -------------------------------------------------------------------------------------
-    def update(self, batch: IntervalBatch, rng: np.random.Generator) -> Losses:
-        """One critic update (and, every policy_delay, an actor and target update) on a batch of intervals."""
+    def update(self, batch: IntervalBatch, rng: np.random.Generator, pretrain: bool = False) -> Losses:
+        """One critic update (and, every policy_delay, an actor and target update) on a batch of intervals.
+        `pretrain`: the actor step clones the guide on every agent of the batch instead (every update)."""
         c = self.config
         t = {name: torch.as_tensor(value) for name, value in batch._asdict().items()}
         mask = t["mask"]
@@ -89,8 +90,8 @@ class Mach3Learner:
         self.critic_optimizer.step()
         self.updates += 1
         actor_loss = None
-        if self.updates % c.policy_delay == 0:
-            actor_loss = float(self._actor_step(t, rng))
+        if pretrain or self.updates % c.policy_delay == 0:
+            actor_loss = float(self._actor_step(t, rng, pretrain))
             polyak_update(self.actor, self.actor_target, c.tau)
             polyak_update(self.local, self.local_target, c.tau)
             if self.uses_global:
@@ -115,24 +116,49 @@ class Mach3Learner:
             y_global = t["global_reward"] + keep * q_global
         return t["reward"] + keep * q_local, y_global
 
-    def actor_loss(self, t: dict, pairs: tuple[torch.Tensor, torch.Tensor]) -> torch.Tensor:
-        """Eq. 3 on (interval, agent) pairs: only agent i's macro-action is the policy's in its graph."""
+    def actor_loss(
+        self, t: dict, pairs: tuple[torch.Tensor, torch.Tensor], imitation_only: bool = False
+    ) -> torch.Tensor:
+        """Eq. 3 on (interval, agent) pairs: only agent i's macro-action is the policy's in its graph. With
+        `guide_weight` w > 0: -J / mean|J| + w mean[f ||pi - u_guide||^2] instead, f = 1 or, with
+        `guide_filter`, 1{J(u_guide) > J(pi)} (`LearnerConfig.guide_weight`); `imitation_only`: the
+        behaviour-cloning term alone, mean ||pi - u_guide||^2 (the pre-training)."""
         rows, agents = pairs
+        u = self.actor(t["observation"][rows, agents])
+        guide = t["guide_action"][rows, agents]
+        if imitation_only:
+            return ((u - guide) ** 2).sum(-1).mean()
+        objective = self.objective(t, pairs, u)
+        weight = self.config.guide_weight
+        if weight <= 0:
+            return -objective.mean()
+        imitation = ((u - guide) ** 2).sum(-1)
+        if self.config.guide_filter:
+            with torch.no_grad():
+                imitation = imitation * (self.objective(t, pairs, guide) > objective).float()  # the Q-filter
+        return -objective.mean() / objective.abs().mean().detach().clamp(min=1e-6) + weight * imitation.mean()
+
+    def objective(self, t: dict, pairs: tuple[torch.Tensor, torch.Tensor], u: torch.Tensor) -> torch.Tensor:
+        """J_i = Q^I_1(o_i, u_i) + omega_G Q^G_1(o_i, (u_i, U without i), S) for (interval, agent) pairs, each
+        with the macro-action u (P, 2) in place of the agent's own in its interval's graph."""
+        rows, agents = pairs
+        index = torch.arange(len(rows))
         observation = t["observation"][rows]  # (P, N, 93): each pair's whole interval
-        own = observation[torch.arange(len(rows)), agents]
-        u = self.actor(own)
-        loss = -self.local[0](own, u).mean()
+        own = observation[index, agents]
+        value = self.local[0](own, u)
         if self.config.omega_g > 0 and self.uses_global:
             actions = t["action"][rows].clone()
-            actions[torch.arange(len(rows)), agents] = u
+            actions[index, agents] = u
             q = self.global_[0](observation, actions, t["state"][rows], t["mask"][rows])
-            loss = loss - self.config.omega_g * q[torch.arange(len(rows)), agents].mean()
-        return loss
+            value = value + self.config.omega_g * q[index, agents]
+        return value
 
-    def _actor_step(self, t: dict, rng: np.random.Generator) -> torch.Tensor:
+    def _actor_step(self, t: dict, rng: np.random.Generator, imitation_only: bool = False) -> torch.Tensor:
         rows, agents = np.nonzero(t["mask"].numpy())
-        pick = rng.integers(0, len(rows), min(self.config.actor_pairs, len(rows)))
-        loss = self.actor_loss(t, (torch.as_tensor(rows[pick]), torch.as_tensor(agents[pick])))
+        if not imitation_only:  # cloning is cheap (no graph pass): it takes every agent of the batch
+            pick = rng.integers(0, len(rows), min(self.config.actor_pairs, len(rows)))
+            rows, agents = rows[pick], agents[pick]
+        loss = self.actor_loss(t, (torch.as_tensor(rows), torch.as_tensor(agents)), imitation_only)
         self.actor_optimizer.zero_grad()
         loss.backward()
         self.actor_optimizer.step()

@@ -27,14 +27,17 @@ from tqdm import tqdm
 
 from ..config import Config, ConfigError
 from ..env.arrays import TRAIN_SEED_START, Mach3ArrayEnv
-from ..evaluate import run_hll_episode
+from ..evaluate import run_hll_episode, scatter
 from ..io import atomic_write_text
 from ..kpi import episode_kpis
+from ..policy.scripted import CruiseHLL, YieldHLL
 from ..results import check_out_dir
 from . import checkpoint
 from .buffer import IntervalBuffer
 from .td3 import Mach3Learner
 
+GUIDE_HLLS = {"yield": YieldHLL, "cruise": CruiseHLL}
+"""The scripted HLLs that `LearnerConfig.guide` names."""
 COUNTERS = ("steps", "intervals", "transitions", "episodes", "updates", "wall_s", "update_credit")
 
 
@@ -83,6 +86,7 @@ def train(
     torch.set_num_threads(1)  # the other core runs SUMO
     env = Mach3ArrayEnv(dataclasses.replace(config, sim=dataclasses.replace(config.sim, drain=False)))
     learner = Mach3Learner(config.learner, seed)
+    guide = GUIDE_HLLS[config.learner.guide]() if config.learner.guide != "none" else None
     buffer = IntervalBuffer(config.learner.buffer_intervals, env.n_slots)
     rng = np.random.default_rng(seed)
     count = dict.fromkeys(COUNTERS, 0)
@@ -152,17 +156,32 @@ def train(
             while not decision.done:
                 slots = np.flatnonzero(decision.mask)
                 u = np.zeros((env.n_slots, 2))
+                guide_action = None
+                if guide is not None:  # (M, K, 2): alternatives in order of preference, the first stored
+                    choice = guide.macro_actions(
+                        decision.observation[slots], decision.previous_macro_action[slots], env.sim.view(slots)
+                    )
+                    guide_action = scatter(choice[:, 0], env.n_slots, slots)
                 if count["intervals"] < config.learner.warmup_intervals:
-                    u[slots] = rng.uniform(0.0, 1.0, (len(slots), 2))
+                    if guide is not None:
+                        u = scatter(choice, env.n_slots, slots)
+                    else:
+                        u[slots] = rng.uniform(0.0, 1.0, (len(slots), 2))
                 else:
                     u[slots] = learner.act(decision.observation[slots], config.learner.exploration_noise, rng)
                 before = env.sim.step_count
                 interval, next_decision = env.step(u)
-                buffer.add(decision.observation, decision.state, interval)
+                buffer.add(decision.observation, decision.state, interval, guide_action)
                 count["steps"] += env.sim.step_count - before
                 count["intervals"] += 1
                 count["transitions"] += int(interval.acted.sum())
                 recent = (recent + [r.outcome for r in interval.records])[-200:]
+                if count["intervals"] == config.learner.warmup_intervals and not count.get("pretrained"):
+                    # the actor clones the guide (and the critics learn its values) before it drives
+                    for _ in range(config.learner.pretrain_updates):
+                        losses = learner.update(buffer.sample(config.learner.batch_intervals, rng), rng, True)
+                        count["updates"] += 1
+                    count["pretrained"] = True
                 if count["intervals"] >= max(config.learner.warmup_intervals, count.get("refill_until", 0)):
                     count["update_credit"] += config.learner.updates_per_interval
                     while count["update_credit"] >= 1.0:

@@ -32,6 +32,7 @@ def batch(b=3, n=7, active=5, seed=0, terminal=0.0) -> IntervalBatch:
         f(b, n, 93),
         f(b, n, 9),
         np.full((b, n), terminal, np.float32),
+        rng.uniform(size=(b, n, 2)).astype(np.float32),
     )
 
 
@@ -118,3 +119,46 @@ def test_hrl_itd3_has_no_global_critic_in_its_loss():
     learner = Mach3Learner(dataclasses.replace(SMALL, method="hrl-itd3"))
     losses = learner.update(batch(), np.random.default_rng(0))
     assert losses.global_ == 0.0 and losses.actor is not None
+
+
+class _BowlCritic(torch.nn.Module):
+    """Q^I(o, u) = -||u - best||^2: a critic whose ranking of macro-actions is known by hand."""
+
+    def __init__(self, best):
+        super().__init__()
+        self.best = torch.tensor(best)
+
+    def forward(self, observation, action):
+        return -((action - self.best) ** 2).sum(-1)
+
+
+def test_guide_term_imitates_the_guide_only_where_the_critic_rates_it_higher():
+    """hrl-itd3 (J = Q^I_1) with a bowl critic around u* = (0.5, 0.2). Loss by hand:
+    -mean J / mean|J| + w mean[1{J(u_g) > J(pi)} ||pi - u_g||^2]."""
+    config = dataclasses.replace(SMALL, method="hrl-itd3", guide="yield", guide_weight=2.0, guide_filter=True)
+    learner = Mach3Learner(config)
+    learner.local[0] = _BowlCritic([0.5, 0.2])
+    data = batch(b=2, n=3, active=3)
+    t = {k: torch.as_tensor(v) for k, v in data._asdict().items()}
+    pairs = (torch.tensor([0, 1]), torch.tensor([1, 2]))
+    with torch.no_grad():
+        pi = learner.actor(t["observation"][pairs[0], pairs[1]])
+    j_pi = -((pi - torch.tensor([0.5, 0.2])) ** 2).sum(-1)
+    # pair 0: the guide sits on u* (rated higher: imitated); pair 1: the guide far off (rated lower: not)
+    t["guide_action"][0, 1] = torch.tensor([0.5, 0.2])
+    t["guide_action"][1, 2] = torch.tensor([0.5, 0.2]) + (pi[1] - torch.tensor([0.5, 0.2])) * 3.0
+    imitation = torch.stack([((pi[0] - t["guide_action"][0, 1]) ** 2).sum(), torch.tensor(0.0)])
+    expected = -j_pi.mean() / j_pi.abs().mean() + 2.0 * imitation.mean()
+    torch.testing.assert_close(learner.actor_loss(t, pairs), expected)
+    # without a guide weight the loss is the paper's eq. 3 (here -mean Q^I_1)
+    learner.config = dataclasses.replace(config, guide_weight=0.0)
+    torch.testing.assert_close(learner.actor_loss(t, pairs), -j_pi.mean())
+
+
+def test_guide_weight_needs_a_guide():
+    from mach3_sumo.config import ConfigError
+
+    with pytest.raises(ConfigError, match="guide"):
+        LearnerConfig(guide_weight=1.0).validate()
+    with pytest.raises(ConfigError, match="learner.guide"):
+        LearnerConfig(guide="nobody").validate()

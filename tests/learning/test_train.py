@@ -6,6 +6,7 @@ from __future__ import annotations
 import subprocess
 import sys
 
+import numpy as np
 import pandas as pd
 import torch
 
@@ -129,3 +130,23 @@ def test_a_checkpoint_of_another_observation_layout_is_refused(tmp_path):
     after = torch.load(tmp_path / "run" / "checkpoint.pt", weights_only=False)["training"]["counters"]
     assert after["steps"] >= 240 and after["refill_until"] == before["intervals"] + 20  # warm-up of new data
     assert after["updates"] == before["updates"] + after["intervals"] - after["refill_until"] + 1  # ratio 1 after
+
+
+def test_a_guided_warm_up_drives_with_the_guide_and_stores_its_macro_actions(tmp_path):
+    """With guide = "yield" the warm-up intervals are yield's (its preferred macro-action, or a fallback
+    where that had no valid trajectory), and every later interval still stores yield's choice."""
+    config = tmp_path / "tiny.toml"
+    config.write_text(TINY + 'guide = "yield"\nguide_weight = 1.0\n')
+    result = cli(
+        "train", "--config", str(config), "--quiet", "--eval-every", "0", "--steps", "160", "--out", str(tmp_path / "g")
+    )
+    assert result.returncode == 0, result.stderr
+    with np.load(tmp_path / "g" / "replay.npz") as replay:
+        mask, action, guide = replay["mask"], replay["action"], replay["guide_action"]
+    warmup = mask[:20]
+    assert warmup.any() and (guide[:20][warmup][:, 0] == 0.5).all()  # yield keeps the lane
+    same = np.isclose(action[:20][warmup], guide[:20][warmup]).all(-1)
+    assert same.mean() > 0.9
+    later = mask[20:]
+    assert later.any() and (guide[20:][later][:, 0] == 0.5).all()
+    assert not np.isclose(action[20:][later], guide[20:][later]).all()  # the actor drives after the warm-up
