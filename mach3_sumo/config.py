@@ -387,8 +387,10 @@ class LearnerConfig:
     gat_heads: int = 1
     """Attention heads of each GAT layer (their outputs are averaged); the paper does not say. Measured on
     one thread, 8 intervals x 40 agents, 64 actor pairs: 4 heads 155 ms per update, 1 head 60 ms."""
-    exploration_noise: float = 0.1
-    """Std of the Gaussian exploration noise on the actor's macro-actions (CleanRL)."""
+    exploration_noise: float = 0.05
+    """Std of the Gaussian exploration noise on the actor's macro-actions, in macro-action units ([0, 1]):
+    CleanRL's 0.1 of the half-range. (0.1 here changed the lane, |noise| > 1/6 of u_lambda, at 10 % of the
+    decisions: an actor cloned from yield dropped from SR 61 % to 0 % in training episodes.)"""
     warmup_intervals: int = 250
     """Planning intervals of uniformly random macro-actions before the actor acts (and learning starts)."""
     buffer_intervals: int = 50_000
@@ -416,9 +418,18 @@ class LearnerConfig:
     """Clone the guide only where the critics rate its macro-action above the actor's. Measured on the
     intersection (weight 1): the actor climbs to maxima of the young critics and the filter never opens
     (SR 0 % over 6,000 steps after the warm-up), so it is off by default."""
+    clone_steps: int = 0
+    """Pre-training at the end of the warm-up, before the actor drives: behaviour-cloning steps of the actor
+    on the guide's macro-actions, each on every agent of `clone_intervals` sampled intervals (needs a
+    guide). Measured offline on 5,000 intervals of yield on the intersection (222k agent samples), 256-256
+    actor: stop/go agreement with yield 84 % after 3,000 steps at 1e-3, 89 % after 10,000."""
+    clone_intervals: int = 8
+    """Intervals per cloning step."""
+    clone_lr: float = 1e-3
+    """Learning rate of the cloning steps (Adam, the actor's optimiser)."""
     pretrain_updates: int = 0
-    """Updates at the end of the warm-up before the actor drives: critic updates as usual and, every
-    update, an actor step that clones the guide on every agent of the batch (needs a guide)."""
+    """Critic updates after the cloning, with the actor held (the critics learn the cloned actor's values
+    before it drives)."""
 
     @property
     def omega_g(self) -> float:
@@ -465,8 +476,12 @@ class LearnerConfig:
                     "learner.guide_weight > 0 needs a learner.guide (yield or cruise)",
                 ),
                 (
-                    self.pretrain_updates >= 0 and (self.pretrain_updates == 0 or self.guide != "none"),
-                    "learner.pretrain_updates must be >= 0 and needs a learner.guide (yield or cruise)",
+                    self.clone_steps >= 0 and (self.clone_steps == 0 or self.guide != "none"),
+                    "learner.clone_steps must be >= 0 and needs a learner.guide (yield or cruise)",
+                ),
+                (
+                    self.pretrain_updates >= 0 and self.clone_intervals >= 1 and self.clone_lr > 0,
+                    "learner: pretrain_updates >= 0, clone_intervals >= 1 and clone_lr > 0",
                 ),
             ]
         )

@@ -15,6 +15,10 @@ from torch import nn
 from ..env.observation import OBSERVATION_SIZE, STATE_SIZE
 
 ACTION_SIZE = 2
+STATE_SCALE = (100.0, 100.0, 3.1416, 15.0, 15.0, 1.0, 5.0, 5.0, 1.0)
+"""What the global critic divides the joint state s = (x, y, theta, x', y', theta', x'', y'', theta'') by
+[m, m, rad, m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2] before its node MLP, so that every entry is of order
+one as the observation's are (positions on the bundled networks reach 190 m)."""
 
 
 def mlp(sizes: list[int], out_activation: nn.Module | None = None) -> nn.Sequential:
@@ -95,6 +99,7 @@ class GlobalCritic(nn.Module):
     def __init__(self, hidden: int = 256, heads: int = 4, pooling: str = "gat"):
         super().__init__()
         self.pooling = pooling
+        self.register_buffer("state_scale", torch.tensor(STATE_SCALE), persistent=False)
         self.node = mlp([STATE_SIZE + ACTION_SIZE, hidden, hidden], nn.ReLU())
         self.layers = nn.ModuleList([GraphAttention(hidden, heads) for _ in range(2)] if pooling == "gat" else [])
         self.own = mlp([OBSERVATION_SIZE, hidden], nn.ReLU())
@@ -104,7 +109,7 @@ class GlobalCritic(nn.Module):
         self, observation: torch.Tensor, actions: torch.Tensor, state: torch.Tensor, mask: torch.Tensor
     ) -> torch.Tensor:
         """observation (B, N, 93), actions (B, N, 2), state (B, N, 9), mask (B, N) bool -> (B, N)."""
-        h = self.node(torch.cat([state, actions], dim=-1)) * mask[..., None]
+        h = self.node(torch.cat([state / self.state_scale, actions], dim=-1)) * mask[..., None]
         if self.pooling == "gat":
             for layer in self.layers:
                 h = layer(h, mask)

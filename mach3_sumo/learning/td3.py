@@ -67,9 +67,9 @@ class Mach3Learner:
         return np.clip(u, 0.0, 1.0)
 
     # -- learning -------------------------------------------------------------------------------------
-    def update(self, batch: IntervalBatch, rng: np.random.Generator, pretrain: bool = False) -> Losses:
+    def update(self, batch: IntervalBatch, rng: np.random.Generator, critic_only: bool = False) -> Losses:
         """One critic update (and, every policy_delay, an actor and target update) on a batch of intervals.
-        `pretrain`: the actor step clones the guide on every agent of the batch instead (every update)."""
+        `critic_only`: the critics and their targets learn, the actor and its target stay (pre-training)."""
         c = self.config
         t = {name: torch.as_tensor(value) for name, value in batch._asdict().items()}
         mask = t["mask"]
@@ -90,9 +90,10 @@ class Mach3Learner:
         self.critic_optimizer.step()
         self.updates += 1
         actor_loss = None
-        if pretrain or self.updates % c.policy_delay == 0:
-            actor_loss = float(self._actor_step(t, rng, pretrain))
-            polyak_update(self.actor, self.actor_target, c.tau)
+        if self.updates % c.policy_delay == 0:
+            if not critic_only:
+                actor_loss = float(self._actor_step(t, rng))
+                polyak_update(self.actor, self.actor_target, c.tau)
             polyak_update(self.local, self.local_target, c.tau)
             if self.uses_global:
                 polyak_update(self.global_, self.global_target, c.tau)
@@ -116,18 +117,13 @@ class Mach3Learner:
             y_global = t["global_reward"] + keep * q_global
         return t["reward"] + keep * q_local, y_global
 
-    def actor_loss(
-        self, t: dict, pairs: tuple[torch.Tensor, torch.Tensor], imitation_only: bool = False
-    ) -> torch.Tensor:
+    def actor_loss(self, t: dict, pairs: tuple[torch.Tensor, torch.Tensor]) -> torch.Tensor:
         """Eq. 3 on (interval, agent) pairs: only agent i's macro-action is the policy's in its graph. With
         `guide_weight` w > 0: -J / mean|J| + w mean[f ||pi - u_guide||^2] instead, f = 1 or, with
-        `guide_filter`, 1{J(u_guide) > J(pi)} (`LearnerConfig.guide_weight`); `imitation_only`: the
-        behaviour-cloning term alone, mean ||pi - u_guide||^2 (the pre-training)."""
+        `guide_filter`, 1{J(u_guide) > J(pi)} (`LearnerConfig.guide_weight`)."""
         rows, agents = pairs
         u = self.actor(t["observation"][rows, agents])
         guide = t["guide_action"][rows, agents]
-        if imitation_only:
-            return ((u - guide) ** 2).sum(-1).mean()
         objective = self.objective(t, pairs, u)
         weight = self.config.guide_weight
         if weight <= 0:
@@ -153,16 +149,31 @@ class Mach3Learner:
             value = value + self.config.omega_g * q[index, agents]
         return value
 
-    def _actor_step(self, t: dict, rng: np.random.Generator, imitation_only: bool = False) -> torch.Tensor:
+    def _actor_step(self, t: dict, rng: np.random.Generator) -> torch.Tensor:
         rows, agents = np.nonzero(t["mask"].numpy())
-        if not imitation_only:  # cloning is cheap (no graph pass): it takes every agent of the batch
-            pick = rng.integers(0, len(rows), min(self.config.actor_pairs, len(rows)))
-            rows, agents = rows[pick], agents[pick]
-        loss = self.actor_loss(t, (torch.as_tensor(rows), torch.as_tensor(agents)), imitation_only)
+        pick = rng.integers(0, len(rows), min(self.config.actor_pairs, len(rows)))
+        loss = self.actor_loss(t, (torch.as_tensor(rows[pick]), torch.as_tensor(agents[pick])))
         self.actor_optimizer.zero_grad()
         loss.backward()
         self.actor_optimizer.step()
         return loss.detach()
+
+    def clone_step(self, batch: IntervalBatch) -> float:
+        """One behaviour-cloning step of the actor on every agent of a batch: mean ||pi(o) - u_guide||^2
+        (pre-training; no critic pass, so it is cheap). The actor's target follows it exactly."""
+        mask = torch.as_tensor(batch.mask)
+        u = self.actor(torch.as_tensor(batch.observation)[mask])
+        loss = ((u - torch.as_tensor(batch.guide_action)[mask]) ** 2).sum(-1).mean()
+        self.actor_optimizer.zero_grad()
+        loss.backward()
+        self.actor_optimizer.step()
+        self.actor_target.load_state_dict(self.actor.state_dict())
+        return loss.item()
+
+    def set_actor_lr(self, lr: float) -> None:
+        """Set the actor optimiser's learning rate (cloning runs at its own)."""
+        for group in self.actor_optimizer.param_groups:
+            group["lr"] = lr
 
     # -- checkpoints ----------------------------------------------------------------------------------
     def state_dict(self) -> dict:

@@ -9,7 +9,8 @@ horizon (a truncation, bootstrapped); evaluation episodes drain as `evaluate`'s 
 
 Files in the output folder: `checkpoint.pt` (self-describing: method, configuration, observation layout,
 network, version, commit, weights, optimisers, counters, random states), `replay.npz` (the replay buffer,
-for an exact resume; not meant for git) and `train.csv` (one row per log period). A checkpoint without its
+for an exact resume; not meant for git), `train.csv` (one row per log period) and the same rows as
+TensorBoard scalars in `tensorboard/` (`tensorboard --logdir OUT/tensorboard`). A checkpoint without its
 buffer (a committed one) continues with `refill`: the buffer starts empty and learning waits for
 `warmup_intervals` new intervals collected by the restored actor, so such a resume is not exact.
 """
@@ -23,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import torch
+from torch.utils.tensorboard import SummaryWriter
 from tqdm import tqdm
 
 from ..config import Config, ConfigError
@@ -120,6 +122,8 @@ def train(
         if log_file.exists():
             rows = [r for r in pd.read_csv(log_file).to_dict("records") if r["steps"] <= count["steps"]]
     description = checkpoint.describe(config, env.sim.network)
+    # TensorBoard: a resume drops the events past the checkpoint, as it drops those rows of train.csv
+    writer = SummaryWriter(str(out / "tensorboard"), purge_step=count["steps"] + 1 if resume else None)
     recent: list[str] = list(count.pop("recent", []))
     bar = tqdm(
         total=steps,
@@ -177,7 +181,11 @@ def train(
                 count["transitions"] += int(interval.acted.sum())
                 recent = (recent + [r.outcome for r in interval.records])[-200:]
                 if count["intervals"] == config.learner.warmup_intervals and not count.get("pretrained"):
-                    # the actor clones the guide (and the critics learn its values) before it drives
+                    # the actor clones the guide, then the critics learn its values, before it drives
+                    learner.set_actor_lr(config.learner.clone_lr)
+                    for _ in range(config.learner.clone_steps):
+                        count["clone_loss"] = learner.clone_step(buffer.sample(config.learner.clone_intervals, rng))
+                    learner.set_actor_lr(config.learner.actor_lr)
                     for _ in range(config.learner.pretrain_updates):
                         losses = learner.update(buffer.sample(config.learner.batch_intervals, rng), rng, True)
                         count["updates"] += 1
@@ -200,6 +208,10 @@ def train(
             if count["steps"] >= next_log or count["steps"] >= steps or "eval_SR" in row:
                 next_log = (count["steps"] // log_every + 1) * log_every
                 rows.append(row)
+                for key, value in row.items():
+                    if key != "steps" and np.isfinite(value):
+                        writer.add_scalar(f"train/{key}", value, row["steps"])
+                writer.flush()
                 bar.set_postfix(
                     SR=f"{row['recent_SR']:.0f}%", CR=f"{row['recent_CR']:.0f}%", upd_s=f"{row['updates_per_s']:.1f}"
                 )
@@ -209,6 +221,7 @@ def train(
                 save()
     finally:
         bar.close()
+        writer.close()
         env.close()
     return pd.DataFrame(rows)
 
@@ -226,6 +239,7 @@ def _log_row(count: dict, started: float, recent: list[str], losses) -> dict:
         "loss_local": losses.local if losses else np.nan,
         "loss_global": losses.global_ if losses else np.nan,
         "loss_actor": count.get("last_actor_loss", np.nan),
+        "loss_clone": count.get("clone_loss", np.nan),
     }
 
 

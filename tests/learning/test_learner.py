@@ -162,3 +162,15 @@ def test_guide_weight_needs_a_guide():
         LearnerConfig(guide_weight=1.0).validate()
     with pytest.raises(ConfigError, match="learner.guide"):
         LearnerConfig(guide="nobody").validate()
+
+
+def test_cloning_steps_reproduce_the_guide_and_the_target_follows():
+    learner = Mach3Learner(dataclasses.replace(SMALL, guide="yield", clone_steps=1))
+    learner.set_actor_lr(1e-2)
+    data = batch(b=2, n=3, active=2)
+    losses = [learner.clone_step(data) for _ in range(300)]
+    assert losses[-1] < 1e-3 < losses[0]  # a fixed batch is learnt by heart
+    mask = torch.as_tensor(data.mask)
+    with torch.no_grad():
+        u = learner.actor_target(torch.as_tensor(data.observation)[mask])
+    torch.testing.assert_close(u, torch.as_tensor(data.guide_action)[mask], atol=0.05, rtol=0)

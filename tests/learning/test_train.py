@@ -9,6 +9,7 @@ import sys
 import numpy as np
 import pandas as pd
 import torch
+from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 TINY = """
 [sim]
@@ -53,6 +54,13 @@ def test_train_resume_and_evaluate(tmp_path):
     assert whole["method"] == "mach3" and whole["network"] == "intersection" and whole["observation_layout"]
     log = pd.read_csv(tmp_path / "whole" / "train.csv")
     assert {"steps", "intervals", "transitions", "updates", "recent_SR", "recent_CR"} <= set(log.columns)
+    # the same rows as TensorBoard scalars, the resumed run's too
+    for run in ("whole", "parts"):
+        events = EventAccumulator(str(tmp_path / run / "tensorboard"))
+        events.Reload()
+        logged = pd.read_csv(tmp_path / run / "train.csv")
+        assert [e.step for e in events.Scalars("train/intervals")] == list(logged["steps"])
+        assert [e.value for e in events.Scalars("train/intervals")] == list(logged["intervals"].astype(float))
     evaluated = cli(
         "evaluate",
         "--net",
@@ -136,7 +144,7 @@ def test_a_guided_warm_up_drives_with_the_guide_and_stores_its_macro_actions(tmp
     """With guide = "yield" the warm-up intervals are yield's (its preferred macro-action, or a fallback
     where that had no valid trajectory), and every later interval still stores yield's choice."""
     config = tmp_path / "tiny.toml"
-    config.write_text(TINY + 'guide = "yield"\nguide_weight = 1.0\n')
+    config.write_text(TINY + 'guide = "yield"\nguide_weight = 1.0\nclone_steps = 30\npretrain_updates = 5\n')
     result = cli(
         "train", "--config", str(config), "--quiet", "--eval-every", "0", "--steps", "160", "--out", str(tmp_path / "g")
     )
@@ -150,3 +158,7 @@ def test_a_guided_warm_up_drives_with_the_guide_and_stores_its_macro_actions(tmp
     later = mask[20:]
     assert later.any() and (guide[20:][later][:, 0] == 0.5).all()
     assert not np.isclose(action[20:][later], guide[20:][later]).all()  # the actor drives after the warm-up
+    log = pd.read_csv(tmp_path / "g" / "train.csv")
+    assert np.isfinite(log["loss_clone"].iloc[-1])
+    counters = torch.load(tmp_path / "g" / "checkpoint.pt", weights_only=False)["training"]["counters"]
+    assert counters["pretrained"] and counters["updates"] == 5 + counters["intervals"] - 20 + 1
