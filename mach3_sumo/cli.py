@@ -283,7 +283,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         config = config.validate()
         resolve_net(config.sim.net)
         for policy_name in suite.policies:
-            checkpoint = suite.checkpoints.get(policy_name)
+            checkpoint = suite.checkpoints.get(policy_name) or _shipped(policy_name, config.sim.net)
             plans.append((config, policy_name, make_policy(policy_name, checkpoint), checkpoint))
     several = len(plans) > 1
     folders = [(network_name(config.sim.net), name) for config, name, _, _ in plans]
@@ -325,6 +325,21 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         names = ("vehicles.csv", "episodes.csv", "summary.csv", "run.json")
         print(f"wrote {', '.join(str(written[0] / name) for name in names)}")
     return 0
+
+
+def _shipped(policy_name: str, net) -> Path | None:
+    """A learned policy's shipped checkpoint for a network (saying so when it was trained on another one),
+    None for a scripted policy or when none ships."""
+    from .policy.registry import REGISTRY, shipped_checkpoint
+    from .sim.network import resolve_net
+
+    entry = REGISTRY.get(policy_name)
+    if entry is None or not entry.needs_checkpoint:
+        return None
+    checkpoint, note = shipped_checkpoint(policy_name, resolve_net(net))
+    if note:
+        print(note)
+    return checkpoint
 
 
 def _checkpoint_owner(policies, checkpoint: Path | None, hint: str = "") -> dict:
@@ -377,7 +392,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     checkpoints = _checkpoint_owner(names, args.checkpoint)
     policies = []
     for name in names:
-        checkpoint = checkpoints.get(name)
+        checkpoint = checkpoints.get(name) or _shipped(name, args.net)
         policy = make_policy(name, checkpoint)
         policies.append((name, policy, str(checkpoint.resolve()) if checkpoint is not None else None))
     args.agents = args.av_max_steps = args.background = args.backend = args.gui = None

@@ -56,6 +56,49 @@ def make_policy(name: str, checkpoint: str | Path | None = None):
     return entry.build(Path(checkpoint) if checkpoint is not None else None)
 
 
+SHIPPED_CHECKPOINTS_ENV = "MACH3_SUMO_CHECKPOINTS"
+"""Environment variable naming another folder of shipped checkpoints (METHOD-NETWORK/checkpoint.pt)."""
+
+
+def shipped_checkpoint_dir() -> Path:
+    """Where the trained checkpoints that ship live: `training/checkpoints/` of the source checkout (or the
+    folder named by $MACH3_SUMO_CHECKPOINTS)."""
+    import os
+
+    from ..sim.network import data_dir
+
+    override = os.environ.get(SHIPPED_CHECKPOINTS_ENV)
+    return Path(override) if override else data_dir("training") / "checkpoints"
+
+
+def shipped_checkpoint(name: str, net_file: Path) -> tuple[Path | None, str | None]:
+    """The shipped checkpoint of learned policy `name` for a network file, and a note when it was trained
+    on another network: a bundled network's own, else the most similar bundled network's (the roundabout
+    for a network with a roundabout, else the intersection). (None, None) when none ships."""
+    from ..sim.network import BUNDLED_NETWORKS, network_name
+
+    own = network_name(net_file)
+    if own in BUNDLED_NETWORKS and net_file.parent.resolve() == _bundled_dir():
+        base = own
+    else:
+        base = "roundabout" if b"<roundabout " in net_file.read_bytes() else "intersection"
+    path = shipped_checkpoint_dir() / f"{name}-{base}" / "checkpoint.pt"
+    if not path.is_file():
+        return None, None
+    note = (
+        None
+        if base == own
+        else f"{name} on {own}: the shipped checkpoint of the {base} (the most similar bundled network)"
+    )
+    return path, note
+
+
+def _bundled_dir() -> Path:
+    from ..sim.network import data_dir
+
+    return data_dir("networks").resolve()
+
+
 def is_hierarchical(policy) -> bool:
     """The policy gives macro-actions (an HLL) rather than steering and acceleration."""
     return hasattr(policy, "macro_actions")
@@ -98,7 +141,7 @@ def _learned(method: str):
         if checkpoint is None:
             raise ConfigError(
                 f"--policy {method}: give --checkpoint FILE (a file written by mach3-sumo train); "
-                "no trained checkpoint ships yet"
+                f"no trained {method} checkpoint ships in {shipped_checkpoint_dir()} for this network"
             )
         return LearnedHLL(checkpoint, method)
 

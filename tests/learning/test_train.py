@@ -3,6 +3,7 @@ uninterrupted one does, the checkpoint drives `evaluate`, and a checkpoint of an
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 
@@ -162,3 +163,39 @@ def test_a_guided_warm_up_drives_with_the_guide_and_stores_its_macro_actions(tmp
     assert np.isfinite(log["loss_clone"].iloc[-1])
     counters = torch.load(tmp_path / "g" / "checkpoint.pt", weights_only=False)["training"]["counters"]
     assert counters["pretrained"] and counters["updates"] == 5 + counters["intervals"] - 20 + 1
+
+
+def test_evaluate_finds_the_shipped_checkpoint_of_the_network_or_of_the_most_similar_one(tmp_path):
+    import os
+    import shutil
+
+    from mach3_sumo.sim.network import resolve_net
+
+    train(tmp_path, tmp_path / "run", "--steps", "80")
+    shipped = tmp_path / "shipped" / "mach3-intersection"
+    shipped.mkdir(parents=True)
+    shutil.copy(tmp_path / "run" / "checkpoint.pt", shipped / "checkpoint.pt")
+    shutil.copy(resolve_net("intersection"), tmp_path / "mycross.net.xml")
+    shutil.copy(resolve_net("roundabout"), tmp_path / "myring.net.xml")
+    env = {**os.environ, "MACH3_SUMO_CHECKPOINTS": str(tmp_path / "shipped")}
+    short = ["--agents", "4", "--horizon", "40", "--episodes", "1", "--quiet", "--policy", "mach3"]
+
+    def evaluate(net, out):
+        return subprocess.run(
+            [sys.executable, "-m", "mach3_sumo.cli", "evaluate", "--net", net, *short, "--out", str(tmp_path / out)],
+            capture_output=True,
+            text=True,
+            env=env,
+        )
+
+    own = evaluate("intersection", "own")
+    assert own.returncode == 0, own.stderr
+    assert "most similar" not in own.stdout
+    manifest = json.loads((tmp_path / "own" / "run.json").read_text())
+    assert manifest["checkpoint"] == str((shipped / "checkpoint.pt").resolve())
+    similar = evaluate(str(tmp_path / "mycross.net.xml"), "similar")
+    assert similar.returncode == 0, similar.stderr
+    assert "mach3 on mycross: the shipped checkpoint of the intersection" in similar.stdout
+    ring = evaluate(str(tmp_path / "myring.net.xml"), "ring")  # has a roundabout: none ships for it here
+    assert ring.returncode == 2 and "no trained mach3 checkpoint ships" in ring.stderr
+    assert len(ring.stderr.strip().splitlines()) == 1
