@@ -126,6 +126,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--checkpoint", type=Path, help="weights of the learned policy given (a file written by train)"
     )
     evaluate.add_argument(
+        "--sumo-output",
+        type=Path,
+        metavar="DIR",
+        help="write SUMO's FCD and tripinfo files of every episode into DIR (DIR/NETWORK/POLICY/ for several)",
+    )
+    evaluate.add_argument(
         "--suite",
         type=Path,
         help="a TOML file naming nets, policies, episodes, seed, config and checkpoints (evaluation/*.toml)",
@@ -278,14 +284,20 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     mode = "resume" if args.resume else "overwrite" if args.overwrite else "new"
     # everything is checked before the first episode runs: networks, policies, checkpoints, folders
     plans = []
+    several = len(suite.nets) * len(suite.policies) > 1
     for net in suite.nets:
         config = base if net is None else dataclasses.replace(base, sim=dataclasses.replace(base.sim, net=net))
         config = config.validate()
         resolve_net(config.sim.net)
         for policy_name in suite.policies:
             checkpoint = suite.checkpoints.get(policy_name) or _shipped(policy_name, config.sim.net)
-            plans.append((config, policy_name, make_policy(policy_name, checkpoint), checkpoint))
-    several = len(plans) > 1
+            plan_config = config
+            if args.sumo_output is not None:
+                folder = args.sumo_output / network_name(config.sim.net) / policy_name if several else args.sumo_output
+                plan_config = dataclasses.replace(
+                    config, sim=dataclasses.replace(config.sim, sumo_output=str(_output_folder(folder)))
+                )
+            plans.append((plan_config, policy_name, make_policy(policy_name, checkpoint), checkpoint))
     folders = [(network_name(config.sim.net), name) for config, name, _, _ in plans]
     if len(set(folders)) != len(folders):
         twice = next(f for f in folders if folders.count(f) > 1)
@@ -325,6 +337,17 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         names = ("vehicles.csv", "episodes.csv", "summary.csv", "run.json")
         print(f"wrote {', '.join(str(written[0] / name) for name in names)}")
     return 0
+
+
+def _output_folder(folder: Path) -> Path:
+    """Make a --sumo-output folder (ConfigError naming it when that is impossible); its absolute path."""
+    from .config import ConfigError
+
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise ConfigError(f"--sumo-output {folder}: cannot make the folder ({error.strerror})") from None
+    return folder.resolve()
 
 
 def _shipped(policy_name: str, net) -> Path | None:

@@ -279,6 +279,11 @@ class SimConfig:
     """`libsumo` (in-process, fast) or `traci` (socket; needed for the GUI)."""
     gui: bool = False
     """Run sumo-gui (through TraCI; needs a display)."""
+    sumo_output: str | None = None
+    """A folder for SUMO's own outputs of every episode: `seed<K>.fcd.xml` (every vehicle's pose each step,
+    AVs included) and `seed<K>.tripinfo.xml` (trip statistics, AVs included: an AV arrives when we end
+    it; one that ends in the episode's last step, and every vehicle still driving then, is written as an
+    unfinished trip, arrival -1). None writes nothing."""
     vehicle: VehicleConfig = field(default_factory=VehicleConfig)
     """The AV model."""
 

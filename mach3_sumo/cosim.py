@@ -141,7 +141,7 @@ class CoSimulation:
         call, the others wait for the next decision step."""
         self.drain = self.config.drain if drain is None else drain
         self._rng = np.random.default_rng(seed)
-        self.bridge.start(self.network.path, self.route_files, seed, self.config.step_length)
+        self.bridge.start(self.network.path, self.route_files, seed, self.config.step_length, self._outputs(seed))
         self.active[:] = False
         self._park(np.arange(self.n_agents))
         self._unparked = []
@@ -163,6 +163,21 @@ class CoSimulation:
         self._withdraw()
         if not self._entry_at(self._next_decision_step()):
             self._drop_waiting()
+
+    def _outputs(self, seed: int) -> list[str]:
+        """SUMO's FCD and tripinfo output options for episode `seed` (none without `sumo_output`)."""
+        if self.config.sumo_output is None:
+            return []
+        folder = Path(self.config.sumo_output)
+        return [
+            "--fcd-output",
+            str(folder / f"seed{seed}.fcd.xml"),
+            "--tripinfo-output",
+            str(folder / f"seed{seed}.tripinfo.xml"),
+            # the AVs that end in an episode's last step are removed after it, when SUMO has moved on
+            "--tripinfo-output.write-unfinished",
+            "true",
+        ]
 
     @property
     def done(self) -> bool:

@@ -311,9 +311,13 @@ def evaluate(
             "network": str(network_path),
             "seed": seed,
             "agents": sim.n_agents,
-            "config": dataclasses.asdict(config),
+            # where SUMO's own outputs go does not make another run (a resume may add or move them)
+            "config": dataclasses.asdict(
+                dataclasses.replace(config, sim=dataclasses.replace(config.sim, sumo_output=None))
+            ),
         }
         source = provenance(network_path, policy_file)
+        source["sumo_output"] = config.sim.sumo_output
         for key in ("network_sha256", "checkpoint_sha256", "sumo_version"):  # compared on --resume too
             identity[key] = source.pop(key)
         writer = ResultWriter(

@@ -123,9 +123,15 @@ class SumoBridge:
 
     # -- life cycle -------------------------------------------------------------------------------------
     def start(
-        self, net_file: str | Path, route_files: Sequence[str | Path], seed: int, step_length: float = 0.1
+        self,
+        net_file: str | Path,
+        route_files: Sequence[str | Path],
+        seed: int,
+        step_length: float = 0.1,
+        extra_options: Sequence[str] = (),
     ) -> None:
-        """Start SUMO on a network, or reload the running one (much cheaper than a restart)."""
+        """Start SUMO on a network, or reload the running one (much cheaper than a restart), with
+        `extra_options` (SUMO command-line options, e.g. outputs) after ours."""
         options = [
             "--net-file",
             str(net_file),
@@ -136,6 +142,7 @@ class SumoBridge:
             "--seed",
             str(int(seed)),
             *CO_SIMULATION_OPTIONS,
+            *extra_options,
         ]
         if self.gui:
             options += ["--start", "--quit-on-end"]
