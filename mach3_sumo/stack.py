@@ -77,9 +77,20 @@ class HierarchicalDriver:
         """Plan for `slots` with macro-actions u, (M, 2), or (M, K, 2) alternatives in order of preference
         (a scripted HLL's fallbacks; the learned HLL gives one). Returns the slots for which no alternative
         has a valid trajectory (WR); the caller ends them."""
+        return slots[self._plan_first_valid(slots, u, commit=True)[1]]
+
+    def first_valid(self, slots: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """The macro-action (M, 2) that `decide` would take for `slots` from alternatives u (M, K, 2): the
+        first with a valid trajectory (the first of all where none has one). Plans only; nothing changes."""
+        return self._plan_first_valid(slots, u, commit=False)[0]
+
+    def _plan_first_valid(self, slots: np.ndarray, u: np.ndarray, commit: bool) -> tuple[np.ndarray, np.ndarray]:
+        """(chosen macro-actions (M, 2), rows of `slots` without a valid trajectory); with `commit` the
+        plans become the slots' current plans."""
         sim = self.sim
         slots = np.asarray(slots, dtype=np.int64)
         u = u[:, None, :] if u.ndim == 2 else u
+        chosen = u[:, 0].copy()
         state = self.start_state(sim, slots)
         pending = np.arange(len(slots))
         for option in range(u.shape[1]):
@@ -91,13 +102,15 @@ class HierarchicalDriver:
             d_f, v_f = waypoint(choice, sim.d[rows], width, sim.vehicle.max_speed)
             v_f = np.minimum(v_f, self.speed_cap(rows))
             plan = self.planner.plan(sim.route[rows], type(state)(*(a[pending] for a in state)), d_f, v_f)
-            ok = rows[plan.valid]
-            self.plan[ok] = plan.trajectory[plan.valid]
-            self.plan_step[ok] = 0
-            self.macro_action[ok] = choice[plan.valid]
-            self.target[ok, 0], self.target[ok, 1] = d_f[plan.valid], v_f[plan.valid]
+            chosen[pending[plan.valid]] = choice[plan.valid]
+            if commit:
+                ok = rows[plan.valid]
+                self.plan[ok] = plan.trajectory[plan.valid]
+                self.plan_step[ok] = 0
+                self.macro_action[ok] = choice[plan.valid]
+                self.target[ok, 0], self.target[ok, 1] = d_f[plan.valid], v_f[plan.valid]
             pending = pending[~plan.valid]
-        return slots[pending]
+        return chosen, pending
 
     def speed_cap(self, slots: np.ndarray) -> np.ndarray:
         """Cap on the target speed of `slots` [m/s]: the path's speed limit where each AV is (lane limits,

@@ -97,3 +97,23 @@ def test_a_new_episode_plans_afresh():
         assert first == second  # same seed, same episode, whatever came before
     finally:
         env.close()
+
+
+def test_first_valid_names_the_alternative_decide_takes_and_changes_nothing():
+    """v_max from standstill is out of the planner's reach; 3 m/s (a scripted HLL's step) is not."""
+    env = Mach3ArrayEnv(Config(sim=SimConfig(net="intersection", agents=4, drain=False)))
+    try:
+        decision = env.reset(0)
+        slots = np.flatnonzero(decision.mask)
+        assert len(slots) and (env.sim.speed[slots] == 0).all()
+        step = 3.0 / env.sim.vehicle.max_speed
+        alternatives = np.array([[[0.5, 1.0], [0.5, step]]] * len(slots))
+        plans = env.driver.plan.copy()
+        chosen = env.driver.first_valid(slots, alternatives)
+        np.testing.assert_array_equal(env.driver.plan, plans)  # a dry run
+        np.testing.assert_allclose(chosen, alternatives[:, 1])
+        assert not len(env.driver.decide(slots, alternatives))
+        np.testing.assert_allclose(env.driver.macro_action[slots], chosen)
+        assert len(env.driver.decide(slots, alternatives[:, 0])) == len(slots)  # v_max alone: WR for all
+    finally:
+        env.close()

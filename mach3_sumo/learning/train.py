@@ -32,6 +32,7 @@ from ..env.arrays import TRAIN_SEED_START, Mach3ArrayEnv
 from ..evaluate import run_hll_episode, scatter
 from ..io import atomic_write_text
 from ..kpi import episode_kpis
+from ..policy.learned import with_fallbacks
 from ..policy.scripted import CruiseHLL, YieldHLL
 from ..results import check_out_dir
 from . import checkpoint
@@ -52,7 +53,7 @@ class _ActorHLL:
         self.learner = learner
 
     def macro_actions(self, observation, previous, world):
-        return self.learner.act(observation)
+        return with_fallbacks(self.learner.act(observation), world.speed[world.slots], world.vehicle.max_speed)
 
 
 def train(
@@ -89,6 +90,7 @@ def train(
     env = Mach3ArrayEnv(dataclasses.replace(config, sim=dataclasses.replace(config.sim, drain=False)))
     learner = Mach3Learner(config.learner, seed)
     guide = GUIDE_HLLS[config.learner.guide]() if config.learner.guide != "none" else None
+    max_speed = env.sim.vehicle.max_speed
     buffer = IntervalBuffer(config.learner.buffer_intervals, env.n_slots)
     rng = np.random.default_rng(seed)
     count = dict.fromkeys(COUNTERS, 0)
@@ -161,18 +163,20 @@ def train(
                 slots = np.flatnonzero(decision.mask)
                 u = np.zeros((env.n_slots, 2))
                 guide_action = None
-                if guide is not None:  # (M, K, 2): alternatives in order of preference, the first stored
+                if guide is not None:  # (M, K, 2): alternatives in order of preference; the one the planner
+                    # takes is stored (yield's stop, u_nu = 0, is out of reach at speed: it then slows by 3 m/s)
                     choice = guide.macro_actions(
                         decision.observation[slots], decision.previous_macro_action[slots], env.sim.view(slots)
                     )
-                    guide_action = scatter(choice[:, 0], env.n_slots, slots)
+                    guide_action = scatter(env.driver.first_valid(slots, choice), env.n_slots, slots)
                 if count["intervals"] < config.learner.warmup_intervals:
                     if guide is not None:
                         u = scatter(choice, env.n_slots, slots)
                     else:
                         u[slots] = rng.uniform(0.0, 1.0, (len(slots), 2))
                 else:
-                    u[slots] = learner.act(decision.observation[slots], config.learner.exploration_noise, rng)
+                    explored = learner.act(decision.observation[slots], config.learner.exploration_noise, rng)
+                    u = scatter(with_fallbacks(explored, env.sim.speed[slots], max_speed), env.n_slots, slots)
                 before = env.sim.step_count
                 interval, next_decision = env.step(u)
                 buffer.add(decision.observation, decision.state, interval, guide_action)

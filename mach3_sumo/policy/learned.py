@@ -10,6 +10,25 @@ import torch
 from ..config import ConfigError
 from ..learning.checkpoint import load
 from ..learning.networks import Actor
+from .scripted import SPEED_STEP
+
+
+def with_fallbacks(u: np.ndarray, speed: np.ndarray, max_speed: float) -> np.ndarray:
+    """A learned HLL's macro-actions (M, 2) with the alternatives the planner tries where one has no valid
+    trajectory, (M, 4, 2): u itself; its target speed brought within SPEED_STEP [m/s] of the AV's speed
+    `speed` (M,) [m/s]; the same keeping the lane (u_lambda 0.5); the lane kept at the present speed.
+
+    Why: the lattice plans to the target speed itself (FRENETIX samples a band of end speeds around it), so
+    a target more than about 3 m/s from the present speed has no trajectory (v_max from standstill never
+    has); without fallbacks 41 % of a cloned actor's AVs ended WR on the intersection. The scripted HLLs
+    give fallbacks too. The macro-action that was planned is the one stored for learning."""
+    u = np.asarray(u, dtype=np.float64)
+    low = np.clip((speed - SPEED_STEP) / max_speed, 0.0, 1.0)
+    high = np.clip((speed + SPEED_STEP) / max_speed, 0.0, 1.0)
+    near = np.column_stack([u[:, 0], np.clip(u[:, 1], low, high)])
+    keep_lane = np.column_stack([np.full(len(u), 0.5), near[:, 1]])
+    hold = np.column_stack([np.full(len(u), 0.5), np.clip(speed / max_speed, 0.0, 1.0)])
+    return np.stack([u, near, keep_lane, hold], axis=1)
 
 
 class LearnedHLL:
@@ -33,6 +52,7 @@ class LearnedHLL:
 
     @torch.no_grad()
     def macro_actions(self, observation: np.ndarray, previous: np.ndarray, world) -> np.ndarray:
-        """(M, 2) macro-actions in [0, 1]^2 for the M deciding AVs."""
+        """(M, 4, 2) macro-actions in [0, 1]^2 for the M deciding AVs: the actor's, then its fallbacks
+        (`with_fallbacks`)."""
         u = self.actor(torch.as_tensor(np.asarray(observation, dtype=np.float32))).numpy()
-        return u.astype(np.float64)
+        return with_fallbacks(u, world.speed[world.slots], world.vehicle.max_speed)

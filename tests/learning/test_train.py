@@ -155,7 +155,7 @@ def test_a_guided_warm_up_drives_with_the_guide_and_stores_its_macro_actions(tmp
     warmup = mask[:20]
     assert warmup.any() and (guide[:20][warmup][:, 0] == 0.5).all()  # yield keeps the lane
     same = np.isclose(action[:20][warmup], guide[:20][warmup]).all(-1)
-    assert same.mean() > 0.9
+    assert same.all()  # the stored choice is the alternative the planner took
     later = mask[20:]
     assert later.any() and (guide[20:][later][:, 0] == 0.5).all()
     assert not np.isclose(action[20:][later], guide[20:][later]).all()  # the actor drives after the warm-up
