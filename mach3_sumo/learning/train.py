@@ -37,6 +37,7 @@ from ..policy.scripted import CruiseHLL, YieldHLL
 from ..results import check_out_dir
 from . import checkpoint
 from .buffer import IntervalBuffer
+from .curves import plot_training
 from .td3 import Mach3Learner
 
 GUIDE_HLLS = {"yield": YieldHLL, "cruise": CruiseHLL}
@@ -124,6 +125,7 @@ def train(
         if log_file.exists():
             rows = [r for r in pd.read_csv(log_file).to_dict("records") if r["steps"] <= count["steps"]]
     description = checkpoint.describe(config, env.sim.network)
+    title = f"{config.learner.method} on {env.sim.network.name}: evaluation on seeds 0-{eval_episodes - 1}"
     # TensorBoard: a resume drops the events past the checkpoint, as it drops those rows of train.csv
     writer = SummaryWriter(str(out / "tensorboard"), purge_step=count["steps"] + 1 if resume else None)
     recent: list[str] = list(count.pop("recent", []))
@@ -147,6 +149,8 @@ def train(
         count["recent"] = list(recent)
         buffer.save(replay, tag=count["intervals"])
         atomic_write_text(log_file, pd.DataFrame(rows).to_csv(index=False))
+        if rows:
+            plot_training(pd.DataFrame(rows), out / "curve.png", title)
         state = {
             "seed": seed,
             "counters": dict(count),

@@ -55,6 +55,7 @@ def test_train_resume_and_evaluate(tmp_path):
     assert whole["method"] == "mach3" and whole["network"] == "intersection" and whole["observation_layout"]
     log = pd.read_csv(tmp_path / "whole" / "train.csv")
     assert {"steps", "intervals", "transitions", "updates", "recent_SR", "recent_CR"} <= set(log.columns)
+    assert (tmp_path / "whole" / "curve.png").read_bytes()[:4] == b"\x89PNG"
     # the same rows as TensorBoard scalars, the resumed run's too
     for run in ("whole", "parts"):
         events = EventAccumulator(str(tmp_path / run / "tensorboard"))
