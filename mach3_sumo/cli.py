@@ -53,6 +53,16 @@ def _rate(text: str) -> float:
     return value
 
 
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not 0 < value < float("inf"):
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, not {text}")
+    return value
+
+
 def _add_scenario_options(parser: argparse.ArgumentParser, several_nets: bool = False) -> None:
     if several_nets:
         parser.add_argument(
@@ -158,6 +168,23 @@ def build_parser() -> argparse.ArgumentParser:
         "--resume",
         action="store_true",
         help="continue the run in --out after its last finished episode (same tables as an uninterrupted run)",
+    )
+
+    render = commands.add_parser(
+        "render", help="draw one episode top-down (headless): a GIF, an MP4 or a folder of PNG frames"
+    )
+    _add_scenario_options(render)
+    render.add_argument("--policy", help=f"one of {', '.join(names())} [default: {DEFAULT_POLICY}]")
+    render.add_argument("--checkpoint", type=Path, help="weights of a learned policy (a file written by train)")
+    render.add_argument("--seed", type=_int, default=0, help="the episode's seed, as evaluate's [default: 0]")
+    render.add_argument(
+        "--every", type=_positive_int, default=4, help="primitive steps per frame (an HLL decides every 4) [default: 4]"
+    )
+    render.add_argument(
+        "--fps", type=_positive_float, default=10.0, help="frames per second of a GIF or MP4 [default: 10]"
+    )
+    render.add_argument(
+        "--out", type=Path, default=Path("results/episode.gif"), help="NAME.gif, NAME.mp4, or a folder for PNG frames"
     )
 
     sweep = commands.add_parser(
@@ -405,6 +432,21 @@ def _write_tables(out: Path, table, markdown_text: str, latex_text: str) -> None
     atomic_write_text(out / "table.tex", latex_text)
 
 
+def cmd_render(args: argparse.Namespace) -> int:
+    from .policy.registry import make_policy
+    from .render import draw, output_kind, record
+
+    output_kind(args.out)  # an MP4 without ffmpeg is refused before the episode runs
+    name = args.policy or DEFAULT_POLICY
+    config = _config(args)
+    policy = make_policy(name, args.checkpoint or _shipped(name, config.sim.net))
+    frames, outcomes, network = record(config, policy, args.seed, args.every)
+    title = f"{name} on {network.name}, seed {args.seed}: AVs coloured by their outcome"
+    count = draw(frames, outcomes, network, args.out, title, args.fps)
+    print(f"wrote {args.out} ({count} frames, one every {args.every} steps of {config.sim.step_length} s)")
+    return 0
+
+
 def cmd_sweep(args: argparse.Namespace) -> int:
     from .policy.registry import make_policy
     from .sweep import parse_agents, sweep
@@ -531,6 +573,7 @@ def _run(argv: list[str] | None) -> int:
     handlers = {
         "evaluate": cmd_evaluate,
         "sweep": cmd_sweep,
+        "render": cmd_render,
         "train": cmd_train,
         "net": cmd_net,
         "bench": cmd_bench,
