@@ -63,6 +63,32 @@ def _positive_float(text: str) -> float:
     return value
 
 
+def _demand(text: str) -> tuple[float, ...]:
+    """`600` (veh/h on every approach) or `2400:0.4,0.2,0.2,0.2` (veh/h in all, shared out over the
+    approaches in id order) -> rates per approach."""
+    total, _, shares = text.partition(":")
+    rate = _rate(total)
+    if not shares:
+        return (rate,)
+    try:
+        parts = [float(x) for x in shares.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"shares must be numbers separated by commas, not {shares!r}") from None
+    if not all(0 <= x < float("inf") for x in parts) or sum(parts) <= 0:
+        raise argparse.ArgumentTypeError(f"shares must be >= 0 with a positive sum, not {shares!r}")
+    return tuple(rate * x / sum(parts) for x in parts)
+
+
+def _share(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not 0 <= value <= 1:
+        raise argparse.ArgumentTypeError(f"must lie in [0, 1], not {text}")
+    return value
+
+
 def _add_scenario_options(parser: argparse.ArgumentParser, several_nets: bool = False) -> None:
     if several_nets:
         parser.add_argument(
@@ -92,6 +118,16 @@ def _add_scenario_options(parser: argparse.ArgumentParser, several_nets: bool = 
     parser.add_argument(
         "--background", type=_rate, metavar="VEH_PER_HOUR", help="SUMO-driven background traffic per entry [default: 0]"
     )
+    parser.add_argument(
+        "--demand",
+        type=_demand,
+        metavar="VEH_PER_HOUR[:SHARES]",
+        help="arrivals instead of a constant AV count: veh/h on every approach, or in all with per-approach "
+        "shares (e.g. 2400:0.4,0.2,0.2,0.2, approaches in entry-edge id order), AVs and SUMO's drivers together",
+    )
+    parser.add_argument(
+        "--av-share", type=_share, dest="av_share", help="share of --demand that are AVs, the rest SUMO's [default: 1]"
+    )
     parser.add_argument("--backend", choices=("libsumo", "traci"), help="SUMO API [default: libsumo]")
     parser.add_argument("--gui", action="store_true", default=None, help="show sumo-gui (TraCI; needs a display)")
     parser.add_argument(
@@ -105,7 +141,8 @@ def _config(args: argparse.Namespace):
     from .config import Config, load_config
 
     overrides = {
-        k: getattr(args, k) for k in ("net", "agents", "horizon", "av_max_steps", "background", "backend", "gui")
+        k: getattr(args, k, None)
+        for k in ("net", "agents", "horizon", "av_max_steps", "background", "demand", "av_share", "backend", "gui")
     }
     if args.config is not None:
         return load_config(args.config, **overrides)

@@ -266,6 +266,14 @@ class SimConfig:
     """Primitive step [s]."""
     background: float = 0.0
     """SUMO-driven background traffic per entry [veh/h]; 0 as in the paper."""
+    demand: tuple[float, ...] = ()
+    """Traffic demand as traffic engineers give it: vehicles per hour arriving on each approach (the
+    network's entry edges in id order), AVs and SUMO's drivers together; one value for every approach or
+    one per approach. AVs arrive as a seeded Poisson stream of `av_share` of it (entering at the decision
+    steps, when SUMO has room), the rest are SUMO flows; AVs are not re-inserted. Empty (default): the
+    paper's protocol, a constant number of AVs re-inserted as they end."""
+    av_share: float = 1.0
+    """Share of `demand` that are AVs, in [0, 1]."""
     success_distance: float = 5.0
     """An AV succeeds when its rear axle is this close to the end of its route [m]."""
     offroad_tolerance: float = 0.1
@@ -303,6 +311,19 @@ class SimConfig:
                     f"background = {self.background} must be >= 0 veh/h",
                 ),
                 (self.av_max_steps >= 1, f"av_max_steps = {self.av_max_steps} must be at least 1 step"),
+                (
+                    _finite(*self.demand) and all(rate >= 0 for rate in self.demand),
+                    f"demand = {list(self.demand)} must be finite rates >= 0 veh/h",
+                ),
+                (
+                    _finite(self.av_share) and 0 <= self.av_share <= 1,
+                    f"av_share = {self.av_share} must lie in [0, 1]",
+                ),
+                (self.av_share == 1.0 or bool(self.demand), "av_share needs a demand (--demand)"),
+                (
+                    not (self.demand and self.background > 0),
+                    "background and demand: give one (with demand, SUMO's drivers are 1 - av_share of it)",
+                ),
                 (
                     self.max_episode_steps is None or self.max_episode_steps >= self.horizon,
                     f"max_episode_steps = {self.max_episode_steps} must be at least the horizon ({self.horizon})",
@@ -543,6 +564,8 @@ def _from_dict(cls, values: dict[str, Any], where: str):
             value = _from_dict(VehicleConfig, value, f"{where}.vehicle")
         elif not _type_ok(value, known[key].type):
             raise ConfigError(f"{where}: {key} = {value!r} is not of type {known[key].type}")
+        elif isinstance(value, list):
+            value = tuple(float(v) for v in value)
         kwargs[key] = value
     return cls(**kwargs)
 
@@ -551,6 +574,10 @@ def _type_ok(value: Any, annotation: str) -> bool:
     """Check a TOML value against a field annotation written as a string (postponed annotations)."""
     if isinstance(value, bool):
         return "bool" in annotation
+    if annotation.startswith("tuple[float"):
+        return isinstance(value, list | tuple) and all(
+            isinstance(v, int | float) and not isinstance(v, bool) for v in value
+        )
     accepted = {"int": (int,), "float": (int, float), "str": (str,)}
     kinds = [k for k in accepted if k in annotation.replace("None", "").split(" | ")]
     if value is None:

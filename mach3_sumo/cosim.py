@@ -23,6 +23,7 @@ Only `sim.bridge` talks to SUMO.
 
 from __future__ import annotations
 
+import collections
 import tempfile
 from pathlib import Path
 
@@ -35,7 +36,7 @@ from .geometry.collision import _sweep, corner, struck_from_behind
 from .kpi import VehicleRecord
 from .sim.bridge import SumoBridge
 from .sim.network import ROAD_BORDER, ROAD_INSIDE, Network, resolve_net, road_kind
-from .sim.traffic import AV_TYPE, Demand, Placement, route_files
+from .sim.traffic import AV_TYPE, Demand, Placement, approach_rates, route_files
 from .vehicle import advance, from_sumo_angle, offset_along, wrap_angle
 
 PARK_XY = (1e6, 1e6)
@@ -68,14 +69,27 @@ class CoSimulation:
         self.vehicle = config.vehicle
         self.demand = Demand(self.network, config.spawn_start, config.spawn_gap, config.vehicle.length)
         capacity = self.demand.capacity
-        if config.agents is not None and config.agents > capacity:
+        if config.agents is not None and config.agents > capacity and not config.demand:
             raise ConfigError(
                 f"agents = {config.agents} (--agents, or agents in [sim]): the entry lanes of {self.network.name} "
                 f"hold at most {capacity} AVs"
             )
-        self.n_agents = config.agents or min(self.network.default_agents, capacity)
+        self.av_rates: dict[str, float] = {}
+        """With a `demand`: AVs per hour arriving on each entry edge (else empty: the paper's protocol)."""
+        background: float | dict[str, float] = config.background
+        if config.demand:
+            try:
+                rates = approach_rates(self.network, config.demand)
+            except ValueError as error:
+                raise ConfigError(str(error)) from None
+            self.av_rates = {entry: config.av_share * rate for entry, rate in rates.items()}
+            background = {entry: (1.0 - config.av_share) * rate for entry, rate in rates.items()}
+            # AVs come as they arrive: the slots only bound how many drive (or wait to enter) at once
+            self.n_agents = config.agents or capacity
+        else:
+            self.n_agents = config.agents or min(self.network.default_agents, capacity)
         self._workdir = tempfile.TemporaryDirectory(prefix="mach3-sumo-")
-        self.route_files = route_files(self.network, self.vehicle, config.background, Path(self._workdir.name))
+        self.route_files = route_files(self.network, self.vehicle, background, Path(self._workdir.name))
         self.bridge = bridge or SumoBridge(config.backend, config.gui)
         n = self.n_agents
         self.active = np.zeros(n, dtype=bool)
@@ -126,6 +140,8 @@ class CoSimulation:
         self._finished: list[VehicleRecord] = []
         self._slot_of: dict[str, int] = {}
         self._pending_route: dict[str, int] = {}
+        self._arrivals: collections.deque[tuple[int, Placement]] = collections.deque()
+        """With a demand: AVs that have not arrived yet, or found no free slot, (arrival step, placement)."""
         self._waiting: dict[str, Placement] = {}
         """AVs queued for a slot and not yet inserted by SUMO, with where they enter."""
         self._offered: list[str] = []
@@ -155,8 +171,14 @@ class CoSimulation:
         self._pending_route.clear()
         self._waiting.clear()
         self._finished, self._finished_slots, self.finished_slots = [], {}, {}
-        for placement in self.demand.reset_placements(self.n_agents, self._rng):
-            self._queue(placement)
+        self._arrivals.clear()
+        if self.av_rates:
+            duration = self.config.horizon * self.config.step_length
+            self._arrivals.extend(self.demand.arrivals(self.av_rates, duration, self.config.step_length, self._rng))
+            self._admit(0)
+        else:
+            for placement in self.demand.reset_placements(self.n_agents, self._rng):
+                self._queue(placement)
         self._offer()
         self.bridge.step()
         self._sync_with_sumo()
@@ -188,7 +210,7 @@ class CoSimulation:
             return True
         if self.step_count < config.horizon:
             return False
-        return not self.drain or not (self.active.any() or self._waiting)
+        return not self.drain or not (self.active.any() or self._waiting or self._arrivals)
 
     @property
     def draining(self) -> bool:
@@ -205,6 +227,7 @@ class CoSimulation:
         if not self.sumo_driven and moved.any():
             self._drive(moved, steer, accel)
         if self._entry_at(self.step_count + 1):
+            self._admit(self.step_count + 1)
             self._offer()
         self.bridge.step()
         self.step_count += 1
@@ -212,7 +235,7 @@ class CoSimulation:
         if self._offered:
             self._withdraw()
         self._check()
-        if self._waiting and not self._entry_at(self._next_decision_step()):
+        if (self._waiting or self._arrivals) and not self._entry_at(self._next_decision_step()):
             self._drop_waiting()
         if self.step_count >= self.config.horizon and self.active.any() and self.done:
             cut = not self.drain and self.step_count < self.config.episode_cap
@@ -441,7 +464,7 @@ class CoSimulation:
             self.bridge.remove_vehicle(vid)
         del self._slot_of[vid]
         self.vehicle_id[k] = ""
-        if self._entry_at(self._next_decision_step()):
+        if not self.av_rates and self._entry_at(self._next_decision_step()):
             self._queue(self.demand.reinsertion(self._rng), slot=k)
 
     def _end_all(self, outcome: str) -> None:
@@ -505,8 +528,17 @@ class CoSimulation:
                 self.bridge.remove_vehicle(vid)
         self._offered = []
 
+    def _admit(self, step: int) -> None:
+        """Queue the AVs of the demand that have arrived by episode step `step`, as far as slots are free
+        (the others wait, in arrival order, for a slot)."""
+        free = int(np.count_nonzero(self.vehicle_id == ""))
+        while self._arrivals and self._arrivals[0][0] <= step and free:
+            self._queue(self._arrivals.popleft()[1])
+            free -= 1
+
     def _drop_waiting(self) -> None:
         """Past the last entry step: the AVs still waiting never enter (and are never counted)."""
+        self._arrivals.clear()
         for vid in self._waiting:
             k = self._slot_of.pop(vid)
             self.vehicle_id[k] = ""

@@ -336,10 +336,12 @@ def evaluate(
         runner.close()
         raise
     label = f"{policy.name} on {sim.network.name}"
-    title = (
-        f"{policy.name} on {sim.network.name}, {sim.n_agents} AVs: {episodes} episodes, "
-        f"seeds {seed}-{seed + episodes - 1}"
-    )
+    if config.sim.demand:
+        rates = "/".join(f"{rate:g}" for rate in config.sim.demand)
+        traffic = f"demand {rates} veh/h per approach, {100 * config.sim.av_share:g} % AVs"
+    else:
+        traffic = f"{sim.n_agents} AVs"
+    title = f"{policy.name} on {sim.network.name}, {traffic}: {episodes} episodes, seeds {seed}-{seed + episodes - 1}"
     if progress and not kernels_compiled():
         print("compiling kernels (once, about a minute)", file=sys.stderr, flush=True)
     if writer.finished > episodes:

@@ -39,8 +39,28 @@ def av_routes_xml(network: Network, vehicle: VehicleConfig) -> str:
     return "\n".join(lines) + "\n"
 
 
-def background_xml(network: Network, veh_per_hour: float) -> str:
-    """SUMO flows of background cars: `veh_per_hour` per entry, split evenly over its exits."""
+def approaches(network: Network) -> list[str]:
+    """The network's approaches: the entry edges of its routes, in id order (the order of `demand`)."""
+    return sorted({route.entry for route in network.routes})
+
+
+def approach_rates(network: Network, demand: tuple[float, ...]) -> dict[str, float]:
+    """{entry edge: veh/h} from one rate for every approach or one per approach; ValueError naming the
+    approaches when the count does not fit."""
+    entries = approaches(network)
+    if len(demand) == 1:
+        return dict.fromkeys(entries, float(demand[0]))
+    if len(demand) != len(entries):
+        raise ValueError(
+            f"demand: {len(demand)} rates for the {len(entries)} approaches of {network.name} "
+            f"({', '.join(entries)}): give one rate, or one per approach in that order"
+        )
+    return {entry: float(rate) for entry, rate in zip(entries, demand, strict=True)}
+
+
+def background_xml(network: Network, veh_per_hour: float | dict[str, float]) -> str:
+    """SUMO flows of background cars: `veh_per_hour` per entry (or {entry: veh/h}), split evenly over its
+    exits."""
     lines = [
         '<?xml version="1.0" encoding="UTF-8"?>',
         "<routes>",
@@ -50,7 +70,10 @@ def background_xml(network: Network, veh_per_hour: float) -> str:
     for route in network.routes:
         per_entry.setdefault(route.entry, []).append(route)
     for entry, routes in per_entry.items():
-        rate = veh_per_hour / len(routes)
+        total = veh_per_hour.get(entry, 0.0) if isinstance(veh_per_hour, dict) else veh_per_hour
+        if total <= 0:
+            continue
+        rate = total / len(routes)
         for route in routes:
             lines.append(
                 f'    <flow id={quoteattr("bg_" + route.id)} type="{BACKGROUND_TYPE}" route={quoteattr(route.id)} '
@@ -61,9 +84,12 @@ def background_xml(network: Network, veh_per_hour: float) -> str:
     return "\n".join(lines) + "\n"
 
 
-def route_files(network: Network, vehicle: VehicleConfig, background: float, workdir: Path) -> list[Path]:
+def route_files(
+    network: Network, vehicle: VehicleConfig, background: float | dict[str, float], workdir: Path
+) -> list[Path]:
     """Route files for one run: the shipped AV demand of a bundled network when it is current, else one
-    written to `workdir`; plus background flows when `background` > 0 [veh/h per entry]."""
+    written to `workdir`; plus background flows where `background` > 0 [veh/h per entry, or {entry:
+    veh/h}]."""
     demand = av_routes_xml(network, vehicle)
     shipped = data_dir("routes") / f"{network.name}.rou.xml"
     if (
@@ -75,7 +101,7 @@ def route_files(network: Network, vehicle: VehicleConfig, background: float, wor
     else:
         files = [workdir / f"{network.name}.rou.xml"]
         atomic_write_text(files[0], demand)
-    if background > 0:
+    if (max(background.values(), default=0.0) if isinstance(background, dict) else background) > 0:
         files.append(workdir / f"{network.name}.background.rou.xml")
         atomic_write_text(files[-1], background_xml(network, background))
     return files
@@ -129,6 +155,28 @@ class Demand:
         ]
         placements += [self.reinsertion(rng) for _ in range(count - len(placements))]
         return placements
+
+    def arrivals(
+        self, av_rates: dict[str, float], duration: float, step_length: float, rng: np.random.Generator
+    ) -> list[tuple[int, Placement]]:
+        """AV arrivals of a demand: on each entry a Poisson stream of `av_rates[entry]` [veh/h] over
+        `duration` [s], each AV on a uniformly drawn route of its entry, queued at the start of the entry
+        lane. Returns (primitive step of arrival, placement), in time order (entries in id order on ties)."""
+        by_entry: dict[str, list[int]] = {}
+        for i, route in enumerate(self.network.routes):
+            by_entry.setdefault(route.entry, []).append(i)
+        timetable = []
+        for entry in sorted(by_entry):
+            rate = av_rates.get(entry, 0.0) / 3600.0  # [1/s]
+            if rate <= 0:
+                continue
+            count = rng.poisson(rate * duration)
+            for time in np.sort(rng.uniform(0.0, duration, count)):  # a Poisson process, given its count
+                route = int(rng.choice(by_entry[entry]))
+                step = int(np.ceil(time / step_length))
+                timetable.append((step, Placement(route, self.network.routes[route].entry_lane, "base", "desired")))
+        timetable.sort(key=lambda item: item[0])  # stable: entry order kept within a step
+        return timetable
 
     def reinsertion(self, rng: np.random.Generator) -> Placement:
         """A new AV on a uniformly drawn route, queued at the start of its entry lane."""

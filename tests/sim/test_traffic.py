@@ -1,0 +1,81 @@
+"""Demand as traffic engineers give it: rates per approach, a seeded Poisson stream of AVs, the rest SUMO's
+flows; entering on the decision clock; no re-insertion."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from mach3_sumo.sim.network import Network, resolve_net
+from mach3_sumo.sim.traffic import Demand, approach_rates, approaches, background_xml
+
+
+@pytest.fixture(scope="module")
+def intersection():
+    return Network(resolve_net("intersection"))
+
+
+def test_rates_per_approach(intersection):
+    assert approaches(intersection) == ["E_in", "N_in", "S_in", "W_in"]
+    assert approach_rates(intersection, (600.0,)) == dict.fromkeys(["E_in", "N_in", "S_in", "W_in"], 600.0)
+    assert approach_rates(intersection, (1.0, 2.0, 3.0, 4.0))["S_in"] == 3.0
+    with pytest.raises(ValueError, match="3 rates for the 4 approaches of intersection"):
+        approach_rates(intersection, (1.0, 2.0, 3.0))
+    flows = ET.fromstring(background_xml(intersection, {"E_in": 900.0, "N_in": 0.0}))
+    rates = {f.get("route"): float(f.get("vehsPerHour")) for f in flows.iter("flow")}
+    assert set(rates) == {r.id for r in intersection.routes if r.entry == "E_in"}  # none from a 0 approach
+    assert sum(rates.values()) == pytest.approx(900.0)  # split evenly over the exits
+
+
+def test_av_arrivals_are_a_poisson_stream_of_the_rate(intersection):
+    """600 veh/h for 10 h: 6000 expected, Poisson standard deviation 77; none from an approach at 0."""
+    demand = Demand(intersection, 10.0, 12.0)
+    timetable = demand.arrivals({"E_in": 600.0, "W_in": 0.0}, 36_000.0, 0.1, np.random.default_rng(0))
+    steps = [step for step, _ in timetable]
+    assert steps == sorted(steps) and 0 <= steps[0] and steps[-1] <= 360_000
+    assert abs(len(timetable) - 6000) < 4 * 77.5
+    entries = {intersection.routes[p.route].entry for _, p in timetable}
+    assert entries == {"E_in"}
+    gaps = np.diff(steps) * 0.1
+    assert np.mean(gaps) == pytest.approx(6.0, rel=0.05)  # exponential gaps of mean 3600 / 600 s
+    assert np.std(gaps) == pytest.approx(6.0, rel=0.1)
+    same = demand.arrivals({"E_in": 600.0}, 600.0, 0.1, np.random.default_rng(3))
+    assert same == demand.arrivals({"E_in": 600.0}, 600.0, 0.1, np.random.default_rng(3))  # seeded
+
+
+def cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "mach3_sumo.cli", *args], capture_output=True, text=True)
+
+
+def test_a_demand_run_mixes_avs_and_sumo_drivers_on_the_given_approaches(tmp_path):
+    result = cli(
+        "evaluate", "--net", "intersection", "--demand", "2400:1,1,0,0", "--av-share", "0.5", "--horizon", "400",
+        "--episodes", "1", "--quiet", "--out", str(tmp_path / "r"), "--sumo-output", str(tmp_path / "s"),
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    assert "demand 1200/1200/0/0 veh/h per approach, 50 % AVs" in result.stdout
+    vehicles = pd.read_csv(tmp_path / "r" / "vehicles.csv")
+    assert len(vehicles) > 5 and vehicles["vehicle_id"].is_unique
+    assert (vehicles["entry_step"] % 4 == 0).all() and (vehicles["entry_step"] < 400).all()  # the decision clock
+    assert set(vehicles["route"].str.split("_").str[1]) <= {"E", "N"}  # only the two approaches with demand
+    trips = ET.parse(tmp_path / "s" / "seed0.tripinfo.xml").getroot().findall("tripinfo")
+    humans = [t for t in trips if t.get("vType") != "av"]
+    assert humans and {t.get("departLane").split("_")[0] for t in humans} <= {"E", "N"}
+
+
+def test_bad_demand_options_are_one_line_errors(tmp_path):
+    for args, message in (
+        (["--av-share", "0.5"], "av_share needs a demand"),
+        (["--demand", "600", "--background", "300"], "background and demand"),
+        (["--demand", "600:1,2"], "2 rates for the 4 approaches of intersection"),
+        (["--demand", "600:a,b"], "--demand"),
+        (["--demand", "600", "--av-share", "1.5"], "--av-share"),
+    ):
+        result = cli("evaluate", "--net", "intersection", "--episodes", "1", "--out", str(tmp_path / "x"), *args)
+        assert result.returncode == 2 and message in result.stderr, (args, result.stderr)
+        assert len(result.stderr.strip().splitlines()) == 1
