@@ -207,6 +207,42 @@ def build_parser() -> argparse.ArgumentParser:
         help="continue the run in --out after its last finished episode (same tables as an uninterrupted run)",
     )
 
+    compare = commands.add_parser(
+        "compare",
+        help="junction layouts side by side under the same demand: KPIs, delay and LOS per approach, queues, "
+        "SSM conflicts, SUMO drivers' trips -> CSV, Markdown, PNG",
+    )
+    compare.add_argument(
+        "--net", nargs="+", action="extend", required=True, help="the layouts: .net.xml paths or bundled names"
+    )
+    compare.add_argument(
+        "--policy", nargs="+", action="extend", help=f"one or more policies [default: {DEFAULT_POLICY}]"
+    )
+    compare.add_argument("--checkpoint", type=Path, help="weights of the one learned policy given")
+    compare.add_argument(
+        "--demand",
+        type=_demand,
+        default=(600.0,),
+        metavar="VEH_PER_HOUR[:SHARES]",
+        help="veh/h on every approach, or in all with per-approach shares (approaches in entry-edge id order), "
+        "AVs and SUMO's drivers together [default: 600]",
+    )
+    compare.add_argument(
+        "--av-share", type=_share, default=0.5, dest="av_share", help="share of the demand that are AVs [default: 0.5]"
+    )
+    compare.add_argument(
+        "--horizon", type=_positive_int, default=3000, help="arrivals for this many 0.1 s steps, then drain [3000]"
+    )
+    compare.add_argument("--episodes", type=_positive_int, default=3, help="episodes (seeds) per layout [default: 3]")
+    compare.add_argument("--seed", type=_int, default=0, help="seed of the first episode [default: 0]")
+    compare.add_argument("--workers", type=_positive_int, default=1, help="processes, one SUMO each [default: 1]")
+    compare.add_argument("--config", type=Path, help="TOML file with [sim], [planner], [tracker], [reward] tables")
+    compare.add_argument("--out", type=Path, default=Path("results/compare"), help="folder for everything")
+    compare.add_argument("--quiet", action="store_true", help="no progress bar")
+    again_compare = compare.add_mutually_exclusive_group()
+    again_compare.add_argument("--overwrite", action="store_true", help="replace the results already in --out")
+    again_compare.add_argument("--resume", action="store_true", help="continue an interrupted comparison in --out")
+
     render = commands.add_parser(
         "render", help="draw one episode top-down (headless): a GIF, an MP4 or a folder of PNG frames"
     )
@@ -469,6 +505,86 @@ def _write_tables(out: Path, table, markdown_text: str, latex_text: str) -> None
     atomic_write_text(out / "table.tex", latex_text)
 
 
+def cmd_compare(args: argparse.Namespace) -> int:
+    import pandas as pd
+
+    from .compare import compare_markdown, comparison_plot, conflict_map, layout_report
+    from .config import ConfigError
+    from .evaluate import evaluate
+    from .io import atomic_write_text
+    from .policy.registry import make_policy
+    from .results import holds_results
+    from .sim.network import Network, network_name, resolve_net
+    from .sim.traffic import AV_TYPE
+
+    _check_seeds(args.seed, args.episodes)
+    names = tuple(dict.fromkeys(args.policy or [DEFAULT_POLICY]))
+    checkpoints = _checkpoint_owner(names, args.checkpoint)
+    args.agents = args.av_max_steps = args.background = args.backend = args.gui = None
+    net_names = [network_name(resolve_net(net)) for net in args.net]
+    if len(set(net_names)) != len(net_names):
+        raise ConfigError("--net: two layouts of the same file name; give each its own name")
+    mode = "resume" if args.resume else "overwrite" if args.overwrite else "new"
+    if mode == "new" and holds_results(args.out):
+        raise ConfigError(f"--out {args.out}: holds results already (give --overwrite or --resume)")
+    plans = []
+    nets = args.net
+    for net, name in zip(nets, net_names, strict=True):
+        args.net = net
+        config = _config(args)
+        for policy_name in names:
+            folder = args.out / name / policy_name
+            sim = dataclasses.replace(
+                config.sim,
+                sumo_output=str(_output_folder(folder / "sumo")),
+                sumo_outputs=("tripinfo", "queue", "ssm"),
+            )
+            checkpoint = checkpoints.get(policy_name) or _shipped(policy_name, net)
+            policy = make_policy(policy_name, checkpoint)
+            plans.append((name, policy_name, dataclasses.replace(config, sim=sim).validate(), policy, checkpoint))
+    rows, approach_tables = [], []
+    for name, policy_name, config, policy, checkpoint in plans:
+        folder = args.out / name / policy_name
+        summary = evaluate(
+            config,
+            policy,
+            args.episodes,
+            args.seed,
+            folder,
+            progress=not args.quiet,
+            mode=mode,
+            policy_file=str(Path(checkpoint).resolve()) if checkpoint is not None else None,
+            workers=args.workers,
+        )
+        network = Network(resolve_net(config.sim.net))
+        measures, approaches, events = layout_report(
+            folder, Path(config.sim.sumo_output), network, AV_TYPE, config.sim.vehicle.max_speed, config.sim.step_length
+        )
+        kpis = dict(zip(summary["kpi"], summary["avg"], strict=True))
+        rows.append({"network": name, "policy": policy_name, **kpis, **measures})
+        approach_tables.append(approaches.assign(network=name, policy=policy_name))
+        conflict_map(events, network, args.out / f"conflicts-{name}-{policy_name}.png", f"{policy_name} on {name}: "
+                     f"where AVs collided and SUMO's SSM device saw conflicts ({args.episodes} episodes)")  # fmt: skip
+    table = pd.DataFrame(rows)
+    per_approach = pd.concat(approach_tables, ignore_index=True)[
+        ["network", "policy", "approach", "vehicles", "throughput_veh_h", "control_delay_s", "LOS", "queue_p95_m"]
+    ]
+    atomic_write_text(args.out / "compare.csv", table.to_csv(index=False))
+    atomic_write_text(args.out / "approaches.csv", per_approach.to_csv(index=False))
+    rates = "/".join(f"{r:g}" for r in args.demand)
+    text = compare_markdown(
+        table,
+        per_approach,
+        f"Demand {rates} veh/h per approach, {100 * args.av_share:g} % AVs, arrivals for {args.horizon / 10:g} s, "
+        f"{args.episodes} episodes (seeds {args.seed}-{args.seed + args.episodes - 1}).",
+    )
+    atomic_write_text(args.out / "compare.md", text)
+    comparison_plot(table, args.out / "compare.png")
+    print(text)
+    print(f"wrote {args.out}/compare.csv, approaches.csv, compare.md, compare.png, conflicts-*.png")
+    return 0
+
+
 def cmd_render(args: argparse.Namespace) -> int:
     from .policy.registry import make_policy
     from .render import draw, output_kind, record
@@ -611,6 +727,7 @@ def _run(argv: list[str] | None) -> int:
         "evaluate": cmd_evaluate,
         "sweep": cmd_sweep,
         "render": cmd_render,
+        "compare": cmd_compare,
         "train": cmd_train,
         "net": cmd_net,
         "bench": cmd_bench,

@@ -292,6 +292,10 @@ class SimConfig:
     AVs included) and `seed<K>.tripinfo.xml` (trip statistics, AVs included: an AV arrives when we end
     it; one that ends in the episode's last step, and every vehicle still driving then, is written as an
     unfinished trip, arrival -1). None writes nothing."""
+    sumo_outputs: tuple[str, ...] = ("fcd", "tripinfo")
+    """Which of SUMO's outputs `sumo_output` gets: `fcd`, `tripinfo`, `queue` (`seed<K>.queue.xml`: queues
+    per approach edge every 60 s with their 95th percentile) and `ssm` (`seed<K>.ssm.xml`: SUMO's
+    surrogate-safety device on every vehicle, conflicts with TTC < 1.5 s, DRAC > 3 m/s^2 or PET < 1.5 s)."""
     vehicle: VehicleConfig = field(default_factory=VehicleConfig)
     """The AV model."""
 
@@ -320,6 +324,10 @@ class SimConfig:
                     f"av_share = {self.av_share} must lie in [0, 1]",
                 ),
                 (self.av_share == 1.0 or bool(self.demand), "av_share needs a demand (--demand)"),
+                (
+                    set(self.sumo_outputs) <= set(SUMO_OUTPUTS),
+                    f"sumo_outputs = {list(self.sumo_outputs)}: each must be one of {', '.join(SUMO_OUTPUTS)}",
+                ),
                 (
                     not (self.demand and self.background > 0),
                     "background and demand: give one (with demand, SUMO's drivers are 1 - av_share of it)",
@@ -514,6 +522,8 @@ class LearnerConfig:
         return self
 
 
+SUMO_OUTPUTS = ("fcd", "tripinfo", "queue", "ssm")
+"""SUMO's own outputs that `SimConfig.sumo_outputs` can name."""
 METHODS = ("mach3", "hrl-itd3", "mach3-nogat", "omega0", "omega1")
 """Learning methods (the paper's MACH3, its HRL-ITD3 baseline and the ablations)."""
 GUIDES = ("none", "yield", "cruise")
@@ -565,7 +575,7 @@ def _from_dict(cls, values: dict[str, Any], where: str):
         elif not _type_ok(value, known[key].type):
             raise ConfigError(f"{where}: {key} = {value!r} is not of type {known[key].type}")
         elif isinstance(value, list):
-            value = tuple(float(v) for v in value)
+            value = tuple(float(v) if known[key].type.startswith("tuple[float") else v for v in value)
         kwargs[key] = value
     return cls(**kwargs)
 
@@ -578,6 +588,8 @@ def _type_ok(value: Any, annotation: str) -> bool:
         return isinstance(value, list | tuple) and all(
             isinstance(v, int | float) and not isinstance(v, bool) for v in value
         )
+    if annotation.startswith("tuple[str"):
+        return isinstance(value, list | tuple) and all(isinstance(v, str) for v in value)
     accepted = {"int": (int,), "float": (int, float), "str": (str,)}
     kinds = [k for k in accepted if k in annotation.replace("None", "").split(" | ")]
     if value is None:

@@ -187,19 +187,29 @@ class CoSimulation:
             self._drop_waiting()
 
     def _outputs(self, seed: int) -> list[str]:
-        """SUMO's FCD and tripinfo output options for episode `seed` (none without `sumo_output`)."""
+        """SUMO's output options for episode `seed` (`sumo_output`, `sumo_outputs`; none without a folder)."""
         if self.config.sumo_output is None:
             return []
-        folder = Path(self.config.sumo_output)
-        return [
-            "--fcd-output",
-            str(folder / f"seed{seed}.fcd.xml"),
-            "--tripinfo-output",
-            str(folder / f"seed{seed}.tripinfo.xml"),
+        folder, kinds = Path(self.config.sumo_output), self.config.sumo_outputs
+        options = []
+        if "fcd" in kinds:
+            options += ["--fcd-output", str(folder / f"seed{seed}.fcd.xml")]
+        if "tripinfo" in kinds:
             # the AVs that end in an episode's last step are removed after it, when SUMO has moved on
-            "--tripinfo-output.write-unfinished",
-            "true",
-        ]
+            options += ["--tripinfo-output", str(folder / f"seed{seed}.tripinfo.xml")]
+            options += ["--tripinfo-output.write-unfinished", "true"]
+        if "queue" in kinds:
+            options += ["--queue-output", str(folder / f"seed{seed}.queue.xml")]
+            options += ["--queue-output.aggregation", "60", "--queue-output.percentile", "95"]
+        if "ssm" in kinds:
+            options += ["--device.ssm.probability", "1", "--device.ssm.measures", "TTC DRAC PET"]
+            options += [
+                "--device.ssm.thresholds",
+                "1.5 3.0 1.5",
+                "--device.ssm.file",
+                str(folder / f"seed{seed}.ssm.xml"),
+            ]
+        return options
 
     @property
     def done(self) -> bool:
@@ -476,6 +486,9 @@ class CoSimulation:
 
     def _record(self, k: int, outcome: str, hit: tuple[str, str] = ("", ""), rear_ended: bool = False) -> VehicleRecord:
         steps = int(self.steps[k])
+        centre = offset_along(
+            self.x[k : k + 1], self.y[k : k + 1], self.heading[k : k + 1], self.vehicle.rear_to_centre
+        )[0]
         return VehicleRecord(
             vehicle_id=str(self.vehicle_id[k]),
             route=self.network.routes[self.route[k]].id,
@@ -491,6 +504,8 @@ class CoSimulation:
             collided_with=hit[0],
             collided_with_kind=hit[1],
             rear_ended=rear_ended,
+            end_x=float(centre[0]),
+            end_y=float(centre[1]),
         )
 
     def _queue(self, placement: Placement, slot: int | None = None) -> None:

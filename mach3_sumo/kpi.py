@@ -70,6 +70,10 @@ class VehicleRecord:
     rear_ended: bool = False
     """The collision was a background vehicle running into the AV from behind (a rear-end by SUMO's driver:
     same direction of travel, its centre behind the AV's; `geometry.collision.struck_from_behind`)."""
+    end_x: float = float("nan")
+    """Where the AV ended: its body centre x [m] (network coordinates)."""
+    end_y: float = float("nan")
+    """... and y [m]."""
 
 
 VEHICLE_COLUMNS = ("episode", *(f.name for f in fields(VehicleRecord)))

@@ -1,0 +1,286 @@
+"""`mach3-sumo compare`: junction layouts side by side under the same demand, in the measures traffic
+engineers judge junctions by, computed from SUMO's own outputs of every episode.
+
+Every (layout, policy) runs the same seeds under the same demand (vehicles per hour per approach, AVs a
+share of it, the rest SUMO's drivers; `SimConfig.demand`), with SUMO writing its trip information, queue
+and surrogate-safety (SSM) outputs. From them, per layout and policy:
+
+* the ten KPIs of the AVs (as `evaluate`), AV throughput [AVs/h] and the AVs' mean delay against free flow
+  (travel time minus route length / v_max) [s];
+* per approach (entry edge): vehicles, throughput [veh/h], mean control delay [s] and its level of service,
+  the 95th-percentile queue [m];
+* SUMO's trip statistics of its own drivers (travel time, time loss, waiting time) [s];
+* SSM conflicts per hour: vehicle pairs with TTC < 1.5 s, PET < 1.5 s or DRAC > 3 m/s^2, AVs included.
+
+Control delay of a vehicle = SUMO's timeLoss (time lost against driving at its ideal speed) + its
+departDelay (time it waited to enter), over the vehicles that finished their trip; levels of service by the
+Highway Capacity Manual's thresholds (`LOS_UNSIGNALISED`, `LOS_SIGNALISED`; a layout is signalised when its
+network has a traffic-light program).
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+LOS_UNSIGNALISED = ((10.0, "A"), (15.0, "B"), (25.0, "C"), (35.0, "D"), (50.0, "E"))
+"""HCM level of service by mean control delay [s] at unsignalised junctions and roundabouts (F above 50 s)."""
+LOS_SIGNALISED = ((10.0, "A"), (20.0, "B"), (35.0, "C"), (55.0, "D"), (80.0, "E"))
+"""HCM level of service by mean control delay [s] at signalised junctions (F above 80 s)."""
+TTC_LIMIT, PET_LIMIT, DRAC_LIMIT = 1.5, 1.5, 3.0
+"""SSM conflict thresholds: time to collision [s], post-encroachment time [s], deceleration rate to avoid
+a crash [m/s^2]."""
+
+
+def level_of_service(delay: float, signalised: bool = False) -> str:
+    """HCM level of service (A-F) for a mean control delay [s]; '' for NaN (no vehicle)."""
+    if not np.isfinite(delay):
+        return ""
+    for limit, grade in LOS_SIGNALISED if signalised else LOS_UNSIGNALISED:
+        if delay <= limit:
+            return grade
+    return "F"
+
+
+def is_signalised(net_file: str | Path) -> bool:
+    """The network has a traffic-light program."""
+    return b"<tlLogic " in Path(net_file).read_bytes()
+
+
+def read_tripinfo(path: str | Path) -> pd.DataFrame:
+    """SUMO's tripinfo file -> one row per vehicle: id, vtype, approach (the edge it departed on), depart,
+    arrival (-1 unfinished), duration, time_loss, waiting_time, depart_delay [s], finished."""
+    rows = []
+    for trip in ET.parse(path).getroot().iter("tripinfo"):
+        arrival = float(trip.get("arrival"))
+        rows.append(
+            {
+                "id": trip.get("id"),
+                "vtype": trip.get("vType"),
+                "approach": trip.get("departLane").rsplit("_", 1)[0],
+                "depart": float(trip.get("depart")),
+                "arrival": arrival,
+                "duration": float(trip.get("duration")),
+                "time_loss": float(trip.get("timeLoss")),
+                "waiting_time": float(trip.get("waitingTime")),
+                "depart_delay": float(trip.get("departDelay")),
+                "finished": arrival >= 0,
+            }
+        )
+    return pd.DataFrame(rows, columns=_TRIP_COLUMNS)
+
+
+_TRIP_COLUMNS = [
+    "id", "vtype", "approach", "depart", "arrival", "duration", "time_loss", "waiting_time", "depart_delay", "finished"
+]  # fmt: skip
+
+
+def read_queues(path: str | Path) -> pd.DataFrame:
+    """SUMO's aggregated queue output -> one row per interval and edge: begin [s], edge, the interval's
+    95th-percentile and maximum queue lengths [m]."""
+    rows = [
+        {
+            "begin": float(interval.get("begin")),
+            "edge": edge.get("id"),
+            "percentile_m": float(edge.get("percentileQueueLengthInMeters")),
+            "max_m": float(edge.get("maxQueueLengthInMeters")),
+        }
+        for interval in ET.parse(path).getroot().iter("interval")
+        for edge in interval.iter("edge")
+    ]
+    return pd.DataFrame(rows, columns=["begin", "edge", "percentile_m", "max_m"])
+
+
+def read_conflicts(path: str | Path) -> pd.DataFrame:
+    """SUMO's SSM file -> one row per conflicting pair of vehicles (each pair once, whichever was ego) that
+    breached a threshold: the pair, the measure (TTC, PET or DRAC, the first breached in that order), its
+    value, and where [m]."""
+    rows, seen = [], set()
+    for conflict in ET.parse(path).getroot().iter("conflict"):
+        pair = tuple(sorted((conflict.get("ego"), conflict.get("foe"))))
+        for tag, measure, breached in (
+            ("minTTC", "TTC", lambda v: v < TTC_LIMIT),
+            ("PET", "PET", lambda v: v < PET_LIMIT),
+            ("maxDRAC", "DRAC", lambda v: v > DRAC_LIMIT),
+        ):
+            element = conflict.find(tag)
+            if element is None or element.get("value") in (None, "NA"):
+                continue
+            value = float(element.get("value"))
+            if breached(value) and (pair, conflict.get("begin")) not in seen:
+                seen.add((pair, conflict.get("begin")))
+                x, y = (float(c) for c in element.get("position").split(","))
+                rows.append({"a": pair[0], "b": pair[1], "measure": measure, "value": value, "x": x, "y": y})
+                break
+    return pd.DataFrame(rows, columns=["a", "b", "measure", "value", "x", "y"])
+
+
+def layout_report(
+    run_dir: Path, sumo_dir: Path, network, av_type: str, max_speed: float, step_length: float
+) -> tuple[dict[str, float], pd.DataFrame, pd.DataFrame]:
+    """The engineering measures of one (layout, policy) run from its tables (`run_dir`) and SUMO's outputs
+    (`sumo_dir`): (summary measures, per-approach table, every AV end and SSM conflict with position)."""
+    episodes = pd.read_csv(run_dir / "episodes.csv")
+    vehicles = pd.read_csv(run_dir / "vehicles.csv")
+    hours = episodes["steps"].sum() * step_length / 3600.0
+    seeds = episodes["seed"].tolist() if "seed" in episodes else list(range(len(episodes)))
+    trips = pd.concat([read_tripinfo(sumo_dir / f"seed{s}.tripinfo.xml").assign(seed=s) for s in seeds])
+    queues = pd.concat([read_queues(sumo_dir / f"seed{s}.queue.xml").assign(seed=s) for s in seeds])
+    conflicts = pd.concat([read_conflicts(sumo_dir / f"seed{s}.ssm.xml").assign(seed=s) for s in seeds])
+    signalised = is_signalised(network.path)
+    finished = trips[trips["finished"]]
+    control_delay = finished["time_loss"] + finished["depart_delay"]
+    approaches = []
+    for approach in sorted(set(trips["approach"])):
+        rows = finished["approach"] == approach
+        delay = float(control_delay[rows].mean()) if rows.any() else float("nan")
+        queue = queues.loc[queues["edge"] == approach, "percentile_m"]
+        approaches.append(
+            {
+                "approach": approach,
+                "vehicles": int((trips["approach"] == approach).sum()),
+                "throughput_veh_h": float(rows.sum() / hours),
+                "control_delay_s": delay,
+                "LOS": level_of_service(delay, signalised),
+                "queue_p95_m": float(queue.max()) if len(queue) else 0.0,
+            }
+        )
+    succeeded = vehicles[vehicles["outcome"] == "success"]
+    length = network.paths.length[[network.route_index[r] for r in succeeded["route"]]]
+    av_delay = succeeded["steps"].to_numpy() * step_length - length / max_speed
+    humans = finished[finished["vtype"] != av_type]
+    worst = max((a["control_delay_s"] for a in approaches if np.isfinite(a["control_delay_s"])), default=np.nan)
+    summary = {
+        "AV throughput [AV/h]": float(len(succeeded) / hours),
+        "AV delay [s]": float(np.mean(av_delay)) if len(av_delay) else float("nan"),
+        "control delay [s]": float(control_delay.mean()) if len(control_delay) else float("nan"),
+        "worst approach LOS": level_of_service(worst, signalised),
+        "human travel time [s]": float(humans["duration"].mean()) if len(humans) else float("nan"),
+        "human time loss [s]": float(humans["time_loss"].mean()) if len(humans) else float("nan"),
+        "human waiting time [s]": float(humans["waiting_time"].mean()) if len(humans) else float("nan"),
+        "SSM conflicts [1/h]": float(len(conflicts) / hours),
+    }
+    collisions = vehicles.loc[vehicles["outcome"] == "collision", ["end_x", "end_y"]]
+    events = pd.concat(
+        [
+            pd.DataFrame({"kind": "collision", "x": collisions["end_x"], "y": collisions["end_y"]}),
+            pd.DataFrame({"kind": conflicts["measure"], "x": conflicts["x"], "y": conflicts["y"]}),
+        ],
+        ignore_index=True,
+    )
+    return summary, pd.DataFrame(approaches), events
+
+
+def markdown_table(table: pd.DataFrame) -> str:
+    """A table as Markdown, numbers with two decimals."""
+
+    def cell(value) -> str:
+        return f"{value:.2f}" if isinstance(value, float) else str(value)
+
+    lines = ["| " + " | ".join(map(str, table.columns)) + " |", "|" + "---|" * len(table.columns)]
+    lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in table.itertuples(index=False)]
+    return "\n".join(lines)
+
+
+SUMMARY_COLUMNS = ["network", "policy", "SR", "CR", "TR", "AV throughput [AV/h]", "AV delay [s]",
+                   "control delay [s]", "worst approach LOS", "human time loss [s]", "SSM conflicts [1/h]"]  # fmt: skip
+"""The columns of the comparison's Markdown summary."""
+
+
+def compare_markdown(table: pd.DataFrame, per_approach: pd.DataFrame, header: str) -> str:
+    """The comparison as Markdown: what was run, the summary per layout and policy, the approaches."""
+    return (
+        "\n\n".join(
+            [
+                header,
+                markdown_table(table[SUMMARY_COLUMNS]),
+                "Per approach (control delay = SUMO's timeLoss + departDelay of finished trips; HCM level of service; "
+                "95th-percentile queue from SUMO's queue output):",
+                markdown_table(per_approach),
+            ]
+        )
+        + "\n"
+    )
+
+
+EVENT_STYLE = {"collision": ("X", "#d62728", 60), "TTC": ("o", "#ff7f0e", 18), "PET": ("s", "#9467bd", 18),
+               "DRAC": ("^", "#1f77b4", 18)}  # fmt: skip
+"""Marker, colour and size of each kind of event on a conflict map."""
+
+
+def conflict_map(events: pd.DataFrame, network, out: Path, title: str) -> None:
+    """Draw where collisions and SSM conflicts happened on the network's lanes into the PNG `out`."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .io import atomic_write_bytes
+    from .render import _draw_network
+
+    figure, axis = plt.subplots(figsize=(7, 7))
+    _draw_network(axis, network)
+    for kind, (marker, colour, size) in EVENT_STYLE.items():
+        rows = events[events["kind"] == kind]
+        label = "collision (ours)" if kind == "collision" else f"SSM {kind}"
+        axis.scatter(rows["x"], rows["y"], marker=marker, c=colour, s=size, label=f"{label}: {len(rows)}", zorder=6)
+    if len(events):  # zoom to where things happened, with the junction in view
+        x, y = events["x"], events["y"]
+        pad = 30.0
+        axis.set_xlim(x.min() - pad, x.max() + pad)
+        axis.set_ylim(y.min() - pad, y.max() + pad)
+    axis.set_aspect("equal")
+    axis.set_xlabel("x [m]")
+    axis.set_ylabel("y [m]")
+    axis.set_title(title, fontsize=10)
+    axis.legend(loc="lower right", fontsize=8)
+    _save(figure, out, atomic_write_bytes)
+
+
+def comparison_plot(table: pd.DataFrame, out: Path) -> None:
+    """Bars per measure (SR, CR, AV throughput, AV delay, human time loss, SSM conflicts), one group per
+    layout and one bar per policy, into the PNG `out`."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .io import atomic_write_bytes
+
+    measures = [
+        ("SR", "SR [%]"),
+        ("CR", "CR [%]"),
+        ("AV throughput [AV/h]", "AV throughput [AV/h]"),
+        ("AV delay [s]", "AV delay vs free flow [s]"),
+        ("human time loss [s]", "SUMO drivers' time loss [s]"),
+        ("SSM conflicts [1/h]", "SSM conflicts [1/h]"),
+    ]
+    layouts, policies = list(dict.fromkeys(table["network"])), list(dict.fromkeys(table["policy"]))
+    figure, axes = plt.subplots(2, 3, figsize=(13, 7))
+    width = 0.8 / len(policies)
+    for axis, (column, label) in zip(axes.ravel(), measures, strict=True):
+        for j, policy in enumerate(policies):
+            rows = table[table["policy"] == policy].set_index("network").reindex(layouts)
+            axis.bar(np.arange(len(layouts)) + j * width, rows[column], width, label=policy)
+        axis.set_xticks(np.arange(len(layouts)) + width * (len(policies) - 1) / 2, layouts, fontsize=8)
+        axis.set_ylabel(label)
+        axis.set_ylim(bottom=0)
+        axis.grid(axis="y", alpha=0.3)
+    axes[0, 0].legend(fontsize=8)
+    figure.suptitle("layouts under the same demand (bars: mean over the episodes)")
+    figure.tight_layout()
+    _save(figure, out, atomic_write_bytes)
+
+
+def _save(figure, out: Path, write) -> None:
+    import io
+
+    import matplotlib.pyplot as plt
+
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=100)
+    plt.close(figure)
+    write(out, buffer.getvalue())

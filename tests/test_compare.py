@@ -1,0 +1,137 @@
+"""`mach3-sumo compare`: levels of service and control delay against values worked out by hand, a staged
+near-miss against SUMO's own SSM output, and two tiny layouts side by side through the CLI."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+
+from mach3_sumo.compare import layout_report, level_of_service, read_conflicts
+from mach3_sumo.sim.bridge import sumo_binary
+from mach3_sumo.sim.network import Network, resolve_net
+
+
+def test_levels_of_service_follow_the_hcm_thresholds():
+    assert [level_of_service(d) for d in (0, 10, 10.1, 15, 25, 35, 50, 50.1)] == list("AABBCDEF")
+    assert [level_of_service(d, signalised=True) for d in (10, 20, 35, 55, 80, 80.1)] == list("ABCDEF")
+    assert level_of_service(float("nan")) == ""
+
+
+def _trip(vid, vtype, lane, arrival, time_loss, depart_delay, duration=60.0, waiting=0.0):
+    return (
+        f'<tripinfo id="{vid}" depart="1.00" departLane="{lane}" arrival="{arrival:.2f}" duration="{duration:.2f}" '
+        f'timeLoss="{time_loss:.2f}" waitingTime="{waiting:.2f}" departDelay="{depart_delay:.2f}" vType="{vtype}"/>'
+    )
+
+
+def test_control_delay_throughput_and_los_per_approach_by_hand(tmp_path):
+    """One hour of simulated time (36,000 steps). E_in: two finished cars with timeLoss + departDelay 8 + 1
+    and 12 + 1 s -> 11 s, LOS B, 2 veh/h; N_in: one AV with 30 + 0 s -> D (an unfinished car there is left
+    out of the delay but counted as a vehicle); the AV took 400 steps = 40 s for a route of length L at
+    v_max -> delay 40 - L / v_max."""
+    network = Network(resolve_net("intersection"))
+    route = next(r for r in network.routes if r.entry == "N_in")
+    sumo = tmp_path / "sumo"
+    sumo.mkdir()
+    trips = [
+        _trip("h1", "human", "E_in_0", 61, 8, 1, duration=50, waiting=2),
+        _trip("h2", "human", "E_in_1", 71, 12, 1, duration=70, waiting=4),
+        _trip("av0", "av", f"{route.entry}_0", 41, 30, 0, duration=40),
+        _trip("h3", "human", f"{route.entry}_1", -1, 5, 0),
+    ]
+    (sumo / "seed7.tripinfo.xml").write_text("<tripinfos>" + "".join(trips) + "</tripinfos>")
+    (sumo / "seed7.queue.xml").write_text(
+        '<queue-export><interval begin="0" end="60"><edge id="E_in" percentileQueueLengthInMeters="12.5" '
+        'maxQueueLengthInMeters="20"/></interval><interval begin="60" end="120"><edge id="E_in" '
+        'percentileQueueLengthInMeters="17.5" maxQueueLengthInMeters="25"/></interval></queue-export>'
+    )
+    (sumo / "seed7.ssm.xml").write_text("<SSMLog/>")
+    run = tmp_path / "run"
+    run.mkdir()
+    pd.DataFrame({"episode": [0], "seed": [7], "steps": [36_000]}).to_csv(run / "episodes.csv", index=False)
+    pd.DataFrame(
+        {
+            "vehicle_id": ["av0"],
+            "route": [route.id],
+            "outcome": ["success"],
+            "steps": [400],
+            "end_x": [0.0],
+            "end_y": [0.0],
+        }
+    ).to_csv(run / "vehicles.csv", index=False)
+    assert route.entry == "N_in"
+    summary, approaches, events = layout_report(run, sumo, network, "av", 10.0, 0.1)
+    table = approaches.set_index("approach")
+    assert table.loc["E_in", "control_delay_s"] == pytest.approx(11.0)
+    assert table.loc["E_in", "LOS"] == "B" and table.loc["E_in", "throughput_veh_h"] == pytest.approx(2.0)
+    assert table.loc["E_in", "queue_p95_m"] == pytest.approx(17.5)  # the worst interval's 95th percentile
+    assert table.loc["N_in", "control_delay_s"] == pytest.approx(30.0) and table.loc["N_in", "LOS"] == "D"
+    assert table.loc["N_in", "vehicles"] == 2 and table.loc["N_in", "queue_p95_m"] == 0.0
+    length = network.paths.length[network.route_index[route.id]]
+    assert summary["AV delay [s]"] == pytest.approx(40.0 - length / 10.0)
+    assert summary["AV throughput [AV/h]"] == pytest.approx(1.0)
+    assert summary["control delay [s]"] == pytest.approx((9 + 13 + 30) / 3)
+    assert summary["worst approach LOS"] == "D"
+    assert summary["human travel time [s]"] == pytest.approx(60.0)  # finished SUMO drivers only
+    assert summary["human waiting time [s]"] == pytest.approx(3.0)
+    assert summary["SSM conflicts [1/h]"] == 0.0 and len(events) == 0
+
+
+def test_a_staged_near_miss_is_read_as_sumo_records_it(tmp_path):
+    """Two SUMO cars 100 m into crossing arms at 13 m/s at the same time: SUMO's SSM device records one
+    encounter (from each side) with PET 1.49 s at (-6.15, -5.25); TTC 2.64 s and DRAC 1.39 m/s^2 stay
+    inside the thresholds."""
+    routes = tmp_path / "staged.rou.xml"
+    routes.write_text(
+        '<routes><vType id="human" vClass="passenger"/>'
+        '<vehicle id="north" type="human" route="r_N_in_S_out" depart="0" departPos="100" departSpeed="13"/>'
+        '<vehicle id="west" type="human" route="r_W_in_E_out" depart="0" departPos="100" departSpeed="13"/></routes>'
+    )
+    ssm = tmp_path / "ssm.xml"
+    network_routes = resolve_net("intersection").parents[1] / "routes" / "intersection.rou.xml"
+    subprocess.run(
+        [sumo_binary("sumo"), "-n", str(resolve_net("intersection")), "-r", f"{network_routes},{routes}",
+         "--end", "60", "--step-length", "0.1", "--no-step-log", "--device.ssm.probability", "1",
+         "--device.ssm.measures", "TTC DRAC PET", "--device.ssm.thresholds", "1.5 3.0 1.5",
+         "--device.ssm.file", str(ssm)],
+        check=True, capture_output=True,
+    )  # fmt: skip
+    conflicts = read_conflicts(ssm)
+    assert len(conflicts) == 1
+    row = conflicts.iloc[0]
+    assert (row["a"], row["b"], row["measure"]) == ("north", "west", "PET")
+    assert row["value"] == pytest.approx(1.49) and (row["x"], row["y"]) == pytest.approx((-6.15, -5.25))
+
+
+def test_compare_two_tiny_layouts(tmp_path):
+    layout = tmp_path / "cross-b.net.xml"
+    layout.write_bytes(resolve_net("intersection").read_bytes())
+    out = tmp_path / "cmp"
+    args = ["--demand", "1200", "--av-share", "0.5", "--horizon", "300", "--episodes", "1", "--quiet"]
+    result = subprocess.run(
+        [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", str(layout), "--net", "roundabout", *args]
+        + ["--out", str(out)],
+        capture_output=True,
+        text=True,
+    )
+    assert result.returncode == 0, result.stderr
+    table = pd.read_csv(out / "compare.csv")
+    assert list(table["network"]) == ["cross-b", "roundabout"] and list(table["policy"]) == ["yield", "yield"]
+    assert {"SR", "CR", "AV throughput [AV/h]", "AV delay [s]", "SSM conflicts [1/h]"} <= set(table.columns)
+    assert (table["AV throughput [AV/h]"] > 0).all()
+    approaches = pd.read_csv(out / "approaches.csv")
+    assert (approaches.groupby("network").size() == 4).all()
+    assert set(approaches["LOS"].dropna()) <= set("ABCDEF")
+    for name in ("compare.png", "conflicts-cross-b-yield.png", "conflicts-roundabout-yield.png"):
+        assert (out / name).read_bytes()[:4] == b"\x89PNG"
+    assert "Per approach" in (out / "compare.md").read_text()
+    again = subprocess.run(
+        [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", str(layout), "--net", "roundabout", *args]
+        + ["--out", str(out)],
+        capture_output=True,
+        text=True,
+    )
+    assert again.returncode == 2 and "--overwrite" in again.stderr and len(again.stderr.strip().splitlines()) == 1
