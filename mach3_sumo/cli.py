@@ -173,6 +173,11 @@ def build_parser() -> argparse.ArgumentParser:
         "--checkpoint", type=Path, help="weights of the learned policy given (a file written by train)"
     )
     evaluate.add_argument(
+        "--ray",
+        metavar="auto|ADDRESS",
+        help="run the episodes on a Ray cluster as --workers actors, one SUMO each (pip install 'mach3-sumo[ray]')",
+    )
+    evaluate.add_argument(
         "--sumo-output",
         type=Path,
         metavar="DIR",
@@ -377,6 +382,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     _check_seeds(
         seed, episodes, "--seed" if args.seed is not None or suite.seed is None else f"--suite {args.suite}: seed"
     )
+    if args.gui and args.ray is not None:
+        raise ConfigError("--gui: not with --ray (the episodes run on the cluster's nodes)")
     if args.gui and args.workers > 1:
         raise ConfigError("--gui: one sumo-gui at a time; not with --workers")
     args.net = None
@@ -420,6 +427,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
             mode=mode,
             policy_file=str(Path(checkpoint).resolve()) if checkpoint is not None else None,
             workers=args.workers,
+            ray=args.ray,
         )
         print(summary.attrs["title"])
         print(format_summary(summary))

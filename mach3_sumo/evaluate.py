@@ -293,10 +293,12 @@ def evaluate(
     mode: str = "new",
     policy_file: str | None = None,
     workers: int = 1,
+    ray: str | None = None,
 ) -> pd.DataFrame:
     """Run `episodes` episodes (episode k with seed + k) of `policy` (an object from `policy.registry`),
-    in `workers` processes; the tables in `out_dir` are rewritten after every episode (`results`), and are
-    the same for any number of workers. `mode` is `new`, `overwrite` or `resume` (go on after the last
+    in `workers` processes (or, with `ray` a Ray cluster's address, `workers` Ray actors); the tables in
+    `out_dir` are rewritten after every episode (`results`), and are the same for any number of workers.
+    `mode` is `new`, `overwrite` or `resume` (go on after the last
     finished episode of the same run). Returns the summary table, whose `attrs["title"]` says what made
     it."""
     config = dataclasses.replace(config, sim=dataclasses.replace(config.sim, drain=True))
@@ -350,11 +352,12 @@ def evaluate(
             f"--resume: {out_dir} holds {writer.finished} finished episodes, more than --episodes {episodes}"
         )
     start = writer.finished
-    steps_per_episode = config.sim.horizon if workers <= 1 else 1
+    serial = workers <= 1 and ray is None
+    steps_per_episode = config.sim.horizon if serial else 1
     bar = tqdm(
         total=episodes * steps_per_episode,
         initial=start * steps_per_episode,
-        unit="step" if workers <= 1 else "episode",
+        unit="step" if serial else "episode",
         desc=label,
         disable=not progress,
         leave=False,
@@ -362,7 +365,12 @@ def evaluate(
     tracker = _Progress(bar if progress else None, steps_per_episode, label)
     seeds = [seed + episode for episode in range(start, episodes)]
     try:
-        results = run_episodes(runner, config, policy.name, policy_file, seeds, workers, tracker)
+        if ray is not None:
+            from .distributed import run_episodes_ray
+
+            results = run_episodes_ray(ray, config, policy.name, policy_file, seeds, workers)
+        else:
+            results = run_episodes(runner, config, policy.name, policy_file, seeds, workers, tracker)
         with contextlib.closing(results):  # an error or Ctrl-C here stops the workers too
             for episode, result in zip(range(start, episodes), results, strict=True):
                 kpis = writer.add_episode(episode, seed + episode, result.records, result.steps, result.extra)
