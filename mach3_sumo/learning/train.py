@@ -143,22 +143,22 @@ def train(
     next_eval = count.get("next_eval") or ((count["steps"] // eval_every + 1) * eval_every if eval_every else None)
     losses = None
 
-    def save() -> None:
+    def training_state() -> dict:
         count["wall_s"] = time.perf_counter() - started
         count["next_eval"] = next_eval
-        count["recent"] = list(recent)
+        return {
+            "seed": seed,
+            "counters": {**count, "recent": list(recent)},
+            "rng": rng.bit_generator.state,
+            "torch_rng": torch.get_rng_state(),
+        }
+
+    def save() -> None:
         buffer.save(replay, tag=count["intervals"])
         atomic_write_text(log_file, pd.DataFrame(rows).to_csv(index=False))
         if rows:
             plot_training(pd.DataFrame(rows), out / "curve.png", title)
-        state = {
-            "seed": seed,
-            "counters": dict(count),
-            "rng": rng.bit_generator.state,
-            "torch_rng": torch.get_rng_state(),
-        }
-        checkpoint.save(ckpt, description, learner.state_dict(), state)
-        del count["recent"]
+        checkpoint.save(ckpt, description, learner.state_dict(), training_state())
 
     try:
         while count["steps"] < steps:  # whole episodes: every checkpoint falls between two, so resume is exact
@@ -213,6 +213,11 @@ def train(
             if next_eval is not None and count["steps"] >= next_eval:
                 next_eval += eval_every
                 row.update(_evaluate(env, learner, eval_episodes))
+                if row["eval_SR"] > count.get("best_eval_SR", -1.0):
+                    # the best actor so far by the periodic evaluation (a few seeds: a noisy pick), kept
+                    # without its replay buffer
+                    count["best_eval_SR"], count["best_steps"] = row["eval_SR"], count["steps"]
+                    checkpoint.save(out / "best.pt", description, learner.state_dict(), training_state())
             if count["steps"] >= next_log or count["steps"] >= steps or "eval_SR" in row:
                 next_log = (count["steps"] // log_every + 1) * log_every
                 rows.append(row)

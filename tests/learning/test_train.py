@@ -148,7 +148,18 @@ def test_a_guided_warm_up_drives_with_the_guide_and_stores_its_macro_actions(tmp
     config = tmp_path / "tiny.toml"
     config.write_text(TINY + 'guide = "yield"\nguide_weight = 1.0\nclone_steps = 30\npretrain_updates = 5\n')
     result = cli(
-        "train", "--config", str(config), "--quiet", "--eval-every", "0", "--steps", "160", "--out", str(tmp_path / "g")
+        "train",
+        "--config",
+        str(config),
+        "--quiet",
+        "--eval-every",
+        "80",
+        "--eval-episodes",
+        "1",
+        "--steps",
+        "160",
+        "--out",
+        str(tmp_path / "g"),
     )
     assert result.returncode == 0, result.stderr
     with np.load(tmp_path / "g" / "replay.npz") as replay:
@@ -164,6 +175,11 @@ def test_a_guided_warm_up_drives_with_the_guide_and_stores_its_macro_actions(tmp
     assert np.isfinite(log["loss_clone"].iloc[-1])
     counters = torch.load(tmp_path / "g" / "checkpoint.pt", weights_only=False)["training"]["counters"]
     assert counters["pretrained"] and counters["updates"] == 5 + counters["intervals"] - 20 + 1
+    # the best evaluated actor is kept apart, with the step count and SR it was evaluated at
+    best = torch.load(tmp_path / "g" / "best.pt", weights_only=False)["training"]["counters"]
+    evaluated = log.dropna(subset=["eval_SR"])
+    assert best["best_eval_SR"] == evaluated["eval_SR"].max()
+    assert best["best_steps"] == evaluated.loc[evaluated["eval_SR"].idxmax(), "steps"] == best["steps"]
 
 
 def test_evaluate_finds_the_shipped_checkpoint_of_the_network_or_of_the_most_similar_one(tmp_path):
