@@ -98,7 +98,7 @@ def train(
     rows: list[dict] = []
     if resume:
         data = checkpoint.load(ckpt)
-        if data["config"] != dataclasses.asdict(config) or data["training"]["seed"] != seed:
+        if _with_defaults(data["config"]) != dataclasses.asdict(config) or data["training"]["seed"] != seed:
             env.close()
             raise ConfigError(f"--resume: {ckpt} was trained with another configuration or seed")
         learner.load_state_dict(data["learner"])
@@ -237,6 +237,16 @@ def train(
         writer.close()
         env.close()
     return pd.DataFrame(rows)
+
+
+def _with_defaults(saved: dict, defaults: dict | None = None) -> dict:
+    """A checkpoint's configuration with the options added since it was written at their defaults (so a
+    run resumes under a newer version as long as it leaves them there)."""
+    defaults = dataclasses.asdict(Config()) if defaults is None else defaults
+    merged = dict(defaults)
+    for key, value in saved.items():
+        merged[key] = _with_defaults(value, defaults[key]) if isinstance(value, dict) and key in defaults else value
+    return merged
 
 
 def _log_row(count: dict, started: float, recent: list[str], losses) -> dict:

@@ -216,3 +216,18 @@ def test_evaluate_finds_the_shipped_checkpoint_of_the_network_or_of_the_most_sim
     ring = evaluate(str(tmp_path / "myring.net.xml"), "ring")  # has a roundabout: none ships for it here
     assert ring.returncode == 2 and "no trained mach3 checkpoint ships" in ring.stderr
     assert len(ring.stderr.strip().splitlines()) == 1
+
+
+def test_a_checkpoint_from_before_a_new_option_resumes_while_the_option_keeps_its_default():
+    import copy
+    import dataclasses
+
+    from mach3_sumo.config import Config
+    from mach3_sumo.learning.train import _with_defaults
+
+    current = dataclasses.asdict(Config())
+    older = copy.deepcopy(current)
+    del older["sim"]["demand"], older["learner"]["guide"]  # written before these options existed
+    assert _with_defaults(older) == current
+    older["sim"]["horizon"] = 5  # a real difference still tells
+    assert _with_defaults(older) != current
