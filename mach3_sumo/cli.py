@@ -119,6 +119,13 @@ def _add_scenario_options(parser: argparse.ArgumentParser, several_nets: bool = 
         "--background", type=_rate, metavar="VEH_PER_HOUR", help="SUMO-driven background traffic per entry [default: 0]"
     )
     parser.add_argument(
+        "--background-count",
+        type=_int,
+        dest="background_count",
+        metavar="N",
+        help="SUMO-driven cars held in the network at once, each that leaves replaced (mixed traffic) [default: 0]",
+    )
+    parser.add_argument(
         "--demand",
         type=_demand,
         metavar="VEH_PER_HOUR[:SHARES]",
@@ -142,7 +149,18 @@ def _config(args: argparse.Namespace):
 
     overrides = {
         k: getattr(args, k, None)
-        for k in ("net", "agents", "horizon", "av_max_steps", "background", "demand", "av_share", "backend", "gui")
+        for k in (
+            "net",
+            "agents",
+            "horizon",
+            "av_max_steps",
+            "background",
+            "background_count",
+            "demand",
+            "av_share",
+            "backend",
+            "gui",
+        )  # fmt: skip
     }
     if args.config is not None:
         return load_config(args.config, **overrides)

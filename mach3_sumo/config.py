@@ -266,6 +266,11 @@ class SimConfig:
     """Primitive step [s]."""
     background: float = 0.0
     """SUMO-driven background traffic per entry [veh/h]; 0 as in the paper."""
+    background_count: int = 0
+    """SUMO-driven cars kept in the network at once (the mixed-traffic experiment: the total number of
+    vehicles held, a share of them SUMO's): at reset they stand at distinct slots along the entry lanes
+    beside the AVs', and each that leaves is replaced by a new one queued at an entry on a uniformly
+    drawn route until the horizon. 0: none. Not together with `background` or `demand`."""
     demand: tuple[float, ...] = ()
     """Traffic demand as traffic engineers give it: vehicles per hour arriving on each approach (the
     network's entry edges in id order), AVs and SUMO's drivers together; one value for every approach or
@@ -324,6 +329,10 @@ class SimConfig:
                     f"av_share = {self.av_share} must lie in [0, 1]",
                 ),
                 (self.av_share == 1.0 or bool(self.demand), "av_share needs a demand (--demand)"),
+                (
+                    self.background_count >= 0 and (self.background_count == 0 or not (self.background or self.demand)),
+                    f"background_count = {self.background_count} must be >= 0 and not with background or demand",
+                ),
                 (
                     set(self.sumo_outputs) <= set(SUMO_OUTPUTS),
                     f"sumo_outputs = {list(self.sumo_outputs)}: each must be one of {', '.join(SUMO_OUTPUTS)}",

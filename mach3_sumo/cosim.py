@@ -36,7 +36,7 @@ from .geometry.collision import _sweep, corner, struck_from_behind
 from .kpi import VehicleRecord
 from .sim.bridge import SumoBridge
 from .sim.network import ROAD_BORDER, ROAD_INSIDE, Network, resolve_net, road_kind
-from .sim.traffic import AV_TYPE, Demand, Placement, approach_rates, route_files
+from .sim.traffic import AV_TYPE, BACKGROUND_TYPE, Demand, Placement, approach_rates, route_files
 from .vehicle import advance, from_sumo_angle, offset_along, wrap_angle
 
 PARK_XY = (1e6, 1e6)
@@ -88,8 +88,17 @@ class CoSimulation:
             self.n_agents = config.agents or capacity
         else:
             self.n_agents = config.agents or min(self.network.default_agents, capacity)
+        if not config.demand and self.n_agents + config.background_count > capacity:
+            raise ConfigError(
+                f"agents + background_count = {self.n_agents + config.background_count}: the entry lanes of "
+                f"{self.network.name} hold at most {capacity} vehicles"
+            )
         self._workdir = tempfile.TemporaryDirectory(prefix="mach3-sumo-")
-        self.route_files = route_files(self.network, self.vehicle, background, Path(self._workdir.name))
+        self.route_files = route_files(
+            self.network, self.vehicle, background, Path(self._workdir.name), keep_type=config.background_count > 0
+        )
+        self._humans = 0
+        """SUMO-driven cars of `background_count` added so far this episode (their ids count up)."""
         self.bridge = bridge or SumoBridge(config.backend, config.gui)
         n = self.n_agents
         self.active = np.zeros(n, dtype=bool)
@@ -177,8 +186,12 @@ class CoSimulation:
             self._arrivals.extend(self.demand.arrivals(self.av_rates, duration, self.config.step_length, self._rng))
             self._admit(0)
         else:
-            for placement in self.demand.reset_placements(self.n_agents, self._rng):
+            placements = self.demand.reset_placements(self.n_agents + self.config.background_count, self._rng)
+            for placement in placements[: self.n_agents]:
                 self._queue(placement)
+            self._humans = 0
+            for placement in placements[self.n_agents :]:  # the AVs' placements are those without humans
+                self._add_human(placement)
         self._offer()
         self.bridge.step()
         self._sync_with_sumo()
@@ -329,7 +342,8 @@ class CoSimulation:
     def _sync_with_sumo(self, moved: np.ndarray | None = None) -> None:
         """Take over newly inserted AVs, track background traffic, read SUMO-driven poses."""
         for vid in self.bridge.arrived:
-            self.background.pop(vid, None)
+            if self.background.pop(vid, None) is not None and vid.startswith(HUMAN_PREFIX) and not self.draining:
+                self._add_human(self.demand.reinsertion(self._rng))  # the number of SUMO's cars is held
             k = self._slot_of.get(vid)
             if k is not None and self.active[k]:  # only SUMO-driven AVs arrive on their own
                 self._finish(k, "success", in_sumo=False)
@@ -543,6 +557,14 @@ class CoSimulation:
                 self.bridge.remove_vehicle(vid)
         self._offered = []
 
+    def _add_human(self, placement: Placement) -> None:
+        """Queue one SUMO-driven car of `background_count` (SUMO inserts it when there is room)."""
+        route = self.network.routes[placement.route].id
+        self.bridge.add_vehicle(
+            f"{HUMAN_PREFIX}{self._humans}", route, BACKGROUND_TYPE, placement.lane, placement.pos, placement.speed
+        )
+        self._humans += 1
+
     def _admit(self, step: int) -> None:
         """Queue the AVs of the demand that have arrived by episode step `step`, as far as slots are free
         (the others wait, in arrival order, for a slot)."""
@@ -559,6 +581,10 @@ class CoSimulation:
             self.vehicle_id[k] = ""
             self._pending_route.pop(vid)
         self._waiting.clear()
+
+
+HUMAN_PREFIX = "human"
+"""Id prefix of the SUMO-driven cars of `background_count` (`human0`, `human1`, ...)."""
 
 
 class WorldView:

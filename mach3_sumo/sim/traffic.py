@@ -85,11 +85,15 @@ def background_xml(network: Network, veh_per_hour: float | dict[str, float]) -> 
 
 
 def route_files(
-    network: Network, vehicle: VehicleConfig, background: float | dict[str, float], workdir: Path
+    network: Network,
+    vehicle: VehicleConfig,
+    background: float | dict[str, float],
+    workdir: Path,
+    keep_type: bool = False,
 ) -> list[Path]:
     """Route files for one run: the shipped AV demand of a bundled network when it is current, else one
     written to `workdir`; plus background flows where `background` > 0 [veh/h per entry, or {entry:
-    veh/h}]."""
+    veh/h}] (with `keep_type`, the background vehicle type even without flows)."""
     demand = av_routes_xml(network, vehicle)
     shipped = data_dir("routes") / f"{network.name}.rou.xml"
     if (
@@ -101,7 +105,7 @@ def route_files(
     else:
         files = [workdir / f"{network.name}.rou.xml"]
         atomic_write_text(files[0], demand)
-    if (max(background.values(), default=0.0) if isinstance(background, dict) else background) > 0:
+    if (max(background.values(), default=0.0) if isinstance(background, dict) else background) > 0 or keep_type:
         files.append(workdir / f"{network.name}.background.rou.xml")
         atomic_write_text(files[-1], background_xml(network, background))
     return files

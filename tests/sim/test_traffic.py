@@ -79,3 +79,25 @@ def test_bad_demand_options_are_one_line_errors(tmp_path):
         result = cli("evaluate", "--net", "intersection", "--episodes", "1", "--out", str(tmp_path / "x"), *args)
         assert result.returncode == 2 and message in result.stderr, (args, result.stderr)
         assert len(result.stderr.strip().splitlines()) == 1
+
+
+def test_background_count_holds_the_number_of_sumo_cars(tmp_path):
+    """10 SUMO cars from the start and, until the horizon, one new for each that leaves: the count in the
+    network stays near 10 (a replacement waits at its entry until SUMO has room), then drains."""
+    result = cli(
+        "evaluate", "--net", "intersection", "--agents", "6", "--background-count", "10", "--horizon", "600",
+        "--episodes", "1", "--quiet", "--out", str(tmp_path / "r"), "--sumo-output", str(tmp_path / "s"),
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    fcd = ET.parse(tmp_path / "s" / "seed0.fcd.xml").getroot()
+    counts = {
+        float(step.get("time")): sum(v.get("id").startswith("human") for v in step.iter("vehicle"))
+        for step in fcd.iter("timestep")
+    }
+    assert counts[0.0] == 10  # standing at their slots, as the AVs
+    during = [n for t, n in counts.items() if t < 60.0]
+    assert max(during) == 10 and min(during) >= 7
+    trips = ET.parse(tmp_path / "s" / "seed0.tripinfo.xml").getroot().findall("tripinfo")
+    assert sum(t.get("id").startswith("human") for t in trips) > 10  # replaced as they left
+    vehicles = pd.read_csv(tmp_path / "r" / "vehicles.csv")
+    assert vehicles["vehicle_id"].str.startswith("av").all()
