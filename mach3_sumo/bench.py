@@ -12,6 +12,7 @@ recorded from that run, with nothing of ours around them. Target: ratio <= 1.5.
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -179,8 +180,11 @@ def bench_cosim(net: str = "roundabout", agents: int = 40, steps: int = 1000, re
     return result
 
 
-MIN_INTERVALS = 10_000
-"""Planning intervals (agent decisions) the stack benchmark averages over at least."""
+MIN_INTERVALS = 10_358
+"""Planning intervals (agent decisions) the stack benchmark averages over at least (the paper's real-time
+table counts 10,358)."""
+PAPER_LATENCY_MS = {"HLL": 0.3, "MLL": 10.2, "LLL": 2.2}
+"""The paper's per-layer latencies on its laptop [ms] (its real-time table)."""
 
 
 class _LayerTimer:
@@ -354,17 +358,21 @@ def _time_our_planner_one_agent(net: str, repeats: int = 200) -> dict:
     return result
 
 
-def bench_stack(net: str = "roundabout", agents: int = 40, steps: int = 1000, hll: str = "cruise") -> dict:
+def bench_stack(
+    net: str = "roundabout", agents: int = 40, steps: int = 1000, hll="cruise", out: Path | None = None
+) -> dict:
     """Per-layer latency per agent per call (HLL, MLL, LLL) and primitive steps/s of the whole stack with
     `agents` AVs, against bare SUMO replaying the same SUMO calls, python-control's dlqr and, when it is
-    installed, FRENETIX, all in this run."""
+    installed, FRENETIX, all in this run. `hll`: a policy name or an HLL object (a learned one, say);
+    `out`: also write the per-layer table beside the paper's figures (Markdown)."""
     from .env.arrays import Mach3ArrayEnv
     from .evaluate import scatter
     from .policy.registry import make_policy
 
     env = Mach3ArrayEnv(Config(sim=SimConfig(net=net, agents=agents, horizon=10 * steps)), bridge=_RecordingBridge())
     sim = env.sim
-    policy = make_policy(hll)
+    policy = make_policy(hll) if isinstance(hll, str) else hll
+    hll = policy.name
 
     def interval(decision):
         slots = decision.mask.nonzero()[0]
@@ -389,7 +397,7 @@ def bench_stack(net: str = "roundabout", agents: int = 40, steps: int = 1000, hl
         for _ in range(5):
             decision = interval(decision)
         sim.bridge.recording, sim.bridge.log = True, [[]]  # untimed: the SUMO calls to replay
-        counting = _LayerTimer(env.driver.planner, "plan")
+        counting = _LayerTimer(policy, "macro_actions")  # agent decisions (the planner's calls add fallbacks)
         intervals = run(counted=counting)
         counting.remove()
         sim.bridge.recording, log = False, sim.bridge.log
@@ -413,6 +421,7 @@ def bench_stack(net: str = "roundabout", agents: int = 40, steps: int = 1000, hl
     print(
         f"  {'layer':<5} {'calls':>7} {'agent-calls':>12} {'mean':>9} {'min':>9} {'max':>9}   [us per agent per call]"
     )
+    table = []
     for name, timer in timers.items():
         per_agent = timer.per_agent_us()
         agent_calls = sum(n for n, _ in timer.calls)
@@ -421,6 +430,9 @@ def bench_stack(net: str = "roundabout", agents: int = 40, steps: int = 1000, hl
             f"  {name:<5} {len(per_agent):>7} {agent_calls:>12} {per_agent.mean():9.1f} {per_agent.min():9.1f} "
             f"{per_agent.max():9.1f}"
         )
+        table.append((name, len(per_agent), agent_calls, per_agent.mean(), per_agent.min(), per_agent.max()))
+    if out is not None:
+        _write_latency_table(out, table, hll, net, agents, sim.step_count)
     print(
         f"  whole stack: {result['stack_steps_per_s']:.0f} primitive steps/s (target >= 200); bare SUMO replay "
         f"of the same calls: {result['bare_steps_per_s']:.0f} steps/s, "
@@ -453,6 +465,27 @@ def bench_stack(net: str = "roundabout", agents: int = 40, steps: int = 1000, hl
             "(target MLL <= 150 us, >= 10x)"
         )
     return result
+
+
+def _write_latency_table(out: Path, rows: list, hll: str, net: str, agents: int, steps: int) -> None:
+    """The real-time table: per-layer latency per agent per call [ms] beside the paper's laptop figures."""
+    from .io import atomic_write_text
+
+    lines = [
+        f"Per-layer latency per agent per call, `{hll}` HLL -> lattice MLL -> LQR LLL, {net}, {agents} AVs, "
+        f"{steps} primitive steps (`mach3-sumo bench --part stack`; one run on this 2-core machine). The HLL and "
+        "MLL are called once per planning interval for all deciding AVs at once, the LLL every 0.1 s step; "
+        "each call's time is divided by its AVs.",
+        "",
+        "| layer | calls | agent-calls | mean [ms] | min [ms] | max [ms] | paper, laptop, mean [ms] |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for name, calls, agent_calls, mean, low, high in rows:
+        lines.append(
+            f"| {name} | {calls} | {agent_calls} | {mean / 1e3:.4f} | {low / 1e3:.4f} | {high / 1e3:.4f} | "
+            f"{PAPER_LATENCY_MS[name]} |"
+        )
+    atomic_write_text(out, "\n".join(lines) + "\n")
 
 
 def _time_frenetix(net: str, repeats: int = 200) -> float | None:

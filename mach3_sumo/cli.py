@@ -365,7 +365,13 @@ def build_parser() -> argparse.ArgumentParser:
         help="cosim: co-simulation vs bare SUMO; stack: HLL/MLL/LLL latency and the whole "
         "stack; train: collection and learning of train; all: every part [default: all]",
     )
-    bench.add_argument("--hll", choices=("cruise", "yield"), default="cruise", help="HLL for --part stack")
+    bench.add_argument(
+        "--hll", default="cruise", help="HLL for --part stack: cruise, yield or a learned policy [default: cruise]"
+    )
+    bench.add_argument("--checkpoint", type=Path, help="weights of a learned --hll (default: the shipped one)")
+    bench.add_argument(
+        "--out", type=Path, help="--part stack: also write the per-layer latency table (Markdown) beside the paper's"
+    )
     bench.add_argument("--net", default="roundabout", help="network [default: roundabout]")
     bench.add_argument("--agents", type=_positive_int, default=40, help="AVs [default: 40]")
     bench.add_argument("--steps", type=_positive_int, default=1000, help="steps per repetition [default: 1000]")
@@ -715,7 +721,14 @@ def cmd_bench(args: argparse.Namespace) -> int:
     if args.part in ("cosim", "all"):
         bench_cosim(args.net, args.agents, args.steps, args.repeats)
     if args.part in ("stack", "all"):
-        bench_stack(args.net, args.agents, args.steps, args.hll)
+        from .policy.registry import is_hierarchical, make_policy
+
+        hll = make_policy(args.hll, args.checkpoint or _shipped(args.hll, args.net))
+        if not is_hierarchical(hll):
+            from .config import ConfigError
+
+            raise ConfigError(f"--hll {args.hll}: not a high-level policy (give cruise, yield or a learned one)")
+        bench_stack(args.net, args.agents, args.steps, hll, args.out)
     if args.part in ("train", "all"):
         bench_train(args.net, args.agents)
     return 0
