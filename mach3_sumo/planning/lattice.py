@@ -170,8 +170,38 @@ class LatticePlanner:
     def n_candidates(self) -> int:
         return self.config.n_terminal_times * self.config.n_terminal_positions
 
-    def plan(self, path: np.ndarray, state: FrenetState, d_target: np.ndarray, v_target: np.ndarray) -> Plan:
-        """Plan for each AV; see the module docstring."""
+    def plan(
+        self,
+        path: np.ndarray,
+        state: FrenetState,
+        d_target: np.ndarray,
+        v_target: np.ndarray,
+        s_stop: np.ndarray | None = None,
+    ) -> Plan:
+        """Plan for each AV; see the module docstring. `s_stop` (N,) [m]: arc length of the rear axle that no
+        sample may pass (a red light's stop line; inf or None: none). An AV with a stop line whose waypoint
+        has no trajectory that keeps behind it gets stop candidates: end speed 0, end positions up to the
+        line."""
+        n = len(path)
+        s_stop = np.full(n, np.inf) if s_stop is None else _f64(s_stop)
+        plan = self._plan(path, state, _f64(d_target), _f64(v_target), s_stop)
+        retry = ~plan.valid & np.isfinite(s_stop)
+        if retry.any():
+            rows = np.flatnonzero(retry)
+            stop = self._plan(
+                np.asarray(path)[rows],
+                FrenetState(*(np.asarray(a)[rows] for a in state)),
+                _f64(d_target)[rows],
+                np.zeros(len(rows)),
+                s_stop[rows],
+            )
+            plan.valid[rows] = stop.valid
+            plan.trajectory[rows] = stop.trajectory
+            plan.cost[rows] = stop.cost
+            plan.candidate[rows] = stop.candidate
+        return plan
+
+    def _plan(self, path, state, d_target, v_target, s_stop) -> Plan:
         valid, traj, cost, candidate = _plan_batch(
             *self._geometry(),
             self.corridor_lo,
@@ -187,6 +217,7 @@ class LatticePlanner:
             self.config.horizon_steps,
             self._limits,
             self.config.lateral_t_min,
+            s_stop,
         )
         return Plan(valid, traj, cost, candidate)
 
@@ -313,8 +344,10 @@ def _feasible(
     spacing,
     road,
     floor,
+    s_stop,
 ):
-    """Is the candidate feasible? `floor` [m] is the least corner clearance allowed (`_floor`)."""
+    """Is the candidate feasible? `floor` [m] is the least corner clearance allowed (`_floor`); the rear
+    axle may not pass arc length `s_stop` [m] (a stop line ahead; inf without one)."""
     v_max, a_max, decel_max, kappa_max = limits[0], limits[1], limits[2], limits[3]
     dt = limits[6]
     eps = 1e-6
@@ -327,6 +360,8 @@ def _feasible(
         scale = max(1.0 - kappa_ref * d, 0.1)
         speed = np.sqrt((sd * scale) ** 2 + dd * dd)  # Cartesian speed of the rear axle
         if sd < -eps or speed > v_max + 1e-3 or sdd < -decel_max - eps or sdd > a_max + eps:
+            return False
+        if s0 + s > s_stop + 1e-3:
             return False
         speed2 = sd * sd + dd * dd
         if speed2 > LOW_SPEED * LOW_SPEED:
@@ -374,9 +409,10 @@ def _clearance(candidate, n, limits, geometry, road):
 
 
 @numba.njit(cache=True)
-def _candidates(s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, dt, lateral_t_min):
+def _candidates(s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, dt, lateral_t_min, ds_max):
     """Coefficients (lon, lat), terminal times (of the speed profile per candidate, of the lateral move per
-    terminal time: at least `lateral_t_min`) and costs of every candidate, terminal-time major."""
+    terminal time: at least `lateral_t_min`) and costs of every candidate, terminal-time major. Terminal
+    positions reach at most `ds_max` [m] ahead (inf: no limit; a stop line's distance for stop candidates)."""
     n_t = len(times)
     count = n_t * n_pos
     lon = np.empty((count, 6))
@@ -386,7 +422,8 @@ def _candidates(s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, dt, latera
     s_end = np.empty(count)
     cost = np.empty(count)
     lo = min(v_f, v0) * times[0]
-    hi = max(v_f, v0) * times[-1]
+    hi = min(max(v_f, v0) * times[-1], ds_max)
+    lo = min(lo, hi)
     for j in range(n_t):
         T = times[j]
         T_lat[j] = max(T, lateral_t_min)
@@ -439,6 +476,7 @@ def _plan_batch(
     H,
     limits,
     lateral_t_min,
+    s_stop,
 ):
     n = len(path)
     dt = limits[6]
@@ -449,7 +487,20 @@ def _plan_batch(
     for i in range(n):
         p = path[i]
         lon, lat, T_of, T_lat, s_end, cost = _candidates(
-            s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i], times, n_pos, H, dt, lateral_t_min
+            s0[i],
+            v0[i],
+            a0[i],
+            d0[i],
+            dd0[i],
+            ddd0[i],
+            d_f[i],
+            v_f[i],
+            times,
+            n_pos,
+            H,
+            dt,
+            lateral_t_min,
+            s_stop[i] - s0[i] if v_f[i] == 0.0 else np.inf,  # a stop: at the line at the latest
         )
         order = np.argsort(cost, kind="mergesort")  # stable: ties go to the lower index, as argmin
         geometry = (points[p], tangent[p], seg_start[p], seg_len[p], curvature[p], n_segments[p])
@@ -479,6 +530,7 @@ def _plan_batch(
                 spacing,
                 road,
                 floor,
+                s_stop[i],
             ):
                 valid[i] = True
                 best[i] = c
@@ -541,7 +593,7 @@ def _evaluate_all(
     for i in range(n):
         p = path[i]
         lon, lat, T_of, T_lat, s_end, cost = _candidates(
-            s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i], times, n_pos, H, dt, lateral_t_min
+            s0[i], v0[i], a0[i], d0[i], dd0[i], ddd0[i], d_f[i], v_f[i], times, n_pos, H, dt, lateral_t_min, np.inf
         )
         costs[i] = cost
         geometry = (points[p], tangent[p], seg_start[p], seg_len[p], curvature[p], n_segments[p])
@@ -570,6 +622,7 @@ def _evaluate_all(
                 spacing,
                 road,
                 floor,
+                np.inf,
             )
     return costs, feasible
 

@@ -161,3 +161,28 @@ def test_a_stopping_plan_keeps_its_heading_as_it_comes_to_rest(planner, network)
     assert np.abs(np.diff(relative)).max() < np.radians(3)
     at_rest = traj[:, SPEED] < 0.1
     assert at_rest.any() and np.ptp(relative[at_rest]) < 1e-3
+
+
+def test_a_stop_line_ahead_is_never_passed_and_stop_candidates_end_at_it():
+    """A straight road, 8 m/s, a stop line 20 m ahead of the rear axle. Cruising on at 8 m/s would pass it
+    within the 3 s horizon (24 m): with the line, the planner falls back to its stop candidates (end speed
+    0, end position at most the line) and the plan stops behind it; braking from 8 m/s over 20 m needs
+    8^2 / (2 * 20) = 1.6 m/s^2 on average, within reach. Without the line the plan cruises through."""
+    from mach3_sumo.geometry.frenet import PathSet
+
+    paths = PathSet([np.array([[0.0, 0.0], [500.0, 0.0]])])
+    corridor = (np.full((1, 1001), -5.25), np.full((1, 1001), 5.25))
+    planner = LatticePlanner(paths, corridor, 0.5)
+    start = FrenetState(*(np.array([x]) for x in (10.0, 8.0, 0.0, 0.0, 0.0, 0.0)))
+    free = planner.plan(np.array([0]), start, np.array([0.0]), np.array([8.0]))
+    assert free.trajectory[0, -1, S] == pytest.approx(34.0)
+    line = np.array([30.0])
+    stopped = planner.plan(np.array([0]), start, np.array([0.0]), np.array([8.0]), s_stop=line)
+    assert stopped.valid[0]
+    assert stopped.trajectory[0, :, S].max() <= 30.0 + 1e-3
+    assert stopped.trajectory[0, -1, S_DOT] == pytest.approx(0.0, abs=1e-6)  # standing at the end
+    # a stop line already too close to stop for (2 m at 8 m/s: 16 m/s^2) leaves no valid trajectory
+    assert not planner.plan(np.array([0]), start, np.array([0.0]), np.array([8.0]), s_stop=np.array([12.0])).valid[0]
+    # a line far beyond the horizon changes nothing
+    far = planner.plan(np.array([0]), start, np.array([0.0]), np.array([8.0]), s_stop=np.array([200.0]))
+    np.testing.assert_array_equal(far.trajectory, free.trajectory)
