@@ -114,6 +114,19 @@ class CoSimulation:
         self.s, self.d = np.zeros(n), np.zeros(n)
         """Frenet coordinates of the rear axle on the AV's reference path [m]."""
         self.segment = np.zeros(n, dtype=np.int64)
+        self.signalised = b"<tlLogic " in self.network.path.read_bytes()
+        """The network has traffic lights: every step each AV's next signal is read and obeyed."""
+        self.stop_line = np.full(n, np.inf)
+        """Per slot: the rear-axle arc length [m] the AV must stay behind (a red light's stop line, less
+        STOP_MARGIN; a yellow one it can still stop for comfortably), inf when none."""
+        self.signal_priority = np.zeros(n, dtype=bool)
+        """Per slot: the next light shows a priority green (SUMO's G) for the AV's link."""
+        self.signal_ahead = np.full(n, np.inf)
+        self._signal_red = np.zeros(n, dtype=bool)
+        """Last reading per slot: distance from the front bumper to the next traffic light's stop line [m]
+        (inf when none is ahead), and whether it was red."""
+        self.red_runs = np.zeros(n, dtype=np.int64)
+        """Stop lines each AV crossed on red this drive (SUMO does not flag a moved vehicle's)."""
         self.entry_step = np.zeros(n, dtype=np.int64)
         self.steps = np.zeros(n, dtype=np.int64)
         v = self.vehicle
@@ -257,6 +270,8 @@ class CoSimulation:
         self._sync_with_sumo(moved)
         if self._offered:
             self._withdraw()
+        if self.signalised:
+            self._read_signals()
         self._check()
         if (self._waiting or self._arrivals) and not self._entry_at(self._next_decision_step()):
             self._drop_waiting()
@@ -387,6 +402,28 @@ class CoSimulation:
         mask[idx] = True
         self._record_controls(mask, steer, accel, self.steer, self.accel)
 
+    def _read_signals(self) -> None:
+        """Each active AV's next traffic light: the stop line to obey (red; yellow when it can still stop at
+        COMFORT_DECEL) and whether it crossed one on red in this step (the line it had ahead is gone and
+        was red at the last reading, when it was within this step's reach)."""
+        active = np.flatnonzero(self.active)
+        self.stop_line[:] = np.inf
+        self.signal_priority[:] = False
+        if not len(active):
+            return
+        distance, states = self.bridge.next_signals(self.vehicle_id[active].tolist())
+        red = np.array([state in RED for state in states], dtype=bool)
+        yellow = np.array([state in YELLOW for state in states], dtype=bool)
+        speed = self.speed[active]
+        passed = np.isfinite(self.signal_ahead[active]) & (distance > self.signal_ahead[active] + 1.0)
+        reach = speed * self.config.step_length + 1.0
+        self.red_runs[active] += passed & self._signal_red[active] & (self.signal_ahead[active] <= reach)
+        stoppable = distance >= speed**2 / (2.0 * COMFORT_DECEL)
+        obey = red | (yellow & stoppable)
+        self.stop_line[active] = np.where(obey, self.s[active] + distance - STOP_MARGIN, np.inf)
+        self.signal_ahead[active], self._signal_red[active] = distance, red
+        self.signal_priority[active] = np.array([state == "G" for state in states], dtype=bool)
+
     def _enter(self, k: int) -> None:
         """SUMO inserted the AV of slot k: start tracking it from SUMO's pose."""
         vid = self.vehicle_id[k]
@@ -400,6 +437,8 @@ class CoSimulation:
         self.steps[k] = 0
         self._sum_steer_rate[k] = self._sum_accel[k] = self._sum_jerk[k] = 0.0
         self.entry_step[k] = self.step_count
+        self.red_runs[k] = 0
+        self.signal_ahead[k], self._signal_red[k], self.stop_line[k] = np.inf, False, np.inf
         frenet = self.network.paths.to_frenet(self.route[k : k + 1], rear[None, :])
         self.s[k], self.d[k], self.segment[k] = frenet.s[0], frenet.d[0], frenet.segment[0]
         self.active[k] = True
@@ -520,6 +559,7 @@ class CoSimulation:
             rear_ended=rear_ended,
             end_x=float(centre[0]),
             end_y=float(centre[1]),
+            red_light_runs=int(self.red_runs[k]),
         )
 
     def _queue(self, placement: Placement, slot: int | None = None) -> None:
@@ -583,6 +623,14 @@ class CoSimulation:
         self._waiting.clear()
 
 
+RED = frozenset("rRu")
+"""SUMO link states an AV must stop for (red; red-yellow)."""
+YELLOW = frozenset("yY")
+"""SUMO link states an AV stops for when it can do so comfortably."""
+COMFORT_DECEL = 3.0
+"""Deceleration [m/s^2] up to which an AV stops for a yellow light (beyond it, it goes on)."""
+STOP_MARGIN = 0.5
+"""An AV stops with its front bumper this far [m] behind a stop line."""
 HUMAN_PREFIX = "human"
 """Id prefix of the SUMO-driven cars of `background_count` (`human0`, `human1`, ...)."""
 
@@ -593,7 +641,10 @@ class WorldView:
     the vehicle model. `slots` are the slots the HLL decides for. The arrays are views of the live state,
     valid for the decision at hand (the simulation moves on in place)."""
 
-    _ARRAYS = ("active", "x", "y", "heading", "speed", "steer", "accel", "s", "d", "route", "background_pose")
+    _ARRAYS = (
+        "active", "x", "y", "heading", "speed", "steer", "accel", "s", "d", "route", "background_pose", "stop_line",
+        "signal_ahead", "signal_priority",
+    )  # fmt: skip
 
     def __init__(self, sim: CoSimulation, slots: np.ndarray):
         self._sim = sim
@@ -615,6 +666,11 @@ class WorldView:
     def box_centres(self) -> np.ndarray:
         """(N, 2) body-box centres of every slot [m]."""
         return _read_only(self._sim.box_centres())
+
+    @property
+    def signalised(self) -> bool:
+        """The network has traffic lights."""
+        return self._sim.signalised
 
 
 def _read_only(array: np.ndarray) -> np.ndarray:

@@ -24,8 +24,9 @@ import pandas as pd
 OUTCOMES = ("success", "offroad", "no_trajectory", "timeout", "collision")
 """The five ways an AV's run ends, in the order of the rate KPIs."""
 RATE_KPIS = ("SR", "OR", "WR", "TR", "CR")
-KPIS = (*RATE_KPIS, "EFF", "ATS", "Avg SCR", "Avg Acc", "Avg ACR")
-"""The ten KPIs in the paper's Table 1 order."""
+KPIS = (*RATE_KPIS, "EFF", "ATS", "Avg SCR", "Avg Acc", "Avg ACR", "RLV")
+"""The paper's ten KPIs in its Table 1 order, and red-light violations (RLV: AVs per episode that crossed a
+stop line on red; 0 on networks without traffic lights)."""
 KPI_UNITS = {
     "SR": "%",
     "OR": "%",
@@ -37,6 +38,7 @@ KPI_UNITS = {
     "Avg SCR": "rad/s",
     "Avg Acc": "m/s^2",
     "Avg ACR": "m/s^3",
+    "RLV": "AVs",
 }
 
 
@@ -74,6 +76,8 @@ class VehicleRecord:
     """Where the AV ended: its body centre x [m] (network coordinates)."""
     end_y: float = float("nan")
     """... and y [m]."""
+    red_light_runs: int = 0
+    """Stop lines it crossed on red (detected by us: SUMO does not flag a moved vehicle that runs a red)."""
 
 
 VEHICLE_COLUMNS = ("episode", *(f.name for f in fields(VehicleRecord)))
@@ -96,6 +100,7 @@ def episode_kpis(records: pd.DataFrame, episode_steps: int) -> dict[str, float]:
         "Avg SCR": float(records["mean_abs_steer_rate"].mean()) if count else np.nan,
         "Avg Acc": float(records["mean_abs_accel"].mean()) if count else np.nan,
         "Avg ACR": float(records["mean_abs_jerk"].mean()) if count else np.nan,
+        "RLV": float(np.sum(records["red_light_runs"] > 0)) if "red_light_runs" in records else 0.0,
     }
 
 

@@ -101,7 +101,17 @@ class HierarchicalDriver:
             width = sim.network.lane_width_at(sim.route[rows], sim.s[rows], self.planner_config.lane_width)
             d_f, v_f = waypoint(choice, sim.d[rows], width, sim.vehicle.max_speed)
             v_f = np.minimum(v_f, self.speed_cap(rows))
-            plan = self.planner.plan(sim.route[rows], type(state)(*(a[pending] for a in state)), d_f, v_f)
+            start = type(state)(*(a[pending] for a in state))
+            stop = sim.stop_line[rows]
+            plan = self.planner.plan(sim.route[rows], start, d_f, v_f, stop)
+            unstoppable = ~plan.valid & np.isfinite(stop)
+            if unstoppable.any():  # too close to stop for the light: go on rather than end (WR)
+                again = np.flatnonzero(unstoppable)
+                free = self.planner.plan(
+                    sim.route[rows][again], type(start)(*(a[again] for a in start)), d_f[again], v_f[again]
+                )
+                for field in ("valid", "trajectory", "cost", "candidate"):
+                    getattr(plan, field)[again] = getattr(free, field)
             chosen[pending[plan.valid]] = choice[plan.valid]
             if commit:
                 ok = rows[plan.valid]

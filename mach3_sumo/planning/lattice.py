@@ -48,6 +48,9 @@ as both vanish (a stopping plan's last samples pointed 83 degrees off, and the t
 lock after them), but the last faster sample's (the path's at the start)."""
 
 
+STOP_POSITION_WEIGHT = 100.0
+"""Cost [1/m^2] of each metre a stop candidate ends short of its stop line, so that an AV stopping for a
+light draws up to the line rather than braking as early as it can."""
 CLEARANCE_SLACK = 0.03
 """[m] An AV that starts nearer the road's edge than `footprint_clearance` may come this much nearer still:
 the signed-distance table is bilinear (off by up to 6 cm at the edge's vertices), so "no nearer" is only
@@ -184,7 +187,7 @@ class LatticePlanner:
         line."""
         n = len(path)
         s_stop = np.full(n, np.inf) if s_stop is None else _f64(s_stop)
-        plan = self._plan(path, state, _f64(d_target), _f64(v_target), s_stop)
+        plan = self._plan(path, state, _f64(d_target), _f64(v_target), s_stop, False)
         retry = ~plan.valid & np.isfinite(s_stop)
         if retry.any():
             rows = np.flatnonzero(retry)
@@ -194,6 +197,7 @@ class LatticePlanner:
                 _f64(d_target)[rows],
                 np.zeros(len(rows)),
                 s_stop[rows],
+                True,
             )
             plan.valid[rows] = stop.valid
             plan.trajectory[rows] = stop.trajectory
@@ -201,7 +205,7 @@ class LatticePlanner:
             plan.candidate[rows] = stop.candidate
         return plan
 
-    def _plan(self, path, state, d_target, v_target, s_stop) -> Plan:
+    def _plan(self, path, state, d_target, v_target, s_stop, stop_candidates: bool) -> Plan:
         valid, traj, cost, candidate = _plan_batch(
             *self._geometry(),
             self.corridor_lo,
@@ -218,6 +222,7 @@ class LatticePlanner:
             self._limits,
             self.config.lateral_t_min,
             s_stop,
+            stop_candidates,
         )
         return Plan(valid, traj, cost, candidate)
 
@@ -422,8 +427,10 @@ def _candidates(s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, dt, latera
     s_end = np.empty(count)
     cost = np.empty(count)
     lo = min(v_f, v0) * times[0]
-    hi = min(max(v_f, v0) * times[-1], ds_max)
-    lo = min(lo, hi)
+    hi = max(v_f, v0) * times[-1]
+    stop = ds_max < np.inf
+    if stop:  # stop candidates: end positions from here to the line, the line preferred
+        lo, hi = 0.0, max(ds_max, 0.0)
     for j in range(n_t):
         T = times[j]
         T_lat[j] = max(T, lateral_t_min)
@@ -446,7 +453,7 @@ def _candidates(s0, v0, a0, d0, dd0, ddd0, d_f, v_f, times, n_pos, H, dt, latera
                 if t <= T:
                     _, sd, _ = _eval(lon[c], t)
                     lon_cost += (sd - v_f) ** 2
-            cost[c] = lon_cost + lat_cost
+            cost[c] = lon_cost + lat_cost + (STOP_POSITION_WEIGHT * (hi - ds) ** 2 if stop else 0.0)
     return lon, lat, T_of, T_lat, s_end, cost
 
 
@@ -477,6 +484,7 @@ def _plan_batch(
     limits,
     lateral_t_min,
     s_stop,
+    stop_candidates,
 ):
     n = len(path)
     dt = limits[6]
@@ -500,7 +508,7 @@ def _plan_batch(
             H,
             dt,
             lateral_t_min,
-            s_stop[i] - s0[i] if v_f[i] == 0.0 else np.inf,  # a stop: at the line at the latest
+            s_stop[i] - s0[i] if stop_candidates else np.inf,  # stops at the line at the latest
         )
         order = np.argsort(cost, kind="mergesort")  # stable: ties go to the lower index, as argmin
         geometry = (points[p], tangent[p], seg_start[p], seg_len[p], curvature[p], n_segments[p])

@@ -57,6 +57,8 @@ class TrackPolicy:
         return steer, accel
 
 
+LIGHT_DECEL = 3.0
+"""Deceleration [m/s^2] at which `yield` starts asking for a stop at a red light's line."""
 SPEED_STEP = 3.0
 """Largest speed change [m/s] a scripted HLL asks of one plan: a quintic speed change over the longest
 terminal time (3 s) peaks at 1.875 dv / T of acceleration, so +3 m/s needs 1.9 m/s^2 and leaves room for a
@@ -214,6 +216,10 @@ class YieldHLL:
         n = len(active)
         leads[:n, :n] |= self._lane_leaders(sim, active, limit[:n, 0]) & ~crossing_inside[:n, :n]
         blocked = np.any(leads[ego_index], axis=1)
+        # a light to stop for, within the comfortable braking distance (+ 2 m): ask for the stop (farther
+        # off, the planner keeps behind the line by itself and draws up to it)
+        to_line = sim.stop_line[slots] - sim.s[slots]
+        blocked |= to_line < sim.speed[slots] ** 2 / (2.0 * LIGHT_DECEL) + 2.0
         # junction conflicts, first come first served: the order is (key, slot); an AV that AVs queue
         # behind goes just before the earliest of them (priority inheritance: whoever stands in the way of
         # an AV goes first), or a queue behind a vehicle that gives way to a later one would wait for
@@ -236,8 +242,20 @@ class YieldHLL:
             ego_path = predicted[ego_index][:, None]
             near |= np.min(np.linalg.norm(ego_path - predicted[None], axis=-1), axis=2) < self.clearance
         conflict = ~same & near
+        # at a light that lets the ego go, those standing outside the junction (at their red) have no say;
+        # at a priority green (SUMO's G) no standing vehicle has: one waiting inside the junction (a left
+        # turn on a permissive green) waits for the ego, and giving way to it locks both
+        go_light = np.isfinite(sim.signal_ahead[slots]) & ~np.isfinite(sim.stop_line[slots])
+        standing_now = speed < self.standing_speed
+        waiting = standing_now & (key > 0)
+        conflict &= ~(go_light[:, None] & waiting[None, :])
+        conflict &= ~(sim.signal_priority[slots][:, None] & standing_now[None, :])
+        if sim.signalised:  # a SUMO driver standing at a signalised junction waits for its light or for us
+            conflict[:, n:] &= ~standing_now[None, n:]
         before = order[None] < order[ego_index][:, None]
         give_way = np.any(conflict & before & np.isfinite(ego_key)[:, None], axis=1)
+        self.last_reasons = {"blocked": blocked, "give_way": give_way, "conflict": conflict & before, "rank": rank}
+        """Why the last deciding AVs stopped (for tests and inspection)."""
         speed_now = sim.speed[slots]
         go = keep_lane(sim, [speed_now + SPEED_STEP, speed_now, speed_now - SPEED_STEP, 0.0 * speed_now])
         stop = keep_lane(sim, [0.0 * speed_now, speed_now - SPEED_STEP, speed_now, speed_now])

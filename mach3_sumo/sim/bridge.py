@@ -294,6 +294,21 @@ class SumoBridge:
         except _SUMO_ERRORS as error:
             raise self._refused(f"to report vehicle {vehicle_id}", error) from None
 
+    def next_signals(self, vehicle_ids: Sequence[str]) -> tuple[np.ndarray, list[str]]:
+        """The next traffic light on each vehicle's route: distance from its front bumper to the stop line
+        [m] (inf when none is ahead) and the light's state letter for its link (SUMO's r, y, G, g, ...; ''
+        when none). Right for moved vehicles too (SUMO-FACTS §11)."""
+        distance = np.full(len(vehicle_ids), np.inf)
+        state = [""] * len(vehicle_ids)
+        try:
+            for i, vid in enumerate(vehicle_ids):
+                ahead = self.api.vehicle.getNextTLS(vid)
+                if ahead:
+                    distance[i], state[i] = float(ahead[0][2]), str(ahead[0][3])
+        except _SUMO_ERRORS as error:
+            raise self._refused("to report traffic lights", error) from None
+        return distance, state
+
     def set_lane_changing(self, vehicle_id: str, allowed: bool) -> None:
         """Allow SUMO's lane-change model for a SUMO-driven vehicle, or forbid every lane change."""
         self.api.vehicle.setLaneChangeMode(vehicle_id, 0b011001010101 if allowed else 0)

@@ -180,7 +180,10 @@ def test_a_stop_line_ahead_is_never_passed_and_stop_candidates_end_at_it():
     stopped = planner.plan(np.array([0]), start, np.array([0.0]), np.array([8.0]), s_stop=line)
     assert stopped.valid[0]
     assert stopped.trajectory[0, :, S].max() <= 30.0 + 1e-3
-    assert stopped.trajectory[0, -1, S_DOT] == pytest.approx(0.0, abs=1e-6)  # standing at the end
+    assert stopped.trajectory[0, -1, S_DOT] == pytest.approx(0.0, abs=1e-6)  # standing at the end ...
+    # ... drawn up towards the line: a smooth stop in the 3 s horizon covers at most about 16 m here (a
+    # quintic from 8 m/s to rest in 3 s with the accelerations in bounds), where the earliest stop is 12 m
+    assert 25.0 <= stopped.trajectory[0, -1, S] <= 30.0
     # a stop line already too close to stop for (2 m at 8 m/s: 16 m/s^2) leaves no valid trajectory
     assert not planner.plan(np.array([0]), start, np.array([0.0]), np.array([8.0]), s_stop=np.array([12.0])).valid[0]
     # a line far beyond the horizon changes nothing

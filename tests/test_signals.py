@@ -1,0 +1,95 @@
+"""Traffic lights: AVs stop at red and go at green on a signalised junction built with netconvert, among
+SUMO's cross traffic; red-light runs (RLV) are detected by us, since SUMO does not flag a moved vehicle's."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from mach3_sumo.config import Config, SimConfig
+from mach3_sumo.env.arrays import Mach3ArrayEnv
+from mach3_sumo.evaluate import scatter
+from mach3_sumo.policy.scripted import YieldHLL
+from mach3_sumo.sim.bridge import sumo_binary
+
+NODES = """<nodes>
+  <node id="C" x="0" y="0" type="traffic_light"/>
+  <node id="N" x="0" y="150"/><node id="S" x="0" y="-150"/><node id="E" x="150" y="0"/><node id="W" x="-150" y="0"/>
+</nodes>"""
+
+
+@pytest.fixture(scope="module")
+def signalised(tmp_path_factory) -> str:
+    """A four-arm cross, one lane each way, netconvert's static light program (42 s green, 3 s yellow)."""
+    folder = tmp_path_factory.mktemp("tls")
+    (folder / "n.nod.xml").write_text(NODES)
+    edges = "".join(
+        f'<edge id="{a}_in" from="{a}" to="C" numLanes="1" speed="13.89"/>'
+        f'<edge id="{a}_out" from="C" to="{a}" numLanes="1" speed="13.89"/>'
+        for a in "NSEW"
+    )
+    (folder / "n.edg.xml").write_text(f"<edges>{edges}</edges>")
+    out = folder / "tls.net.xml"
+    subprocess.run(
+        [sumo_binary("netconvert"), "-n", str(folder / "n.nod.xml"), "-e", str(folder / "n.edg.xml"),
+         "--no-turnarounds", "true", "--offset.disable-normalization", "true", "-o", str(out)],
+        check=True, capture_output=True,
+    )  # fmt: skip
+    return str(out)
+
+
+def evaluate(net, policy, out, *extra):
+    return subprocess.run(
+        [sys.executable, "-m", "mach3_sumo.cli", "evaluate", "--net", net, "--policy", policy, "--agents", "8",
+         "--background", "300", "--horizon", "600", "--episodes", "1", "--seed", "1", "--quiet", "--out", str(out),
+         *extra],
+        capture_output=True, text=True,
+    )  # fmt: skip
+
+
+def test_avs_obey_the_lights_among_sumo_cross_traffic(signalised, tmp_path):
+    result = evaluate(signalised, "yield", tmp_path / "yield")
+    assert result.returncode == 0, result.stderr
+    vehicles = pd.read_csv(tmp_path / "yield" / "vehicles.csv")
+    assert (vehicles["red_light_runs"] == 0).all()
+    assert pd.read_csv(tmp_path / "yield" / "episodes.csv").loc[0, "RLV"] == 0
+    assert not (vehicles["collided_with_kind"] == "background").any()  # never hit SUMO's cross traffic
+    assert (vehicles["outcome"] == "success").mean() > 0.5
+    assert (vehicles["outcome"] != "no_trajectory").all()  # a stop for a light is never WR
+
+
+def test_a_blind_policy_runs_reds_and_they_are_counted(signalised, tmp_path):
+    """`track` drives the path at v_max with neither planner nor lights: it must run reds, and RLV says so."""
+    result = evaluate(signalised, "track", tmp_path / "track")
+    assert result.returncode == 0, result.stderr
+    vehicles = pd.read_csv(tmp_path / "track" / "vehicles.csv")
+    runs = int((vehicles["red_light_runs"] > 0).sum())
+    assert runs > 0 and pd.read_csv(tmp_path / "track" / "episodes.csv").loc[0, "RLV"] == runs
+
+
+def test_an_av_stands_at_red_and_goes_at_green(signalised):
+    env = Mach3ArrayEnv(Config(sim=SimConfig(net=signalised, agents=4, horizon=2000, drain=False)))
+    hll = YieldHLL()
+    sim = env.sim
+    try:
+        decision = env.reset(0)
+        stood, went = set(), set()
+        for _ in range(400):
+            slots = decision.mask.nonzero()[0]
+            for k in slots:
+                vid = sim.vehicle_id[k]
+                at_red = np.isfinite(sim.stop_line[k]) and sim.signal_ahead[k] < 8.0
+                if at_red and sim.speed[k] < 0.1:
+                    stood.add(vid)
+                if vid in stood and not np.isfinite(sim.signal_ahead[k]):
+                    went.add(vid)  # past the line: the light it stood at is behind it
+            u = hll.macro_actions(decision.observation[slots], decision.previous_macro_action[slots], sim.view(slots))
+            _, decision = env.step(scatter(u, env.n_slots, slots))
+        assert stood and went, (stood, went)
+        assert not sim.red_runs.any()
+    finally:
+        env.close()
