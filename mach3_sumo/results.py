@@ -152,10 +152,12 @@ class ResultWriter:
         except (OSError, ValueError) as error:
             raise ConfigError(f"--resume: {self.out_dir} holds no readable run ({error})") from None
         for key, value in self.identity.items():
+            value = json.loads(json.dumps(value))  # as run.json holds it (tuples are lists there)
             if manifest.get(key) != value:
+                where, was, now = _first_difference(key, manifest.get(key), value)
                 raise ConfigError(
-                    f"--resume: {self.out_dir} holds another run ({key} was {manifest.get(key)!r}, "
-                    f"now {value!r}); use another --out or --overwrite"
+                    f"--resume: {self.out_dir} holds another run ({where} was {was!r}, now {now!r}); "
+                    "use another --out or --overwrite"
                 )
         done = int(manifest.get("episodes_finished", 0))
         episodes = episodes[episodes["episode"] < done]
@@ -197,3 +199,12 @@ def _signals_deferred():
                 handler(received[0], None)  # Python's default SIGINT handler raises KeyboardInterrupt
             elif handler == signal.SIG_DFL:
                 signal.raise_signal(received[0])
+
+
+def _first_difference(path: str, was, now) -> tuple[str, object, object]:
+    """The first entry (dotted path) where two JSON values differ, and its two values."""
+    if isinstance(was, dict) and isinstance(now, dict):
+        for key in sorted(set(was) | set(now)):
+            if was.get(key) != now.get(key):
+                return _first_difference(f"{path}.{key}", was.get(key), now.get(key))
+    return path, was, now

@@ -77,25 +77,29 @@ def markdown(table: pd.DataFrame, episodes: int | None = None) -> str:
 
 
 def latex(table: pd.DataFrame) -> str:
-    """Table 1 in LaTeX (booktabs): per network, the five rates, then the five performance and comfort
-    KPIs, as the paper splits them; best in \\textbf, second \\underline."""
+    """Table 1 in LaTeX (booktabs): per network, the five rates, then the performance and comfort KPIs
+    (and RLV), as the paper splits them; best in \\textbf, second \\underline."""
     units = {"%": r"\%", "1/1000 steps": r"1/1000 steps", "steps": "steps"}
-    units.update({"rad/s": r"rad/s", "m/s^2": r"m/s$^2$", "m/s^3": r"m/s$^3$"})
+    units.update({"rad/s": r"rad/s", "m/s^2": r"m/s$^2$", "m/s^3": r"m/s$^3$", "AVs": "AVs"})
     arrow = {"↑": r"$\uparrow$", "↓": r"$\downarrow$"}
     out = []
     blocks = _cells(table, lambda t: rf"\textbf{{{t}}}", lambda t: rf"\underline{{{t}}}", "--")
+    halves = (KPIS[:5], KPIS[5:])
+    width = max(len(half) for half in halves)
     for network, rows in blocks.items():
-        out.append(r"\begin{tabular}{l" + "c" * 5 + "}")
+        out.append(r"\begin{tabular}{l" + "c" * width + "}")
         out.append(r"\toprule")
-        out.append(rf"\multicolumn{{6}}{{l}}{{{_escape(network)}}} \\")
-        for half in (KPIS[:5], KPIS[5:]):
+        out.append(rf"\multicolumn{{{width + 1}}}{{l}}{{{_escape(network)}}} \\")
+        for half in halves:
             offset = 1 + KPIS.index(half[0])
+            pad = " &" * (width - len(half))
             header = " & ".join(f"{_escape(k)} {arrow[_arrow(k)]} [{units[KPI_UNITS[k]]}]" for k in half)
             out.append(r"\midrule")
-            out.append(rf"Method & {header} \\")
+            out.append(rf"Method & {header}{pad} \\")
             out.append(r"\midrule")
             for row in rows:
-                out.append(_escape(row[0]) + " & " + " & ".join(row[offset : offset + 5]) + r" \\")
+                cells = " & ".join(row[offset : offset + len(half)])
+                out.append(_escape(row[0]) + " & " + cells + pad + r" \\")
         out.append(r"\bottomrule")
         out.append(r"\end{tabular}")
         out.append("")
