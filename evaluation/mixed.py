@@ -52,7 +52,7 @@ def main() -> None:
             command += ["--sumo-output", str(out / "sumo")]
             subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
             for policy in args.policy:
-                run = out / policy if len(args.policy) > 1 else out
+                run = out / net / policy if len(args.policy) > 1 else out
                 summary = pd.read_csv(run / "summary.csv").set_index("kpi")["avg"]
                 sumo = out / "sumo" / net / policy if len(args.policy) > 1 else out / "sumo"
                 trips = pd.concat([read_tripinfo(f) for f in sorted(sumo.glob("seed*.tripinfo.xml"))])
