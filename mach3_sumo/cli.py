@@ -43,21 +43,22 @@ def _int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
 
 
-def _rate(text: str) -> float:
+def _float(text: str) -> float:
     try:
-        value = float(text)
+        return float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+
+
+def _rate(text: str) -> float:
+    value = _float(text)
     if not value >= 0 or value == float("inf"):
         raise argparse.ArgumentTypeError(f"must be a finite number >= 0 veh/h, not {text}")
     return value
 
 
 def _positive_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    value = _float(text)
     if not 0 < value < float("inf"):
         raise argparse.ArgumentTypeError(f"must be a finite number > 0, not {text}")
     return value
@@ -80,10 +81,7 @@ def _demand(text: str) -> tuple[float, ...]:
 
 
 def _share(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    value = _float(text)
     if not 0 <= value <= 1:
         raise argparse.ArgumentTypeError(f"must lie in [0, 1], not {text}")
     return value
@@ -574,7 +572,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
             checkpoint = checkpoints.get(policy_name) or _shipped(policy_name, net)
             policy = make_policy(policy_name, checkpoint)
             plans.append((name, policy_name, dataclasses.replace(config, sim=sim).validate(), policy, checkpoint))
-    rows, approach_tables = [], []
+    rows, approach_tables, networks = [], [], {}
     for name, policy_name, config, policy, checkpoint in plans:
         folder = args.out / name / policy_name
         summary = evaluate(
@@ -588,7 +586,9 @@ def cmd_compare(args: argparse.Namespace) -> int:
             policy_file=str(Path(checkpoint).resolve()) if checkpoint is not None else None,
             workers=args.workers,
         )
-        network = Network(resolve_net(config.sim.net))
+        if name not in networks:
+            networks[name] = Network(resolve_net(config.sim.net))
+        network = networks[name]
         measures, approaches, events = layout_report(
             folder, Path(config.sim.sumo_output), network, AV_TYPE, config.sim.vehicle.max_speed, config.sim.step_length
         )

@@ -45,11 +45,6 @@ def level_of_service(delay: float, signalised: bool = False) -> str:
     return "F"
 
 
-def is_signalised(net_file: str | Path) -> bool:
-    """The network has a traffic-light program."""
-    return b"<tlLogic " in Path(net_file).read_bytes()
-
-
 def read_tripinfo(path: str | Path) -> pd.DataFrame:
     """SUMO's tripinfo file -> one row per vehicle: id, vtype, approach (the edge it departed on), depart,
     arrival (-1 unfinished), duration, time_loss, waiting_time, depart_delay [s], finished."""
@@ -130,7 +125,7 @@ def layout_report(
     trips = pd.concat([read_tripinfo(sumo_dir / f"seed{s}.tripinfo.xml").assign(seed=s) for s in seeds])
     queues = pd.concat([read_queues(sumo_dir / f"seed{s}.queue.xml").assign(seed=s) for s in seeds])
     conflicts = pd.concat([read_conflicts(sumo_dir / f"seed{s}.ssm.xml").assign(seed=s) for s in seeds])
-    signalised = is_signalised(network.path)
+    signalised = network.signalised
     finished = trips[trips["finished"]]
     control_delay = finished["time_loss"] + finished["depart_delay"]
     approaches = []
@@ -218,11 +213,11 @@ def conflict_map(events: pd.DataFrame, network, out: Path, title: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .io import atomic_write_bytes
-    from .render import _draw_network
+    from .io import atomic_write_bytes, figure_png
+    from .render import draw_network
 
     figure, axis = plt.subplots(figsize=(7, 7))
-    _draw_network(axis, network)
+    draw_network(axis, network)
     for kind, (marker, colour, size) in EVENT_STYLE.items():
         rows = events[events["kind"] == kind]
         label = "collision (ours)" if kind == "collision" else f"SSM {kind}"
@@ -237,7 +232,7 @@ def conflict_map(events: pd.DataFrame, network, out: Path, title: str) -> None:
     axis.set_ylabel("y [m]")
     axis.set_title(title, fontsize=10)
     axis.legend(loc="lower right", fontsize=8)
-    _save(figure, out, atomic_write_bytes)
+    atomic_write_bytes(out, figure_png(figure, dpi=100))
 
 
 def comparison_plot(table: pd.DataFrame, out: Path) -> None:
@@ -248,7 +243,7 @@ def comparison_plot(table: pd.DataFrame, out: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .io import atomic_write_bytes
+    from .io import atomic_write_bytes, figure_png
 
     measures = [
         ("SR", "SR [%]"),
@@ -272,15 +267,4 @@ def comparison_plot(table: pd.DataFrame, out: Path) -> None:
     axes[0, 0].legend(fontsize=8)
     figure.suptitle("layouts under the same demand (bars: mean over the episodes)")
     figure.tight_layout()
-    _save(figure, out, atomic_write_bytes)
-
-
-def _save(figure, out: Path, write) -> None:
-    import io
-
-    import matplotlib.pyplot as plt
-
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=100)
-    plt.close(figure)
-    write(out, buffer.getvalue())
+    atomic_write_bytes(out, figure_png(figure, dpi=100))

@@ -114,7 +114,7 @@ class CoSimulation:
         self.s, self.d = np.zeros(n), np.zeros(n)
         """Frenet coordinates of the rear axle on the AV's reference path [m]."""
         self.segment = np.zeros(n, dtype=np.int64)
-        self.signalised = b"<tlLogic " in self.network.path.read_bytes()
+        self.signalised = self.network.signalised
         """The network has traffic lights: every step each AV's next signal is read and obeyed."""
         self.stop_line = np.full(n, np.inf)
         """Per slot: the rear-axle arc length [m] the AV must stay behind (a red light's stop line, less

@@ -53,8 +53,8 @@ def run_episodes_ray(
     from ray.exceptions import RayActorError
 
     actor_class = ray.remote(num_cpus=1, max_restarts=0)(_EpisodeActor)
-    actors = [actor_class.remote(config, policy_name, checkpoint) for _ in range(min(workers, len(seeds)))]
-    idle = list(actors)
+    made = [actor_class.remote(config, policy_name, checkpoint) for _ in range(min(workers, len(seeds)))]
+    idle = list(made)
     queue = list(range(len(seeds)))
     attempts = dict.fromkeys(queue, 0)
     running: dict = {}  # object ref -> (episode index, actor)
@@ -77,10 +77,11 @@ def run_episodes_ray(
                 except RayActorError:
                     print(f"mach3-sumo: a Ray actor died; episode seed {seeds[k]} runs again", file=sys.stderr)
                     queue.insert(0, k)
-                    idle.append(actor_class.remote(config, policy_name, checkpoint))
+                    made.append(actor_class.remote(config, policy_name, checkpoint))
+                    idle.append(made[-1])
             while next_out in done:
                 yield done.pop(next_out)
                 next_out += 1
     finally:
-        for actor in actors + idle:
+        for actor in made:
             ray.kill(actor)

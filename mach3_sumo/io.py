@@ -18,6 +18,18 @@ def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
             tmp.unlink()
 
 
+def figure_png(figure, dpi: float | None = None) -> bytes:
+    """A matplotlib figure as PNG bytes (at `dpi`, or the figure's own), and the figure closed."""
+    import io
+
+    import matplotlib.pyplot as plt
+
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", **({"dpi": dpi} if dpi is not None else {}))
+    plt.close(figure)
+    return buffer.getvalue()
+
+
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     """Write `text` (UTF-8) to `path` atomically."""
     atomic_write_bytes(path, text.encode())

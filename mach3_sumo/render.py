@@ -141,7 +141,7 @@ def draw(frames: list[Frame], outcomes: dict[str, str], network, out: Path, titl
     if not frames:
         raise ConfigError("render: the episode has no frame to draw")
     figure, axis = plt.subplots(figsize=(7, 7))
-    _draw_network(axis, network)
+    draw_network(axis, network)
     axis.set_aspect("equal")
     axis.set_xlabel("x [m]")
     axis.set_ylabel("y [m]")
@@ -196,7 +196,7 @@ def draw(frames: list[Frame], outcomes: dict[str, str], network, out: Path, titl
     return len(frames)
 
 
-def _draw_network(axis, network) -> None:
+def draw_network(axis, network) -> None:
     """The drivable area (light grey) and every lane's centre line (white), with the view fitted to it."""
     import shapely
 

@@ -21,7 +21,7 @@ import numpy as np
 from .config import PlannerConfig, TrackerConfig
 from .control.lqr import LqrTracker
 from .cosim import CoSimulation
-from .planning.lattice import D_DDOT, D_DOT, TRAJECTORY_FIELDS, FrenetState, LatticePlanner, X, Y, frenet_state
+from .planning.lattice import D_DDOT, D_DOT, TRAJECTORY_FIELDS, FrenetState, LatticePlanner, X, Y, frenet_state, take
 
 REPLAN_TOLERANCE = 0.3
 """Largest distance from the current plan [m] at which a new plan continues its lateral motion."""
@@ -110,8 +110,7 @@ class HierarchicalDriver:
                 free = self.planner.plan(
                     sim.route[rows][again], type(start)(*(a[again] for a in start)), d_f[again], v_f[again]
                 )
-                for field in ("valid", "trajectory", "cost", "candidate"):
-                    getattr(plan, field)[again] = getattr(free, field)
+                take(plan, again, free)
             chosen[pending[plan.valid]] = choice[plan.valid]
             if commit:
                 ok = rows[plan.valid]

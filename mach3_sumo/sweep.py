@@ -15,7 +15,7 @@ import pandas as pd
 
 from .config import Config, ConfigError
 from .evaluate import evaluate
-from .io import atomic_write_bytes, atomic_write_text
+from .io import atomic_write_bytes, atomic_write_text, figure_png
 from .sim.network import network_name
 from .tables import comparison
 
@@ -77,8 +77,6 @@ def sweep(
 def plot(table: pd.DataFrame, episodes: int) -> bytes:
     """PNG of SR [%] against active AVs, a line with error bars (one standard deviation over episodes) per
     policy."""
-    import io
-
     import matplotlib
 
     matplotlib.use("Agg")
@@ -96,7 +94,4 @@ def plot(table: pd.DataFrame, episodes: int) -> bytes:
     axes.grid(alpha=0.3)
     axes.legend(title="policy")
     figure.tight_layout()
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png")
-    plt.close(figure)
-    return buffer.getvalue()
+    return figure_png(figure)

@@ -7,13 +7,11 @@ from pathlib import Path
 
 import pandas as pd
 
-from ..io import atomic_write_bytes
+from ..io import atomic_write_bytes, figure_png
 
 
 def plot_training(log: pd.DataFrame, out: str | Path, title: str) -> None:
     """Draw a train.csv log into the PNG file `out` (atomically)."""
-    import io
-
     import matplotlib
 
     matplotlib.use("Agg")
@@ -34,7 +32,4 @@ def plot_training(log: pd.DataFrame, out: str | Path, title: str) -> None:
     axes[0].legend()
     figure.suptitle(title)
     figure.tight_layout()
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=100)
-    plt.close(figure)
-    atomic_write_bytes(out, buffer.getvalue())
+    atomic_write_bytes(out, figure_png(figure, dpi=100))

@@ -72,6 +72,12 @@ class Plan(NamedTuple):
     """(N,) index of the chosen candidate, terminal-time major (-1 where invalid)."""
 
 
+def take(plan: "Plan", rows: np.ndarray, other: "Plan") -> None:
+    """Put `other` (plans for `rows` of `plan`'s AVs) into `plan`, in place."""
+    for field in Plan._fields:
+        getattr(plan, field)[rows] = getattr(other, field)
+
+
 class FrenetState(NamedTuple):
     """Frenet state of a batch of AVs' rear axles, each (N,)."""
 
@@ -199,10 +205,7 @@ class LatticePlanner:
                 s_stop[rows],
                 True,
             )
-            plan.valid[rows] = stop.valid
-            plan.trajectory[rows] = stop.trajectory
-            plan.cost[rows] = stop.cost
-            plan.candidate[rows] = stop.candidate
+            take(plan, rows, stop)
         return plan
 
     def _plan(self, path, state, d_target, v_target, s_stop, stop_candidates: bool) -> Plan:

@@ -75,13 +75,13 @@ def shipped_checkpoint(name: str, net_file: Path) -> tuple[Path | None, str | No
     """The shipped checkpoint of learned policy `name` for a network file, and a note when it was trained
     on another network: a bundled network's own, else the most similar bundled network's (the roundabout
     for a network with a roundabout, else the intersection). (None, None) when none ships."""
-    from ..sim.network import BUNDLED_NETWORKS, network_name
+    from ..sim.network import BUNDLED_NETWORKS, mentions, network_name
 
     own = network_name(net_file)
     if own in BUNDLED_NETWORKS and net_file.parent.resolve() == _bundled_dir():
         base = own
     else:
-        base = "roundabout" if b"<roundabout " in net_file.read_bytes() else "intersection"
+        base = "roundabout" if mentions(net_file, "roundabout") else "intersection"
     path = shipped_checkpoint_dir() / f"{name}-{base}" / "checkpoint.pt"
     if not path.is_file():
         return None, None

@@ -254,8 +254,6 @@ class YieldHLL:
             conflict[:, n:] &= ~standing_now[None, n:]
         before = order[None] < order[ego_index][:, None]
         give_way = np.any(conflict & before & np.isfinite(ego_key)[:, None], axis=1)
-        self.last_reasons = {"blocked": blocked, "give_way": give_way, "conflict": conflict & before, "rank": rank}
-        """Why the last deciding AVs stopped (for tests and inspection)."""
         speed_now = sim.speed[slots]
         go = keep_lane(sim, [speed_now + SPEED_STEP, speed_now, speed_now - SPEED_STEP, 0.0 * speed_now])
         stop = keep_lane(sim, [0.0 * speed_now, speed_now - SPEED_STEP, speed_now, speed_now])

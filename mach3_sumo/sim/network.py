@@ -65,6 +65,11 @@ def data_dir(kind: str) -> Path:
     return package / "data" / kind  # where pyproject.toml maps them in an installed package
 
 
+def mentions(net_file: str | os.PathLike, element: str) -> bool:
+    """The network file holds an `<element ...>` (`tlLogic`: traffic lights, `roundabout`), without parsing it."""
+    return f"<{element} ".encode() in Path(net_file).read_bytes()
+
+
 def network_name(net: str | os.PathLike) -> str:
     """A network's name, as results show it: the file name without .net.xml (a bundled network's name)."""
     name = Path(net).name
@@ -232,6 +237,11 @@ class Network:
             return np.full(np.shape(s), float(override))
         route = np.asarray(route)
         return self.hint_width[route, self.lane_on_path(route, s)]
+
+    @cached_property
+    def signalised(self) -> bool:
+        """The network has traffic lights."""
+        return mentions(self.path, "tlLogic")
 
     @cached_property
     def route_lane_ids(self) -> np.ndarray:
