@@ -333,6 +333,19 @@ def build_parser() -> argparse.ArgumentParser:
         dest="eval_episodes",
         help="episodes per evaluation [default: 2]",
     )
+    train.add_argument(
+        "--workers",
+        type=_int,
+        default=0,
+        help="rollout processes collecting whole episodes (one SUMO each) while the learner learns; 0: "
+        "collection and learning take turns in this process [default: 0]",
+    )
+    train.add_argument(
+        "--ray",
+        metavar="auto|ADDRESS",
+        help="run the rollout workers as --workers Ray actors (at least 1), one SUMO each "
+        "(pip install 'mach3-sumo[ray]')",
+    )
     train.add_argument("--quiet", action="store_true", help="no progress bar")
     again_train = train.add_mutually_exclusive_group()
     again_train.add_argument("--overwrite", action="store_true", help="start again in an --out that holds a run")
@@ -675,6 +688,11 @@ def cmd_train(args: argparse.Namespace) -> int:
         raise ConfigError("--refill: only with --resume")
     if args.eval_every < 0:
         raise ConfigError(f"--eval-every: must be >= 0 steps, not {args.eval_every}")
+    if args.workers < 0:
+        raise ConfigError(f"--workers: must be >= 0, not {args.workers}")
+    workers = max(1, args.workers) if args.ray else args.workers
+    if args.gui and workers:
+        raise ConfigError("--gui: not with --workers or --ray (the episodes run in other processes)")
     net = config.sim.net[: -len(".net.xml")] if config.sim.net.endswith(".net.xml") else config.sim.net
     out = args.out or Path("training") / "runs" / f"{config.learner.method}-{Path(net).name}"
     log = train(
@@ -688,6 +706,8 @@ def cmd_train(args: argparse.Namespace) -> int:
         eval_every=args.eval_every,
         eval_episodes=args.eval_episodes,
         progress=not args.quiet,
+        workers=workers,
+        ray_address=args.ray,
     )
     last = log.iloc[-1]
     print(

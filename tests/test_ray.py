@@ -56,6 +56,42 @@ def test_ray_runs_give_the_tables_of_a_serial_run(tmp_path, ray_cluster):
         assert (tmp_path / "ray" / table).read_bytes() == (tmp_path / "serial" / table).read_bytes(), table
 
 
+TINY_TRAINING = """
+[sim]
+net = "intersection"
+agents = 4
+horizon = 80
+[learner]
+hidden = 32
+gat_heads = 2
+warmup_intervals = 20
+batch_intervals = 2
+actor_pairs = 8
+buffer_intervals = 500
+"""
+
+
+def test_train_with_ray_actors_is_the_run_of_as_many_rollout_processes(tmp_path, ray_cluster):
+    import torch
+
+    address, env = ray_cluster
+    config = tmp_path / "tiny.toml"
+    config.write_text(TINY_TRAINING)
+    cli = [sys.executable, "-m", "mach3_sumo.cli", "train", "--config", str(config), "--quiet", "--steps", "240"]
+    cli += ["--eval-every", "0", "--workers", "1"]
+    distributed = subprocess.run(
+        cli + ["--ray", address, "--out", str(tmp_path / "ray")], env=env, capture_output=True, text=True
+    )
+    assert distributed.returncode == 0, distributed.stderr
+    local = subprocess.run(cli + ["--out", str(tmp_path / "local")], capture_output=True, text=True)
+    assert local.returncode == 0, local.stderr
+    ray_run = torch.load(tmp_path / "ray" / "checkpoint.pt", weights_only=False)
+    local_run = torch.load(tmp_path / "local" / "checkpoint.pt", weights_only=False)
+    assert ray_run["training"]["counters"]["updates"] == local_run["training"]["counters"]["updates"] > 0
+    for name, tensor in ray_run["learner"]["actor"].items():
+        torch.testing.assert_close(tensor, local_run["learner"]["actor"][name])
+
+
 def test_no_cluster_at_the_address_is_a_one_line_error(tmp_path):
     result = subprocess.run(
         [sys.executable, "-m", "mach3_sumo.cli", "evaluate", *SCENARIO, "--ray", f"127.0.0.1:{_free_port()}"]

@@ -85,6 +85,43 @@ def test_train_resume_and_evaluate(tmp_path):
     assert pd.read_csv(tmp_path / "eval" / "episodes.csv").loc[0, "policy"] == "mach3"
 
 
+def test_rollout_workers_give_the_learner_their_episodes_and_a_resume_goes_on_exactly(tmp_path):
+    """`--workers 1`: episodes collected in another process while the learner learns; the episode still in
+    flight at the end is part of the checkpoint, so a resumed run ends in the state of an uninterrupted one,
+    and the learner stored exactly what a worker collects for each task."""
+    train(tmp_path, tmp_path / "whole", "--steps", "320", "--workers", "1")
+    train(tmp_path, tmp_path / "parts", "--steps", "160", "--workers", "1")
+    part = torch.load(tmp_path / "parts" / "checkpoint.pt", weights_only=False)["training"]
+    assert [task["episode"] for task in part["in_flight"]] == [2] and part["workers"] == 1
+    assert part["in_flight"][0]["actor"] is not None  # sent out after the warm-up (20 intervals: episode 0)
+    other = cli(
+        "train", "--config", str(tmp_path / "tiny.toml"), "--quiet", "--eval-every", "0", "--steps", "320",
+        "--out", str(tmp_path / "parts"), "--resume",
+    )  # fmt: skip
+    assert other.returncode == 2 and "--workers 1" in other.stderr and len(other.stderr.strip().splitlines()) == 1
+    train(tmp_path, tmp_path / "parts", "--steps", "320", "--workers", "1", "--resume")
+    whole = torch.load(tmp_path / "whole" / "checkpoint.pt", weights_only=False)
+    parts = torch.load(tmp_path / "parts" / "checkpoint.pt", weights_only=False)
+    for key in ("steps", "intervals", "updates", "episodes"):
+        assert whole["training"]["counters"][key] == parts["training"]["counters"][key], key
+    for name, tensor in whole["learner"]["actor"].items():
+        torch.testing.assert_close(tensor, parts["learner"]["actor"][name])
+    with np.load(tmp_path / "whole" / "replay.npz") as replay:
+        stored_action, stored_mask = replay["action"][:20], replay["mask"][:20]
+    # episode 0 of the run, collected here by a worker of the same configuration: what the learner stored
+    from mach3_sumo.config import load_config
+    from mach3_sumo.learning.rollout import EpisodeTask, RolloutWorker
+
+    worker = RolloutWorker(load_config(tmp_path / "tiny.toml"))
+    try:
+        data = worker.run(EpisodeTask(0, None, 0.05, 0))
+    finally:
+        worker.close()
+    assert len(data.steps) == 20 and sum(step.steps for step in data.steps) == 80
+    np.testing.assert_array_equal(np.array([step.interval.acted for step in data.steps]), stored_mask)
+    np.testing.assert_allclose(np.array([step.interval.macro_action for step in data.steps]), stored_action, atol=1e-6)
+
+
 def test_a_checkpoint_of_another_observation_layout_is_refused(tmp_path):
     train(tmp_path, tmp_path / "run", "--steps", "80")
     data = torch.load(tmp_path / "run" / "checkpoint.pt", weights_only=False)
