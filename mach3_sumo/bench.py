@@ -536,11 +536,14 @@ def _time_frenetix(net: str, repeats: int = 200) -> float | None:
     return 1e6 * float(np.median(elapsed))
 
 
-def bench_train(net: str = "roundabout", agents: int = 40, intervals: int = 300, method: str = "mach3") -> dict:
+def bench_train(
+    net: str = "roundabout", agents: int = 40, intervals: int = 300, method: str = "mach3", episodes: int = 3
+) -> dict:
     """Collection and learning of `train` timed apart, in one process: env planning intervals/s and agent
     transitions/s with the actor deciding (exploration noise on), then critic (+ actor every
     policy_delay) updates/s on batches from what was collected, and the learner's share of a training
-    interval at replay ratio 1."""
+    interval at replay ratio 1; then (`episodes` > 0) `train` end to end with and without a rollout
+    process."""
 
     import torch
 
@@ -601,4 +604,37 @@ def bench_train(net: str = "roundabout", agents: int = 40, intervals: int = 300,
         f"actor every {config.learner.policy_delay}); at replay ratio 1 the learner takes "
         f"{100 * result['learner_share']:.0f} % of a training interval"
     )
+    if episodes:
+        result.update(_bench_train_workers(config, episodes))
     return result
+
+
+def _bench_train_workers(config: Config, episodes: int) -> dict:
+    """`train` end to end with `--workers 0` (collection and learning take turns in one process) and then
+    `--workers 1` (one rollout process collects while the learner learns), on the same work: `episodes`
+    training episodes (the first a warm-up of uniform random macro-actions), replay ratio 1, no evaluation."""
+    import dataclasses
+    import tempfile
+
+    from .learning.train import train
+
+    intervals = config.sim.horizon // config.sim.decision_interval
+    learner = dataclasses.replace(config.learner, warmup_intervals=intervals, guide="none")
+    config = dataclasses.replace(config, learner=learner)
+    steps = episodes * config.sim.horizon
+    rates = {}
+    for workers in (0, 1):
+        with tempfile.TemporaryDirectory(prefix="mach3-sumo-bench-") as out:
+            log = train(config, out, steps, eval_every=0, checkpoint_every=10 * steps, progress=False, workers=workers)
+        last = log.iloc[-1]
+        rates[workers] = (last["steps"] / last["wall_s"], last["updates"] / last["wall_s"], int(last["updates"]))
+    print(
+        f"  train end to end, {episodes} episodes of {config.sim.horizon} steps ({steps} steps, the first "
+        f"episode a warm-up without updates), replay ratio {config.learner.updates_per_interval:g}:"
+    )
+    for workers, (steps_s, updates_s, updates) in rates.items():
+        how = "collection and learning take turns" if workers == 0 else "1 rollout process beside the learner"
+        print(f"    --workers {workers} ({how}): {steps_s:.1f} steps/s, {updates_s:.1f} updates/s ({updates} updates)")
+    ratio = rates[1][0] / rates[0][0]
+    print(f"    --workers 1 / --workers 0: {ratio:.2f}x steps/s")
+    return {"workers0_steps_per_s": rates[0][0], "workers1_steps_per_s": rates[1][0], "workers_ratio": ratio}

@@ -387,6 +387,12 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--agents", type=_positive_int, default=40, help="AVs [default: 40]")
     bench.add_argument("--steps", type=_positive_int, default=1000, help="steps per repetition [default: 1000]")
     bench.add_argument("--repeats", type=_positive_int, default=3, help="repetitions [default: 3]")
+    bench.add_argument(
+        "--train-episodes",
+        type=_int,
+        default=3,
+        help="--part train: episodes of `train` end to end with --workers 0 and 1 (0: skip) [default: 3]",
+    )
     return parser
 
 
@@ -750,7 +756,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
             raise ConfigError(f"--hll {args.hll}: not a high-level policy (give cruise, yield or a learned one)")
         bench_stack(args.net, args.agents, args.steps, hll, args.out)
     if args.part in ("train", "all"):
-        bench_train(args.net, args.agents)
+        if args.train_episodes < 0:
+            from .config import ConfigError
+
+            raise ConfigError(f"--train-episodes: must be >= 0, not {args.train_episodes}")
+        bench_train(args.net, args.agents, episodes=args.train_episodes)
     return 0
 
 

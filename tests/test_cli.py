@@ -324,6 +324,7 @@ def test_pyproject_declares_what_the_code_needs():
 
 
 def test_train_benchmark_prints_its_figures():
-    result = cli("bench", "--part", "train", "--net", "intersection", "--agents", "4")
+    result = cli("bench", "--part", "train", "--net", "intersection", "--agents", "4", "--train-episodes", "2")
     assert result.returncode == 0, result.stderr
     assert "planning intervals/s" in result.stdout and "updates/s" in result.stdout
+    assert "--workers 1 / --workers 0" in result.stdout
