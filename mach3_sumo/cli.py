@@ -158,8 +158,11 @@ def _config(args: argparse.Namespace):
             "av_share",
             "backend",
             "gui",
+            "av_type",
         )  # fmt: skip
     }
+    if getattr(args, "sumocfg", None) is not None:
+        overrides["sumocfg"] = str(args.sumocfg)
     if args.config is not None:
         return load_config(args.config, **overrides)
     config = Config()
@@ -187,6 +190,19 @@ def build_parser() -> argparse.ArgumentParser:
     )
     evaluate.add_argument(
         "--checkpoint", type=Path, help="weights of the learned policy given (a file written by train)"
+    )
+    evaluate.add_argument(
+        "--sumocfg",
+        type=Path,
+        help="run your own SUMO scenario (network, demand, vehicle types, lights) instead of --net: the vehicles "
+        "of --av-type, or --av-share of its passenger cars, become AVs (one run per episode seed)",
+    )
+    evaluate.add_argument("--av-type", dest="av_type", metavar="TYPE", help="with --sumocfg: the vType driven as AVs")
+    evaluate.add_argument(
+        "--max-steps",
+        type=_positive_int,
+        dest="max_steps",
+        help="with --sumocfg: end each run after this many 0.1 s steps [default: when the scenario ends]",
     )
     evaluate.add_argument(
         "--ray",
@@ -396,6 +412,34 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _scenario_config(base, args: argparse.Namespace):
+    """The configuration of a run of the user's own scenario (`--sumocfg`), checked up front."""
+    from .config import ConfigError
+    from .sim.scenario import read_scenario, substeps
+
+    if args.suite is not None:
+        raise ConfigError("--sumocfg: not with --suite (a suite names networks)")
+    scenario = read_scenario(args.sumocfg)
+    substeps(scenario.step_length, base.sim.step_length)
+    sim = dataclasses.replace(
+        base.sim,
+        net=str(scenario.net_file),
+        sumocfg=str(args.sumocfg),
+        av_type=args.av_type,
+        av_share=1.0 if args.av_share is None else args.av_share,
+        av_max_steps=args.av_max_steps or SCENARIO_AV_MAX_STEPS,
+        max_episode_steps=args.max_steps or SCENARIO_MAX_STEPS,
+        horizon=round(scenario.end / base.sim.step_length) if scenario.end else base.sim.horizon,
+    )
+    return dataclasses.replace(base, sim=sim).validate()
+
+
+SCENARIO_AV_MAX_STEPS = 36_000
+"""With --sumocfg: steps an AV may drive before it times out unless --av-max-steps says (an hour)."""
+SCENARIO_MAX_STEPS = 10**9
+"""With --sumocfg and no --max-steps: a run goes on until the scenario ends."""
+
+
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from .config import ConfigError
     from .evaluate import evaluate
@@ -427,8 +471,16 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         raise ConfigError("--gui: not with --ray (the episodes run on the cluster's nodes)")
     if args.gui and args.workers > 1:
         raise ConfigError("--gui: one sumo-gui at a time; not with --workers")
+    if args.sumocfg is not None and args.net:
+        raise ConfigError("--net: not with --sumocfg (the scenario names its network)")
     args.net = None
+    if args.sumocfg is not None and (args.av_type is None) == (args.av_share is None):
+        raise ConfigError("--sumocfg: give one of --av-type TYPE and --av-share FRACTION (which vehicles are AVs)")
+    if args.sumocfg is None and (args.av_type is not None or args.max_steps is not None):
+        raise ConfigError(f"--{'av-type' if args.av_type is not None else 'max-steps'}: only with --sumocfg")
     base = _config(args)
+    if args.sumocfg is not None:
+        base = _scenario_config(base, args)
     mode = "resume" if args.resume else "overwrite" if args.overwrite else "new"
     # everything is checked before the first episode runs: networks, policies, checkpoints, folders
     plans = []

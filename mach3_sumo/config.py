@@ -278,7 +278,15 @@ class SimConfig:
     steps, when SUMO has room), the rest are SUMO flows; AVs are not re-inserted. Empty (default): the
     paper's protocol, a constant number of AVs re-inserted as they end."""
     av_share: float = 1.0
-    """Share of `demand` that are AVs, in [0, 1]."""
+    """Share of `demand` that are AVs, in [0, 1]; with `sumocfg` (and no `av_type`), the share of the
+    scenario's passenger cars that become AVs (drawn per car at departure, seeded)."""
+    sumocfg: str | None = None
+    """A user's own SUMO scenario (`.sumocfg`): its network, demand, vehicle types, step length (a whole
+    multiple of `step_length`) and traffic lights; AVs are taken over from its vehicles (`av_type` or
+    `av_share`) instead of inserted by us (`takeover`). `net` is then its network; `max_episode_steps`
+    bounds a run [our steps], else it runs until SUMO's demand or end time is done."""
+    av_type: str | None = None
+    """With `sumocfg`: the vType whose vehicles become AVs (else `av_share` of the passenger cars do)."""
     success_distance: float = 5.0
     """An AV succeeds when its rear axle is this close to the end of its route [m]."""
     offroad_tolerance: float = 0.1
@@ -328,7 +336,15 @@ class SimConfig:
                     _finite(self.av_share) and 0 <= self.av_share <= 1,
                     f"av_share = {self.av_share} must lie in [0, 1]",
                 ),
-                (self.av_share == 1.0 or bool(self.demand), "av_share needs a demand (--demand)"),
+                (
+                    self.av_share == 1.0 or bool(self.demand) or self.sumocfg is not None,
+                    "av_share needs a demand (--demand) or a scenario (--sumocfg)",
+                ),
+                (self.av_type is None or self.sumocfg is not None, "av_type needs a scenario (--sumocfg)"),
+                (
+                    self.sumocfg is None or not (self.demand or self.background or self.background_count),
+                    "sumocfg: the scenario's demand is its own (not with demand, background or background_count)",
+                ),
                 (
                     self.background_count >= 0 and (self.background_count == 0 or not (self.background or self.demand)),
                     f"background_count = {self.background_count} must be >= 0 and not with background or demand",
@@ -342,7 +358,7 @@ class SimConfig:
                     "background and demand: give one (with demand, SUMO's drivers are 1 - av_share of it)",
                 ),
                 (
-                    self.max_episode_steps is None or self.max_episode_steps >= self.horizon,
+                    self.max_episode_steps is None or self.max_episode_steps >= self.horizon or self.sumocfg,
                     f"max_episode_steps = {self.max_episode_steps} must be at least the horizon ({self.horizon})",
                 ),
                 (self.decision_interval >= 1, f"decision_interval = {self.decision_interval} must be at least 1 step"),

@@ -68,31 +68,9 @@ class CoSimulation:
         self.sumo_driven = sumo_driven
         self.vehicle = config.vehicle
         self.demand = Demand(self.network, config.spawn_start, config.spawn_gap, config.vehicle.length)
-        capacity = self.demand.capacity
-        if config.agents is not None and config.agents > capacity and not config.demand:
-            raise ConfigError(
-                f"agents = {config.agents} (--agents, or agents in [sim]): the entry lanes of {self.network.name} "
-                f"hold at most {capacity} AVs"
-            )
         self.av_rates: dict[str, float] = {}
         """With a `demand`: AVs per hour arriving on each entry edge (else empty: the paper's protocol)."""
-        background: float | dict[str, float] = config.background
-        if config.demand:
-            try:
-                rates = approach_rates(self.network, config.demand)
-            except ValueError as error:
-                raise ConfigError(str(error)) from None
-            self.av_rates = {entry: config.av_share * rate for entry, rate in rates.items()}
-            background = {entry: (1.0 - config.av_share) * rate for entry, rate in rates.items()}
-            # AVs come as they arrive: the slots only bound how many drive (or wait to enter) at once
-            self.n_agents = config.agents or capacity
-        else:
-            self.n_agents = config.agents or min(self.network.default_agents, capacity)
-        if not config.demand and self.n_agents + config.background_count > capacity:
-            raise ConfigError(
-                f"agents + background_count = {self.n_agents + config.background_count}: the entry lanes of "
-                f"{self.network.name} hold at most {capacity} vehicles"
-            )
+        background = self._size_slots(config)
         self._workdir = tempfile.TemporaryDirectory(prefix="mach3-sumo-")
         self.route_files = route_files(
             self.network, self.vehicle, background, Path(self._workdir.name), keep_type=config.background_count > 0
@@ -153,6 +131,11 @@ class CoSimulation:
         self._unparked: list[int] = []
         """Slots whose AV ended in the last step: they keep its final pose until the next step parks them."""
         self.step_count = 0
+        self._tell_sumo = True
+        """The coming step ends with one of SUMO's: the AVs are moved there (always, but in `takeover`'s
+        sub-steps)."""
+        self.sumo_step_length = config.step_length
+        """SUMO's step [s] (a whole multiple of ours in `takeover`)."""
         self.drain = config.drain
         """This episode drains after the horizon (else it is cut there); `reset` may choose per episode."""
         self.sumo_collision_reports = 0
@@ -173,6 +156,34 @@ class CoSimulation:
         """Slot of each AV whose record the last `step()` returned; the slot keeps that AV's final pose
         until the next step."""
 
+    def _size_slots(self, config: SimConfig) -> float | dict[str, float]:
+        """Set `n_agents` (and `av_rates`) from the scenario, checked against what the entry lanes hold;
+        return the background traffic [veh/h], for all entries or per entry edge."""
+        capacity = self.demand.capacity
+        if config.agents is not None and config.agents > capacity and not config.demand:
+            raise ConfigError(
+                f"agents = {config.agents} (--agents, or agents in [sim]): the entry lanes of {self.network.name} "
+                f"hold at most {capacity} AVs"
+            )
+        background: float | dict[str, float] = config.background
+        if config.demand:
+            try:
+                rates = approach_rates(self.network, config.demand)
+            except ValueError as error:
+                raise ConfigError(str(error)) from None
+            self.av_rates = {entry: config.av_share * rate for entry, rate in rates.items()}
+            background = {entry: (1.0 - config.av_share) * rate for entry, rate in rates.items()}
+            # AVs come as they arrive: the slots only bound how many drive (or wait to enter) at once
+            self.n_agents = config.agents or capacity
+        else:
+            self.n_agents = config.agents or min(self.network.default_agents, capacity)
+        if not config.demand and self.n_agents + config.background_count > capacity:
+            raise ConfigError(
+                f"agents + background_count = {self.n_agents + config.background_count}: the entry lanes of "
+                f"{self.network.name} hold at most {capacity} vehicles"
+            )
+        return background
+
     # -- episode ------------------------------------------------------------------------------------------
     def reset(self, seed: int, drain: bool | None = None) -> None:
         """Start (or reload) SUMO with `seed` and place the AVs: those SUMO inserted are active after this
@@ -180,20 +191,7 @@ class CoSimulation:
         self.drain = self.config.drain if drain is None else drain
         self._rng = np.random.default_rng(seed)
         self.bridge.start(self.network.path, self.route_files, seed, self.config.step_length, self._outputs(seed))
-        self.active[:] = False
-        self._park(np.arange(self.n_agents))
-        self._unparked = []
-        self.vehicle_id[:] = ""
-        self.background.clear()
-        self.background_pose = np.zeros((0, 4))
-        self.step_count = 0
-        self.sumo_collision_reports = 0
-        self._next_id = 0
-        self._slot_of.clear()
-        self._pending_route.clear()
-        self._waiting.clear()
-        self._finished, self._finished_slots, self.finished_slots = [], {}, {}
-        self._arrivals.clear()
+        self._clear_episode()
         if self.av_rates:
             duration = self.config.horizon * self.config.step_length
             self._arrivals.extend(self.demand.arrivals(self.av_rates, duration, self.config.step_length, self._rng))
@@ -211,6 +209,23 @@ class CoSimulation:
         self._withdraw()
         if not self._entry_at(self._next_decision_step()):
             self._drop_waiting()
+
+    def _clear_episode(self) -> None:
+        """Forget the last episode: every slot free and parked, no background, counters at zero."""
+        self.active[:] = False
+        self._park(np.arange(self.n_agents))
+        self._unparked = []
+        self.vehicle_id[:] = ""
+        self.background.clear()
+        self.background_pose = np.zeros((0, 4))
+        self.step_count = 0
+        self.sumo_collision_reports = 0
+        self._next_id = 0
+        self._slot_of.clear()
+        self._pending_route.clear()
+        self._waiting.clear()
+        self._finished, self._finished_slots, self.finished_slots = [], {}, {}
+        self._arrivals.clear()
 
     def _outputs(self, seed: int) -> list[str]:
         """SUMO's output options for episode `seed` (`sumo_output`, `sumo_outputs`; none without a folder)."""
@@ -337,6 +352,8 @@ class CoSimulation:
         # moveToXY's map matching is told the route's edge under the front bumper and the lane of that edge
         # under the AV (so SUMO's drivers see an AV that changed lanes in its new lane), and SUMO is told the
         # AV's true speed and acceleration (else it derives them from the moved distance along its lanes).
+        if not self._tell_sumo:  # a sub-step between two of SUMO's (`takeover`): SUMO hears at the last
+            return
         edge = self.network.hint_edge[self.route[idx], lane].tolist()
         self.bridge.move_to_xy(
             self.vehicle_id[idx].tolist(), edge, sumo_lane, front, angle, self.speed[idx], self.accel[idx]
@@ -416,7 +433,7 @@ class CoSimulation:
         yellow = np.array([state in YELLOW for state in states], dtype=bool)
         speed = self.speed[active]
         passed = np.isfinite(self.signal_ahead[active]) & (distance > self.signal_ahead[active] + 1.0)
-        reach = speed * self.config.step_length + 1.0
+        reach = speed * self.sumo_step_length + 1.0
         self.red_runs[active] += passed & self._signal_red[active] & (self.signal_ahead[active] <= reach)
         stoppable = distance >= speed**2 / (2.0 * COMFORT_DECEL)
         obey = red | (yellow & stoppable)

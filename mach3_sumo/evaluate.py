@@ -32,6 +32,7 @@ from .policy.registry import is_hierarchical
 from .provenance import file_sha256, git_commit
 from .results import ResultWriter
 from .sim.bridge import sumo_version
+from .takeover import simulation
 
 
 class _Progress:
@@ -127,7 +128,7 @@ class EpisodeRunner:
 
             torch.set_num_threads(1)
         self.env = Mach3ArrayEnv(config) if self.hierarchical else None
-        self.sim = self.env.sim if self.hierarchical else CoSimulation(config.sim, sumo_driven=policy.sumo_driven)
+        self.sim = self.env.sim if self.hierarchical else simulation(config.sim, sumo_driven=policy.sumo_driven)
 
     def run(self, seed: int, progress: _Progress | None = None) -> EpisodeResult:
         if self.hierarchical:
@@ -138,6 +139,8 @@ class EpisodeRunner:
             "sumo_collision_reports": self.sim.sumo_collision_reports,
             "rear_ended_by_sumo": sum(r.rear_ended for r in records),
         }
+        if hasattr(self.sim, "takeover_counts"):  # a user's scenario: which of its vehicles we drove
+            extra.update(self.sim.takeover_counts())
         return EpisodeResult(records, self.sim.step_count, extra)
 
     def close(self) -> None:

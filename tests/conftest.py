@@ -108,3 +108,29 @@ def priority_net(tmp_path_factory) -> str:
         capture_output=True,
     )
     return str(path)
+
+
+CROSS_NODES = """<nodes>
+  <node id="C" x="0" y="0" type="traffic_light"/>
+  <node id="N" x="0" y="150"/><node id="S" x="0" y="-150"/><node id="E" x="150" y="0"/><node id="W" x="-150" y="0"/>
+</nodes>"""
+
+
+@pytest.fixture(scope="session")
+def signalised(tmp_path_factory) -> str:
+    """A four-arm cross, one lane each way, netconvert's static light program (42 s green, 3 s yellow)."""
+    folder = tmp_path_factory.mktemp("tls")
+    (folder / "n.nod.xml").write_text(CROSS_NODES)
+    edges = "".join(
+        f'<edge id="{a}_in" from="{a}" to="C" numLanes="1" speed="13.89"/>'
+        f'<edge id="{a}_out" from="C" to="{a}" numLanes="1" speed="13.89"/>'
+        for a in "NSEW"
+    )
+    (folder / "n.edg.xml").write_text(f"<edges>{edges}</edges>")
+    out = folder / "tls.net.xml"
+    subprocess.run(
+        [sumo_binary("netconvert"), "-n", str(folder / "n.nod.xml"), "-e", str(folder / "n.edg.xml"),
+         "--no-turnarounds", "true", "--offset.disable-normalization", "true", "-o", str(out)],
+        check=True, capture_output=True,
+    )  # fmt: skip
+    return str(out)

@@ -26,9 +26,9 @@ from typing import NamedTuple
 import numpy as np
 
 from ..config import Config, ConfigError
-from ..cosim import CoSimulation
 from ..kpi import VehicleRecord
 from ..stack import HierarchicalDriver
+from ..takeover import simulation
 from .observation import OBSERVATION_SIZE, STATE_SIZE, Observer, agent_states
 from .reward import OUTCOME_CODES, TERMINAL_OUTCOMES, global_step_reward, lane_progress, step_rewards
 
@@ -111,7 +111,7 @@ class Mach3ArrayEnv:
         self._arguments = (config, end_to_end)
         self.config = dataclasses.replace(config, sim=sim_config)
         self.end_to_end = end_to_end
-        self.sim = CoSimulation(sim_config, network=network, bridge=bridge)
+        self.sim = simulation(sim_config, network=network, bridge=bridge)
         self.driver = HierarchicalDriver(self.sim, config.planner, config.tracker)
         self.observer = Observer(self.sim, config.planner.lane_width)
         self.n_slots = n = self.sim.n_agents

@@ -144,10 +144,14 @@ class SumoBridge:
             *CO_SIMULATION_OPTIONS,
             *extra_options,
         ]
-        if self.gui:
-            options += ["--start", "--quit-on-end"]
-        global _libsumo_owner
         self._step_length = float(step_length)
+        self._launch(options, str(net_file))
+
+    def _launch(self, options: list[str], what: str) -> None:
+        """Start SUMO with `options`, or reload the running one."""
+        global _libsumo_owner
+        if self.gui:
+            options = [*options, "--start", "--quit-on-end"]
         try:
             if self._running:
                 self.api.load(options)
@@ -167,10 +171,47 @@ class SumoBridge:
                 self._running = True
         except _SUMO_ERRORS as error:
             self._running = False
-            raise BridgeError(f"SUMO refused to start on {net_file}: {error}") from None
+            raise BridgeError(f"SUMO refused to start on {what}: {error}") from None
         self.departed, self.arrived = (), ()
         self._speeds = ((), (), ())
         self._subscribed.clear()
+
+    def start_scenario(self, sumocfg: str | Path, seed: int | None, extra_options: Sequence[str] = ()) -> None:
+        """Start SUMO on a user's own `.sumocfg` (their network, demand, step length and traffic lights),
+        with our co-simulation options and `extra_options` after theirs, and SUMO's seed `seed` (None:
+        the scenario's own)."""
+        options = ["-c", str(sumocfg), *CO_SIMULATION_OPTIONS, *extra_options]
+        if seed is not None:
+            options += ["--seed", str(int(seed))]
+        self._launch(options, str(sumocfg))
+        self._step_length = float(self.api.simulation.getDeltaT())
+
+    def attach(self, port: int, host: str = "127.0.0.1", order: int = 1) -> None:
+        """Join a SUMO that its user started with `--remote-port PORT --num-clients K` as the client of
+        `order` (SUMO serves its clients by order in every step). BridgeError (one line) when nothing
+        answers there."""
+        if self.backend != "traci":
+            raise BridgeError("attach: needs the traci backend (libsumo runs its own SUMO)")
+        try:
+            traci.init(port=int(port), host=host, label=self._label, numRetries=5)
+            self.api = traci.getConnection(self._label)
+            self.api.setOrder(int(order))
+        except (traci.exceptions.TraCIException, traci.exceptions.FatalTraCIError, OSError) as error:
+            raise BridgeError(f"--port {port}: no SUMO to attach to at {host}:{port} ({error})") from None
+        self._running = True
+        self._step_length = float(self.api.simulation.getDeltaT())
+        self.departed, self.arrived = (), ()
+        self._speeds = ((), (), ())
+        self._subscribed.clear()
+
+    def api_version(self) -> tuple[int, str]:
+        """(TraCI API version, SUMO's version string) of the server."""
+        return tuple(self.api.getVersion())
+
+    @property
+    def step_length(self) -> float:
+        """SUMO's step [s]."""
+        return self._step_length
 
     def close(self) -> None:
         """Stop SUMO (safe to call twice)."""
@@ -308,6 +349,37 @@ class SumoBridge:
         except _SUMO_ERRORS as error:
             raise self._refused("to report traffic lights", error) from None
         return distance, state
+
+    def take_over(self, vehicle_id: str) -> None:
+        """Hand a SUMO vehicle to us: SUMO's car-following checks and lane changing off (SUMO-FACTS §11);
+        from now on it moves where `move_to_xy` puts it."""
+        try:
+            self.api.vehicle.setSpeedMode(vehicle_id, 0)
+            self.api.vehicle.setLaneChangeMode(vehicle_id, 0)
+        except _SUMO_ERRORS as error:
+            raise self._refused(f"to hand over vehicle {vehicle_id}", error) from None
+
+    def release(self, vehicle_id: str, speed: float) -> None:
+        """Let SUMO drive a taken-over vehicle the last metres of its route at `speed` [m/s] (it arrives as
+        SUMO's vehicles do: normal tripinfo)."""
+        try:
+            self.api.vehicle.setSpeed(vehicle_id, float(speed))
+        except _SUMO_ERRORS as error:
+            raise self._refused(f"to release vehicle {vehicle_id}", error) from None
+
+    def limit_speed(self, vehicle_id: str, max_speed: float) -> None:
+        """Tell SUMO a vehicle's top speed [m/s] (it drives it within that)."""
+        try:
+            self.api.vehicle.setMaxSpeed(vehicle_id, float(max_speed))
+        except _SUMO_ERRORS as error:
+            raise self._refused(f"to limit vehicle {vehicle_id}", error) from None
+
+    def type_of(self, vehicle_id: str) -> tuple[str, str]:
+        """(vType id, vehicle class) of a vehicle."""
+        try:
+            return self.api.vehicle.getTypeID(vehicle_id), self.api.vehicle.getVehicleClass(vehicle_id)
+        except _SUMO_ERRORS as error:
+            raise self._refused(f"to report vehicle {vehicle_id}", error) from None
 
     def set_lane_changing(self, vehicle_id: str, allowed: bool) -> None:
         """Allow SUMO's lane-change model for a SUMO-driven vehicle, or forbid every lane change."""

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from functools import cached_property
 from itertools import pairwise
 from pathlib import Path
+from typing import Sequence
 
 import numba
 import numpy as np
@@ -125,21 +126,43 @@ class Network:
 
     Args:
         path: a `.net.xml` file.
+        extra_routes: edge-id sequences of further routes (a user scenario's own), beside the shortest
+            route of every fringe entry->exit pair; repeated ones are kept once.
     Raises:
-        NetworkError: when the file is not a SUMO network or has no usable entry->exit route.
+        NetworkError: when the file is not a SUMO network, has no usable route, or an extra route names an
+            edge it does not have.
     """
 
-    def __init__(self, path: str | os.PathLike):
+    def __init__(self, path: str | os.PathLike, extra_routes: Sequence[Sequence[str]] = ()):
         self.path = Path(path)
         self.name = network_name(self.path)
         self.net = _read_net(self.path)
         self.routes: list[Route] = []
         polylines = []
+        candidates = []
         for entry, exit_ in _entry_exit_pairs(self.net):
-            found = _route_lanes(self.net, entry, exit_)
+            edges, _cost = self.net.getShortestPath(entry, exit_, vClass="passenger")
+            if edges:
+                candidates.append((f"r_{entry.getID()}_{exit_.getID()}", edges))
+        for edge_ids in extra_routes:
+            missing = [e for e in edge_ids if not self.net.hasEdge(e)]
+            if missing or not edge_ids:
+                raise NetworkError(f"{self.path}: a route names edges the network does not have: {missing}")
+            candidates.append((f"r_{edge_ids[0]}_{edge_ids[-1]}", [self.net.getEdge(e) for e in edge_ids]))
+        seen: set[tuple[str, ...]] = set()
+        names: set[str] = set()
+        for route_id, edges in candidates:
+            key = tuple(e.getID() for e in edges)
+            if key in seen:
+                continue
+            seen.add(key)
+            found = _route_lanes(self.net, edges)
             if found is None:
                 continue
-            edges, lanes, turn, link_states = found
+            while route_id in names:  # another route between the same two edges
+                route_id += "'"
+            names.add(route_id)
+            lanes, turn, link_states = found
             shapes = [np.asarray(self.net.getLane(lane).getShape(), dtype=np.float64) for lane in lanes]
             lane_start = np.concatenate([[0.0], np.cumsum([_poly_length(s) for s in shapes])[:-1]])
             polyline = np.concatenate(
@@ -147,8 +170,8 @@ class Network:
             )
             self.routes.append(
                 Route(
-                    id=f"r_{entry.getID()}_{exit_.getID()}",
-                    edges=tuple(e.getID() for e in edges),
+                    id=route_id,
+                    edges=key,
                     lanes=tuple(lanes),
                     lane_start=tuple(float(x) for x in lane_start),
                     entry_lane=self.net.getLane(lanes[0]).getIndex(),
@@ -169,6 +192,8 @@ class Network:
         """Reference paths, one per route: the lane centrelines, smoothed to continuous curvature of at most
         PATH_MAX_CURVATURE."""
         self.route_index = {route.id: i for i, route in enumerate(self.routes)}
+        self.route_of_edges = {route.edges: i for i, route in enumerate(self.routes)}
+        """Route index by its edge ids (for vehicles whose SUMO route is given, a user scenario's)."""
         # Per route: lane boundaries on the path and the edge id / lane index to hint moveToXY with.
         n_lanes = max(len(r.lanes) for r in self.routes)
         self.lane_start = np.full((len(self.routes), n_lanes), np.inf)
@@ -594,12 +619,9 @@ def _entry_exit_pairs(net) -> list[tuple]:
     return [(a, b) for a in entries for b in exits if b.getToNode() is not a.getFromNode()]
 
 
-def _route_lanes(net, entry, exit_):
-    """Shortest edge path entry->exit and, along it, the lane sequence with the rightmost lanes that is
-    connected end to end (internal lanes included). None when no such path exists."""
-    edges, _cost = net.getShortestPath(entry, exit_, vClass="passenger")
-    if not edges:
-        return None
+def _route_lanes(net, edges):
+    """Along an edge path, the lane sequence with the rightmost lanes that is connected end to end
+    (internal lanes included), the turns and the link states; None when no such sequence exists."""
     # Lanes reachable backwards from the exit, per edge: best[edge_k][lane] = (cost, connection to next).
     best: list[dict] = [dict() for _ in edges]
     best[-1] = {lane: (lane.getIndex(), None) for lane in edges[-1].getLanes() if lane.allows("passenger")}
@@ -630,4 +652,4 @@ def _route_lanes(net, entry, exit_):
             outs = net.getLane(via).getOutgoing()
             via = outs[0].getViaLaneID() if outs else ""
         lane = conn.getToLane()
-    return edges, lanes, "".join(turn), tuple(states)
+    return lanes, "".join(turn), tuple(states)

@@ -1,0 +1,230 @@
+"""Co-simulation in a user's own SUMO scenario: their network, demand, vehicle types, step length and
+traffic lights; some of their vehicles become our AVs.
+
+Every vehicle that departs with vType `av_type` (or, with `av_share`, a seeded share of the passenger cars,
+drawn once per car in order of departure) is handed to our stack at the next step that is both one of
+SUMO's and one of our decision steps (every HLL decides on one shared clock) and finds it within our AV's
+speed limit (SUMO is told that limit at its departure); until then, and for every other vehicle, SUMO
+drives. Its own SUMO route becomes its reference path (through the junctions' internal
+lanes, as on our networks); a vehicle whose route the scenario's files do not give, or that finds every
+slot taken, stays SUMO's and is counted. At the end of its route (success) the AV is let go at its speed,
+and SUMO lets it arrive as it does its own vehicles; an AV that collides, leaves the road or finds no
+trajectory is taken out of SUMO.
+
+SUMO's step may be a whole multiple k of ours (SUMO's default 1.0 s = 10 of our 0.1 s): the stack plans,
+tracks and checks at our step, SUMO's own vehicles stay where SUMO's last step put them (SUMO moves them
+in jumps), and SUMO hears where each AV is once per SUMO step (moveToXY at the last sub-step).
+
+The run ends after `max_steps` of our steps, when SUMO's demand is done or its end time is reached; AVs
+still driving then count as timeouts. Only `sim.bridge` talks to SUMO.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from .config import ConfigError, SimConfig
+from .cosim import CoSimulation
+from .sim.bridge import SumoBridge
+from .sim.network import Network
+from .sim.scenario import Scenario, read_scenario, substeps
+
+PASSENGER = "passenger"
+"""The vehicle class `av_share` draws from."""
+SPEED_SLACK = 0.05
+"""A chosen vehicle is taken over once SUMO has it within this of our AV's speed limit [m/s] (a car
+inserted faster is first slowed by SUMO)."""
+
+
+def simulation(
+    config: SimConfig, sumo_driven: bool = False, network: Network | None = None, bridge: SumoBridge | None = None
+) -> CoSimulation:
+    """The co-simulation a configuration asks for: a user's scenario with AVs taken over (`sumocfg`), or
+    our own protocol on a network."""
+    if config.sumocfg is None:
+        return CoSimulation(config, sumo_driven=sumo_driven, network=network, bridge=bridge)
+    scenario = read_scenario(config.sumocfg)
+    share = None if config.av_type is not None else config.av_share
+    return TakeOver(config, scenario, config.av_type, share, sumo_driven=sumo_driven, network=network, bridge=bridge)
+
+
+class TakeOver(CoSimulation):
+    """Our AVs among a user scenario's vehicles (embedded through libsumo, or attached over TraCI).
+
+    Args:
+        config: our side of the scenario (step length, checks, vehicle); `agents` is the number of AVs that
+            can drive at once (slots), `max_episode_steps` the run's length in our steps (None: until SUMO
+            ends).
+        scenario: the user's scenario (None when attached: `network` must then be given).
+        av_type: vehicles of this vType become AVs, or
+        av_share: this share of the passenger cars does (seeded per run).
+        sumo_driven: leave the chosen vehicles to SUMO (the `sumo` policy), for comparison.
+        attached: the bridge is already connected to a running SUMO (`mach3-sumo attach`): `reset` starts
+            nothing, and the step length is the server's.
+    """
+
+    def __init__(
+        self,
+        config: SimConfig,
+        scenario: Scenario | None = None,
+        av_type: str | None = None,
+        av_share: float | None = None,
+        sumo_driven: bool = False,
+        network: Network | None = None,
+        bridge: SumoBridge | None = None,
+        attached: bool = False,
+    ):
+        if (av_type is None) == (av_share is None):
+            raise ConfigError("give one of --av-type TYPE and --av-share FRACTION")
+        if av_share is not None and not 0.0 <= av_share <= 1.0:
+            raise ConfigError(f"--av-share: must be in [0, 1], not {av_share}")
+        if network is None:
+            network = Network(scenario.net_file, extra_routes=scenario.routes)
+        self.scenario, self.av_type, self.av_share, self.attached = scenario, av_type, av_share, attached
+        config = dataclasses.replace(config, net=str(network.path), demand=(), background=0.0, background_count=0)
+        super().__init__(config, sumo_driven=sumo_driven, network=network, bridge=bridge)
+        self.substeps = substeps(scenario.step_length, config.step_length) if scenario is not None else 1
+        self.sumo_step_length = self.substeps * config.step_length
+        self._phase = 0
+        self._sumo_done = False
+        self._chosen: dict[str, None] = {}
+        """Vehicles chosen to become AVs that SUMO still drives (waiting for a shared decision step)."""
+        self.left_to_sumo = {"no_slot": 0, "unknown_route": 0}
+        """Chosen vehicles that stayed SUMO's: every slot was taken, or their route is not the scenario's."""
+        self.chosen_count = 0
+
+    def takeover_counts(self) -> dict[str, int]:
+        """This run's chosen vehicles: how many, and how many stayed SUMO's and why (episodes.csv)."""
+        return {
+            "avs_chosen": self.chosen_count,
+            "left_to_sumo_no_slot": self.left_to_sumo["no_slot"],
+            "left_to_sumo_unknown_route": self.left_to_sumo["unknown_route"],
+        }
+
+    def _size_slots(self, config: SimConfig) -> float:
+        self.n_agents = config.agents or 64
+        return 0.0
+
+    # -- run ------------------------------------------------------------------------------------------------
+    def reset(self, seed: int, drain: bool | None = None) -> None:
+        """Start the scenario with SUMO seed `seed` (or, attached, take the running one as it is), and seed
+        the choice of AVs with it."""
+        self._rng = np.random.default_rng(seed)
+        if not self.attached:
+            self.bridge.start_scenario(self.scenario.path, seed, self._outputs(seed))
+            self.substeps = substeps(self.bridge.step_length, self.config.step_length)
+        else:
+            self.substeps = substeps(self.bridge.step_length, self.config.step_length)
+        self.sumo_step_length = self.substeps * self.config.step_length
+        self._clear_episode()
+        self._phase, self._sumo_done = 0, False
+        self._chosen.clear()
+        self.left_to_sumo = dict.fromkeys(self.left_to_sumo, 0)
+        self.chosen_count = 0
+        self._tell_sumo = self.substeps == 1
+
+    @property
+    def done(self) -> bool:
+        return self._sumo_done or self.step_count >= self.config.episode_cap
+
+    @property
+    def draining(self) -> bool:
+        return False
+
+    def step(self, steer: np.ndarray | None = None, accel: np.ndarray | None = None):
+        """One of our steps (a SUMO step every `substeps`-th); returns the records of the AVs that ended."""
+        moved = self.active.copy()
+        if self._unparked:
+            self._park(np.array(self._unparked))
+            self._unparked = []
+        sumo_steps = self._phase == self.substeps - 1
+        self._tell_sumo = sumo_steps
+        if not self.sumo_driven and moved.any():
+            self._drive(moved, steer, accel)
+        self.step_count += 1
+        if sumo_steps:
+            self._phase = 0
+            self.bridge.step()
+            self._sync_with_sumo(moved)
+            if self.signalised:
+                self._read_signals()
+            self._sumo_done = self.bridge.remaining_vehicles() == 0 or (
+                self.scenario is not None
+                and self.scenario.end is not None
+                and self.bridge.time >= self.scenario.end - 1e-9
+            )
+        else:
+            self._phase += 1
+            self._carry_background()
+        self._check()
+        if self.done and self.active.any():
+            self._end_all("timeout")
+        finished, self._finished = self._finished, []
+        self.finished_slots, self._finished_slots = self._finished_slots, {}
+        return finished
+
+    # -- internals ----------------------------------------------------------------------------------------
+    def _carry_background(self) -> None:
+        """Between two SUMO steps: SUMO's vehicles stay where SUMO's last step put them (SUMO moves them in
+        jumps, and judges them so; carrying them on at their speed ran a braking truck into an AV standing at
+        a light); our AVs' Frenet coordinates follow our own model."""
+        self.s, self.d, self.segment = self.network.paths.project(self.route, self.x, self.y, self.segment)
+
+    def _sync_with_sumo(self, moved: np.ndarray | None = None) -> None:
+        """Choose AVs among the departed vehicles; at a shared decision step take the chosen ones over;
+        then SUMO's poses as for our own scenarios."""
+        for vid in self.bridge.departed:
+            type_id, vehicle_class = self.bridge.type_of(vid)
+            if self.av_type is not None:
+                chosen = type_id == self.av_type
+            else:
+                chosen = vehicle_class == PASSENGER and bool(self._rng.random() < self.av_share)
+            if chosen:  # SUMO keeps it within our AV's speed limit until we take it (our model's range)
+                self._chosen[vid] = None
+                self.chosen_count += 1
+                self.bridge.limit_speed(vid, self.vehicle.max_speed)
+        for vid in self.bridge.arrived:
+            self._chosen.pop(vid, None)
+        departed = set(self.bridge.departed)
+        if self._chosen and self.step_count % self.config.decision_interval == 0:
+            for vid in list(self._chosen):
+                if self.bridge.pose(vid)[3] <= self.vehicle.max_speed + SPEED_SLACK:
+                    self._take(vid, vid in departed)
+        super()._sync_with_sumo(moved)
+
+    def _take(self, vid: str, just_departed: bool) -> None:
+        """Hand a chosen vehicle to a free slot (it becomes active at once), or leave it to SUMO."""
+        del self._chosen[vid]
+        route = self.network.route_of_edges.get(self.bridge.route_of(vid))
+        free = np.flatnonzero(self.vehicle_id == "")
+        if route is None or not len(free):
+            self.left_to_sumo["unknown_route" if route is None else "no_slot"] += 1
+            return
+        k = int(free[0])
+        self.vehicle_id[k] = vid
+        self._slot_of[vid] = k
+        self._pending_route[vid] = route
+        if not self.sumo_driven:
+            self.bridge.take_over(vid)
+        if not just_departed:  # SUMO drove it since its departure: no longer background
+            self.background.pop(vid, None)
+            self._enter(k)
+
+    def _finish(
+        self, k: int, outcome: str, in_sumo: bool = True, hit: tuple[str, str] = ("", ""), rear_ended: bool = False
+    ) -> None:
+        """Close slot k; at its route's end an AV we drive is let go to arrive as SUMO's vehicles do, any
+        other outcome takes it out of SUMO. No replacement: the scenario's demand is the user's."""
+        self._finished.append(self._record(k, outcome, hit, rear_ended))
+        self._finished_slots[str(self.vehicle_id[k])] = k
+        self._unparked.append(k)
+        self.active[k] = False
+        vid = self.vehicle_id[k]
+        if in_sumo and outcome == "success" and not self.sumo_driven:
+            self.bridge.release(vid, float(self.speed[k]))
+        elif in_sumo and not (outcome == "success" and self.sumo_driven):
+            self.bridge.remove_vehicle(vid)
+        del self._slot_of[vid]
+        self.vehicle_id[k] = ""
