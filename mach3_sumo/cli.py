@@ -373,6 +373,35 @@ def build_parser() -> argparse.ArgumentParser:
         "goes on with an empty buffer, refilled by the restored actor before learning resumes",
     )
 
+    attach = commands.add_parser(
+        "attach",
+        help="join your running SUMO (started with --remote-port PORT --num-clients K) and drive some of its "
+        "vehicles as AVs",
+    )
+    attach.add_argument("--port", type=_positive_int, required=True, help="SUMO's --remote-port")
+    attach.add_argument("--host", default="127.0.0.1", help="where SUMO runs [default: 127.0.0.1]")
+    attach.add_argument(
+        "--order", type=_positive_int, default=1, help="our TraCI client order among SUMO's clients [default: 1]"
+    )
+    chosen = attach.add_mutually_exclusive_group(required=True)
+    chosen.add_argument("--av-type", dest="av_type", metavar="TYPE", help="vehicles of this vType become AVs")
+    chosen.add_argument(
+        "--av-share", type=_share, dest="av_share", metavar="FRACTION", help="this share of the passenger cars does"
+    )
+    where = attach.add_mutually_exclusive_group(required=True)
+    where.add_argument(
+        "--sumocfg", type=Path, help="the scenario SUMO runs: its network and the routes of its vehicles"
+    )
+    where.add_argument("--net", help="the network SUMO runs (then only fringe-to-fringe routes are known)")
+    attach.add_argument("--policy", default=DEFAULT_POLICY, help=f"HLL or sumo [default: {DEFAULT_POLICY}]")
+    attach.add_argument("--checkpoint", type=Path, help="weights of a learned --policy (default: the shipped one)")
+    attach.add_argument("--steps", type=_positive_int, help="SUMO steps to drive for [default: until SUMO's end]")
+    attach.add_argument("--seed", type=_int, default=0, help="seed of --av-share's draw [default: 0]")
+    attach.add_argument("--agents", type=_positive_int, help="AVs that can drive at once [default: 64]")
+    attach.add_argument("--config", type=Path, help="TOML file with [sim], [planner], [tracker] tables")
+    attach.add_argument("--out", type=Path, required=True, help="folder for vehicles.csv, episodes.csv, summary.csv")
+    attach.add_argument("--overwrite", action="store_true", help="replace the results already in --out")
+
     net = commands.add_parser("net", help="bundled networks")
     net_commands = net.add_subparsers(dest="net_command", required=True, parser_class=_Parser)
     build = net_commands.add_parser("build", help="rebuild the bundled networks and AV routes with netconvert")
@@ -735,6 +764,37 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_attach(args: argparse.Namespace) -> int:
+    from .attach import attach
+    from .kpi import format_summary
+    from .policy.registry import make_policy
+    from .sim.scenario import read_scenario
+
+    for name in ("horizon", "av_max_steps", "background", "background_count", "demand", "backend", "gui"):
+        setattr(args, name, None)
+    if args.sumocfg is not None:
+        scenario = read_scenario(args.sumocfg)
+        args.net = str(scenario.net_file)
+    av_type, av_share = args.av_type, args.av_share
+    args.av_type = args.av_share = None  # the AVs are chosen by the attachment (a .sumocfg is not needed)
+    config = _config(args)
+    sim = dataclasses.replace(
+        config.sim,
+        av_max_steps=SCENARIO_AV_MAX_STEPS,
+        agents=args.agents or config.sim.agents,
+    )
+    config = dataclasses.replace(config, sim=sim)
+    checkpoint = args.checkpoint or _shipped(args.policy, config.sim.net)
+    policy = make_policy(args.policy, checkpoint)
+    writer = attach(
+        config, policy, args.policy, checkpoint, args.port, args.host, args.order, args.steps, args.out,
+        seed=args.seed, overwrite=args.overwrite, av_type=av_type, av_share=av_share,
+    )  # fmt: skip
+    print(format_summary(writer.summary()))
+    print(f"wrote {args.out / 'vehicles.csv'}, episodes.csv, summary.csv, run.json")
+    return 0
+
+
 def cmd_train(args: argparse.Namespace) -> int:
     from .config import ConfigError
     from .learning.train import train
@@ -846,6 +906,7 @@ def _run(argv: list[str] | None) -> int:
     args = build_parser().parse_args(argv)
     handlers = {
         "evaluate": cmd_evaluate,
+        "attach": cmd_attach,
         "sweep": cmd_sweep,
         "render": cmd_render,
         "compare": cmd_compare,

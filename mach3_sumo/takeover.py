@@ -28,7 +28,7 @@ import numpy as np
 from .config import ConfigError, SimConfig
 from .cosim import CoSimulation
 from .sim.bridge import SumoBridge
-from .sim.network import Network
+from .sim.network import Network, resolve_net
 from .sim.scenario import Scenario, read_scenario, substeps
 
 PASSENGER = "passenger"
@@ -45,9 +45,8 @@ def simulation(
     our own protocol on a network."""
     if config.sumocfg is None:
         return CoSimulation(config, sumo_driven=sumo_driven, network=network, bridge=bridge)
-    scenario = read_scenario(config.sumocfg)
     share = None if config.av_type is not None else config.av_share
-    return TakeOver(config, scenario, config.av_type, share, sumo_driven=sumo_driven, network=network, bridge=bridge)
+    return TakeOver(config, read_scenario(config.sumocfg), config.av_type, share, sumo_driven, network, bridge)
 
 
 class TakeOver(CoSimulation):
@@ -81,14 +80,22 @@ class TakeOver(CoSimulation):
         if av_share is not None and not 0.0 <= av_share <= 1.0:
             raise ConfigError(f"--av-share: must be in [0, 1], not {av_share}")
         if network is None:
-            network = Network(scenario.net_file, extra_routes=scenario.routes)
+            if scenario is not None:
+                network = Network(scenario.net_file, extra_routes=scenario.routes)
+            else:
+                network = Network(resolve_net(config.net))
         self.scenario, self.av_type, self.av_share, self.attached = scenario, av_type, av_share, attached
-        config = dataclasses.replace(config, net=str(network.path), demand=(), background=0.0, background_count=0)
+        # the choice of AVs is ours here (an attached run needs no .sumocfg), not our protocol's
+        config = dataclasses.replace(
+            config, net=str(network.path), demand=(), background=0.0, background_count=0, av_type=None, av_share=1.0
+        )
         super().__init__(config, sumo_driven=sumo_driven, network=network, bridge=bridge)
         self.substeps = substeps(scenario.step_length, config.step_length) if scenario is not None else 1
         self.sumo_step_length = self.substeps * config.step_length
         self._phase = 0
         self._sumo_done = False
+        self._end: float | None = None
+        """SUMO's end time [s] (None: it runs until its demand is done)."""
         self._chosen: dict[str, None] = {}
         """Vehicles chosen to become AVs that SUMO still drives (waiting for a shared decision step)."""
         self.left_to_sumo = {"no_slot": 0, "unknown_route": 0}
@@ -114,9 +121,8 @@ class TakeOver(CoSimulation):
         self._rng = np.random.default_rng(seed)
         if not self.attached:
             self.bridge.start_scenario(self.scenario.path, seed, self._outputs(seed))
-            self.substeps = substeps(self.bridge.step_length, self.config.step_length)
-        else:
-            self.substeps = substeps(self.bridge.step_length, self.config.step_length)
+        self.substeps = substeps(self.bridge.step_length, self.config.step_length)
+        self._end = self.bridge.end_time()
         self.sumo_step_length = self.substeps * self.config.step_length
         self._clear_episode()
         self._phase, self._sumo_done = 0, False
@@ -150,10 +156,10 @@ class TakeOver(CoSimulation):
             self._sync_with_sumo(moved)
             if self.signalised:
                 self._read_signals()
+            # SUMO's simulation is over: no vehicle left or to come, or its end time reached (it would
+            # close the connection on the next step)
             self._sumo_done = self.bridge.remaining_vehicles() == 0 or (
-                self.scenario is not None
-                and self.scenario.end is not None
-                and self.bridge.time >= self.scenario.end - 1e-9
+                self._end is not None and self.bridge.time >= self._end - 1e-9
             )
         else:
             self._phase += 1

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import functools
+import shutil
 import signal
 import subprocess
+from pathlib import Path
 
 import pytest
 
@@ -134,3 +137,38 @@ def signalised(tmp_path_factory) -> str:
         check=True, capture_output=True,
     )  # fmt: skip
     return str(out)
+
+
+DEMAND = """<routes>
+  <vType id="car" vClass="passenger"/>
+  <vType id="av" vClass="passenger"/>
+  <vType id="bus" vClass="bus" length="12"/>
+  <vType id="truck" vClass="truck" length="8"/>
+  <route id="we" edges="W_in E_out"/>
+  <flow id="cars_we" type="car" route="we" begin="0" end="100" vehsPerHour="400"/>
+  <flow id="avs_ns" type="av" begin="0" end="100" vehsPerHour="300" from="N_in" to="S_out"/>
+  <flow id="avs_ew" type="av" begin="0" end="100" vehsPerHour="200" from="E_in" to="W_out"/>
+  <flow id="cars_sn" type="car" begin="0" end="100" vehsPerHour="300" from="S_in" to="N_out"/>
+  <flow id="bus_sw" type="bus" begin="0" end="100" vehsPerHour="60" from="S_in" to="W_out"/>
+  <flow id="truck_ne" type="truck" begin="0" end="100" vehsPerHour="60" from="N_in" to="E_out"/>
+</routes>"""
+"""A day at the cross: SUMO's cars, buses and trucks, and a vType `av` on two approaches."""
+
+
+@pytest.fixture
+def user_scenario(signalised):
+    """make(folder, step_length): a user's scenario folder on the signalised cross: network, route file
+    (DEMAND) and `scenario.sumocfg` with SUMO's step `step_length` [s]; returns the .sumocfg."""
+    return functools.partial(_scenario, net=signalised)
+
+
+def _scenario(folder: Path, step_length: float, net: str) -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    shutil.copy(net, folder / "cross.net.xml")
+    (folder / "demand.rou.xml").write_text(DEMAND)
+    cfg = folder / "scenario.sumocfg"
+    cfg.write_text(
+        '<configuration><input><net-file value="cross.net.xml"/><route-files value="demand.rou.xml"/></input>'
+        f'<time><begin value="0"/><end value="250"/><step-length value="{step_length}"/></time></configuration>'
+    )
+    return cfg

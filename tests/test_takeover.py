@@ -3,7 +3,6 @@ length, their traffic lights; the vehicles of one vType, or a seeded share of th
 
 from __future__ import annotations
 
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -16,34 +15,6 @@ from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
 from mach3_sumo.evaluate import run_hll_episode, scatter
 from mach3_sumo.policy.scripted import YieldHLL
-
-DEMAND = """<routes>
-  <vType id="car" vClass="passenger"/>
-  <vType id="av" vClass="passenger"/>
-  <vType id="bus" vClass="bus" length="12"/>
-  <vType id="truck" vClass="truck" length="8"/>
-  <route id="we" edges="W_in E_out"/>
-  <flow id="cars_we" type="car" route="we" begin="0" end="100" vehsPerHour="400"/>
-  <flow id="avs_ns" type="av" begin="0" end="100" vehsPerHour="300" from="N_in" to="S_out"/>
-  <flow id="avs_ew" type="av" begin="0" end="100" vehsPerHour="200" from="E_in" to="W_out"/>
-  <flow id="cars_sn" type="car" begin="0" end="100" vehsPerHour="300" from="S_in" to="N_out"/>
-  <flow id="bus_sw" type="bus" begin="0" end="100" vehsPerHour="60" from="S_in" to="W_out"/>
-  <flow id="truck_ne" type="truck" begin="0" end="100" vehsPerHour="60" from="N_in" to="E_out"/>
-</routes>"""
-"""A day at the cross: SUMO's cars, buses and trucks, and a vType `av` on two approaches."""
-
-
-def scenario(folder: Path, net: str, step_length: float) -> Path:
-    """A user's scenario folder: network, route file and `.sumocfg` with `step_length` [s]."""
-    folder.mkdir(parents=True, exist_ok=True)
-    shutil.copy(net, folder / "cross.net.xml")
-    (folder / "demand.rou.xml").write_text(DEMAND)
-    cfg = folder / "scenario.sumocfg"
-    cfg.write_text(
-        '<configuration><input><net-file value="cross.net.xml"/><route-files value="demand.rou.xml"/></input>'
-        f'<time><begin value="0"/><end value="250"/><step-length value="{step_length}"/></time></configuration>'
-    )
-    return cfg
 
 
 def run(cfg: Path, seed: int = 0, **choice) -> tuple[pd.DataFrame, Mach3ArrayEnv]:
@@ -60,10 +31,10 @@ def run(cfg: Path, seed: int = 0, **choice) -> tuple[pd.DataFrame, Mach3ArrayEnv
 
 
 @pytest.mark.parametrize("step_length", [1.0, 0.1])
-def test_the_vehicles_of_the_av_type_obey_the_lights_among_buses_and_trucks(signalised, tmp_path, step_length):
+def test_the_vehicles_of_the_av_type_obey_the_lights_among_buses_and_trucks(user_scenario, tmp_path, step_length):
     """SUMO's default 1.0 s step (ten of our sub-steps per SUMO step) and our own 0.1 s: every `av` vehicle
     is taken over, and only they; they stop at red (RLV 0), never hit SUMO's vehicles, and arrive."""
-    records, env = run(scenario(tmp_path, signalised, step_length), av_type="av")
+    records, env = run(user_scenario(tmp_path, step_length), av_type="av")
     assert env.sim.substeps == round(step_length / 0.1)
     # 100 s of two av flows (300 + 200 veh/h): SUMO spaces a flow's departures evenly, 9 + 6 vehicles
     assert len(records) == env.sim.chosen_count == 15
@@ -75,8 +46,8 @@ def test_the_vehicles_of_the_av_type_obey_the_lights_among_buses_and_trucks(sign
     assert (records["outcome"] == "success").all()
 
 
-def test_a_share_of_the_cars_is_drawn_by_seed_and_never_a_bus_or_a_truck(signalised, tmp_path):
-    cfg = scenario(tmp_path, signalised, 0.5)
+def test_a_share_of_the_cars_is_drawn_by_seed_and_never_a_bus_or_a_truck(user_scenario, tmp_path):
+    cfg = user_scenario(tmp_path, 0.5)
     first, env = run(cfg, seed=3, av_share=0.5)
     again, _ = run(cfg, seed=3, av_share=0.5)
     other, _ = run(cfg, seed=4, av_share=0.5)
@@ -88,10 +59,10 @@ def test_a_share_of_the_cars_is_drawn_by_seed_and_never_a_bus_or_a_truck(signali
     assert set(first["vehicle_id"]) < set(every_car["vehicle_id"])
 
 
-def test_sumo_sees_the_speed_of_a_taken_over_vehicle_after_each_of_its_steps(signalised, tmp_path):
+def test_sumo_sees_the_speed_of_a_taken_over_vehicle_after_each_of_its_steps(user_scenario, tmp_path):
     """As for our own AVs (test_cosim): SUMO's speed and acceleration of a moved AV are ours, here at every
     SUMO step of a 0.5 s scenario (five sub-steps each)."""
-    cfg = scenario(tmp_path, signalised, 0.5)
+    cfg = user_scenario(tmp_path, 0.5)
     sim_config = SimConfig(
         net=str(cfg.parent / "cross.net.xml"), sumocfg=str(cfg), av_type="av", av_max_steps=10**6, max_episode_steps=800
     )
@@ -120,15 +91,15 @@ def cli(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "mach3_sumo.cli", *args], capture_output=True, text=True)
 
 
-def test_evaluate_runs_a_users_scenario_and_refuses_what_it_cannot_run_with_one_line(signalised, tmp_path):
-    cfg = scenario(tmp_path / "s", signalised, 1.0)
+def test_evaluate_runs_a_users_scenario_and_refuses_what_it_cannot_run_with_one_line(user_scenario, tmp_path):
+    cfg = user_scenario(tmp_path / "s", 1.0)
     result = cli("evaluate", "--sumocfg", str(cfg), "--av-type", "av", "--episodes", "1", "--quiet", "--out",
                  str(tmp_path / "out"), "--policy", "yield")  # fmt: skip
     assert result.returncode == 0, result.stderr
     episodes = pd.read_csv(tmp_path / "out" / "episodes.csv")
     assert episodes.loc[0, "avs_chosen"] == 15 and episodes.loc[0, "SR"] == 100.0 and episodes.loc[0, "RLV"] == 0
     assert len(pd.read_csv(tmp_path / "out" / "vehicles.csv")) == 15
-    odd = scenario(tmp_path / "odd", signalised, 0.25)
+    odd = user_scenario(tmp_path / "odd", 0.25)
     refusals = [
         (("--sumocfg", str(odd), "--av-type", "av"), "0.25 s is not a whole multiple"),
         (("--sumocfg", str(cfg)), "--av-type TYPE and --av-share"),

@@ -94,9 +94,10 @@ class Mach3ArrayEnv:
         config: scenario, planner, tracker and reward.
         end_to_end: steering and throttle every primitive step instead of macro-actions every D steps.
         bridge, network: passed to the co-simulation (a recording bridge for benchmarks, a loaded network).
+        sim: the co-simulation itself, made by the caller (`attach`: a SUMO someone else runs).
     """
 
-    def __init__(self, config: Config = Config(), end_to_end: bool = False, bridge=None, network=None):
+    def __init__(self, config: Config = Config(), end_to_end: bool = False, bridge=None, network=None, sim=None):
         config.validate()
         sim_config = config.sim
         if end_to_end:
@@ -111,7 +112,7 @@ class Mach3ArrayEnv:
         self._arguments = (config, end_to_end)
         self.config = dataclasses.replace(config, sim=sim_config)
         self.end_to_end = end_to_end
-        self.sim = simulation(sim_config, network=network, bridge=bridge)
+        self.sim = sim if sim is not None else simulation(sim_config, network=network, bridge=bridge)
         self.driver = HierarchicalDriver(self.sim, config.planner, config.tracker)
         self.observer = Observer(self.sim, config.planner.lane_width)
         self.n_slots = n = self.sim.n_agents

@@ -120,6 +120,8 @@ class SumoBridge:
         """Vehicles SUMO inserted during the last step."""
         self.arrived: tuple[str, ...] = ()
         """Vehicles that left the simulation during the last step (or were removed since)."""
+        self.advance = None
+        """Set by `attach.Follower`: SUMO is stepped by someone else, and this returns once they have."""
 
     # -- life cycle -------------------------------------------------------------------------------------
     def start(
@@ -204,6 +206,21 @@ class SumoBridge:
         self._speeds = ((), (), ())
         self._subscribed.clear()
 
+    def end_time(self) -> float | None:
+        """SUMO's end time [s], None when it runs until its demand is done."""
+        end = float(self.api.simulation.getEndTime())
+        return end if end >= 0 else None
+
+    @classmethod
+    def on(cls, connection) -> "SumoBridge":
+        """A bridge on a TraCI connection that a user's script opened and steps itself: `step()` then waits
+        for `advance` (their step) instead of stepping SUMO."""
+        bridge = cls("traci")
+        bridge.api = connection
+        bridge._running = True
+        bridge._step_length = float(connection.simulation.getDeltaT())
+        return bridge
+
     def api_version(self) -> tuple[int, str]:
         """(TraCI API version, SUMO's version string) of the server."""
         return tuple(self.api.getVersion())
@@ -245,7 +262,10 @@ class SumoBridge:
         """Advance one step; `departed` and `arrived` then list what changed in it."""
         vid = ""
         try:
-            self.api.simulationStep()
+            if self.advance is None:
+                self.api.simulationStep()
+            else:
+                self.advance()
             tell_speed = self.api.vehicle.setPreviousSpeed
             for vid, v, a in zip(*self._speeds, strict=True):
                 tell_speed(vid, v, a)
