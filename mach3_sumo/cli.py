@@ -416,10 +416,11 @@ def build_parser() -> argparse.ArgumentParser:
     bench = commands.add_parser("bench", help="measure speed against baselines run alongside")
     bench.add_argument(
         "--part",
-        choices=("cosim", "stack", "train", "all"),
+        choices=("cosim", "stack", "train", "attach", "all"),
         default="all",
         help="cosim: co-simulation vs bare SUMO; stack: HLL/MLL/LLL latency and the whole "
-        "stack; train: collection and learning of train; all: every part [default: all]",
+        "stack; train: collection and learning of train; attach: a user's scenario over TraCI against embedded; "
+        "all: every part [default: all]",
     )
     bench.add_argument(
         "--hll", default="cruise", help="HLL for --part stack: cruise, yield or a learned policy [default: cruise]"
@@ -854,7 +855,7 @@ def cmd_net(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from .bench import bench_cosim, bench_stack, bench_train
+    from .bench import bench_attach, bench_cosim, bench_stack, bench_train
 
     if args.part in ("cosim", "all"):
         bench_cosim(args.net, args.agents, args.steps, args.repeats)
@@ -873,6 +874,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
             raise ConfigError(f"--train-episodes: must be >= 0, not {args.train_episodes}")
         bench_train(args.net, args.agents, episodes=args.train_episodes)
+    if args.part in ("attach", "all"):
+        bench_attach(args.net, args.steps)
     return 0
 
 

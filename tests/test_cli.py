@@ -328,3 +328,10 @@ def test_train_benchmark_prints_its_figures():
     assert result.returncode == 0, result.stderr
     assert "planning intervals/s" in result.stdout and "updates/s" in result.stdout
     assert "--workers 1 / --workers 0" in result.stdout
+
+
+def test_attach_benchmark_times_the_same_scenario_embedded_and_over_traci():
+    result = cli("bench", "--part", "attach", "--net", "intersection", "--steps", "100")
+    assert result.returncode == 0, result.stderr
+    assert "embedded (libsumo" in result.stdout and "attached (TraCI" in result.stdout
+    assert "attached / embedded time" in result.stdout
