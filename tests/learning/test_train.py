@@ -135,7 +135,8 @@ def test_a_checkpoint_of_another_observation_layout_is_refused(tmp_path):
     (tmp_path / "junk.pt").write_bytes(b"not a checkpoint")
     junk = cli("evaluate", "--policy", "mach3", "--checkpoint", str(tmp_path / "junk.pt"), "--out", str(tmp_path / "f"))
     assert junk.returncode == 2 and "not a mach3-sumo checkpoint" in junk.stderr
-    missing = cli("evaluate", "--policy", "hrl-itd3", "--out", str(tmp_path / "g"))  # none ships for it
+    # the ablations ship for the intersection only
+    missing = cli("evaluate", "--net", "roundabout", "--policy", "omega1", "--out", str(tmp_path / "g"))
     assert missing.returncode == 2 and "--checkpoint" in missing.stderr and "ships" in missing.stderr
     other_method = cli(
         "evaluate",
