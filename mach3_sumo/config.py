@@ -622,6 +622,17 @@ def _type_ok(value: Any, annotation: str) -> bool:
     return any(isinstance(value, accepted[k]) for k in kinds)
 
 
+def with_defaults(saved: dict, defaults: dict | None = None) -> dict:
+    """A configuration written by an earlier version (a checkpoint's, a run's manifest), as
+    `dataclasses.asdict` gives it, with the options added since at their defaults: a run resumes under a
+    newer version as long as it leaves them there."""
+    defaults = dataclasses.asdict(Config()) if defaults is None else defaults
+    merged = dict(defaults)
+    for key, value in saved.items():
+        merged[key] = with_defaults(value, defaults[key]) if isinstance(value, dict) and key in defaults else value
+    return merged
+
+
 def load_config(path: str | Path, **sim_overrides: Any) -> Config:
     """Read a Config from a TOML file, then apply the non-None `sim_overrides` to its `[sim]` table.
 

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from .config import ConfigError
+from .config import Config, ConfigError, with_defaults
 from .io import atomic_write_text
 from .kpi import VEHICLE_COLUMNS, VehicleRecord, episode_kpis, summarise
 
@@ -167,8 +167,11 @@ class ResultWriter:
             raise ConfigError(f"--resume: {self.out_dir} holds no readable run ({error})") from None
         for key, value in self.identity.items():
             value = json.loads(json.dumps(value))  # as run.json holds it (tuples are lists there)
-            if manifest.get(key) != value:
-                where, was, now = _first_difference(key, manifest.get(key), value)
+            was = manifest.get(key)
+            if key == "config" and isinstance(was, dict):  # options added since it ran keep their defaults
+                was = json.loads(json.dumps(with_defaults(was, json.loads(json.dumps(asdict(Config()))))))
+            if was != value:
+                where, was, now = _first_difference(key, was, value)
                 raise ConfigError(
                     f"--resume: {self.out_dir} holds another run ({where} was {was!r}, now {now!r}); "
                     "use another --out or --overwrite"

@@ -58,6 +58,15 @@ def test_resume_gives_the_tables_of_an_uninterrupted_run(tmp_path):
     assert agree(tmp_path / "parts")
 
 
+def test_a_run_from_before_a_new_option_resumes_while_the_option_keeps_its_default(tmp_path):
+    assert cli(*RUN, "--episodes", "1", "--out", str(tmp_path)).returncode == 0
+    manifest = json.loads((tmp_path / "run.json").read_text())
+    del manifest["config"]["sim"]["sumocfg"], manifest["config"]["sim"]["av_type"]  # as an older version wrote
+    (tmp_path / "run.json").write_text(json.dumps(manifest))
+    assert cli(*RUN, "--episodes", "2", "--out", str(tmp_path), "--resume").returncode == 0
+    assert len(pd.read_csv(tmp_path / "episodes.csv")) == 2
+
+
 def test_resume_of_another_run_is_refused(tmp_path):
     assert cli(*RUN, "--episodes", "1", "--out", str(tmp_path)).returncode == 0
     other = tuple("sumo" if arg == "track" else arg for arg in RUN)  # --policy sumo

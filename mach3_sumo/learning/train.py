@@ -28,7 +28,7 @@ import torch
 from torch.utils.tensorboard import SummaryWriter
 from tqdm import tqdm
 
-from ..config import Config, ConfigError
+from ..config import Config, ConfigError, with_defaults
 from ..env.arrays import TRAIN_SEED_START, Mach3ArrayEnv
 from ..evaluate import run_hll_episode
 from ..io import atomic_write_text
@@ -105,7 +105,7 @@ def train(
     in_flight: collections.deque[EpisodeTask] = collections.deque()
     if resume:
         data = checkpoint.load(ckpt)
-        if _with_defaults(data["config"]) != dataclasses.asdict(config) or data["training"]["seed"] != seed:
+        if with_defaults(data["config"]) != dataclasses.asdict(config) or data["training"]["seed"] != seed:
             env.close()
             raise ConfigError(f"--resume: {ckpt} was trained with another configuration or seed")
         learner.load_state_dict(data["learner"])
@@ -284,16 +284,6 @@ def train(
         writer.close()
         env.close()
     return pd.DataFrame(rows)
-
-
-def _with_defaults(saved: dict, defaults: dict | None = None) -> dict:
-    """A checkpoint's configuration with the options added since it was written at their defaults (so a
-    run resumes under a newer version as long as it leaves them there)."""
-    defaults = dataclasses.asdict(Config()) if defaults is None else defaults
-    merged = dict(defaults)
-    for key, value in saved.items():
-        merged[key] = _with_defaults(value, defaults[key]) if isinstance(value, dict) and key in defaults else value
-    return merged
 
 
 def _log_row(count: dict, started: float, recent: list[str], losses) -> dict:

@@ -260,12 +260,11 @@ def test_a_checkpoint_from_before_a_new_option_resumes_while_the_option_keeps_it
     import copy
     import dataclasses
 
-    from mach3_sumo.config import Config
-    from mach3_sumo.learning.train import _with_defaults
+    from mach3_sumo.config import Config, with_defaults
 
     current = dataclasses.asdict(Config())
     older = copy.deepcopy(current)
     del older["sim"]["demand"], older["learner"]["guide"]  # written before these options existed
-    assert _with_defaults(older) == current
+    assert with_defaults(older) == current
     older["sim"]["horizon"] = 5  # a real difference still tells
-    assert _with_defaults(older) != current
+    assert with_defaults(older) != current
