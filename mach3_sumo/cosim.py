@@ -35,7 +35,7 @@ from .config import ConfigError, SimConfig
 from .geometry.collision import _sweep, corner, struck_from_behind
 from .kpi import VehicleRecord
 from .sim.bridge import SumoBridge
-from .sim.network import ROAD_BORDER, ROAD_INSIDE, Network, resolve_net, road_kind
+from .sim.network import ROAD_BORDER, ROAD_INSIDE, Network, internal_lane_node, resolve_net, road_kind
 from .sim.traffic import AV_TYPE, BACKGROUND_TYPE, Demand, Placement, approach_rates, route_files
 from .vehicle import advance, from_sumo_angle, offset_along, wrap_angle
 
@@ -105,6 +105,17 @@ class CoSimulation:
         (inf when none is ahead), and whether it was red."""
         self.red_runs = np.zeros(n, dtype=np.int64)
         """Stop lines each AV crossed on red this drive (SUMO does not flag a moved vehicle's)."""
+        self.keep_priority = self.network.has_minor_links
+        """Some route enters a junction on a minor link: every SUMO step, an AV there gives way to SUMO's
+        vehicles on the priority road (`_read_priority`)."""
+        self.priority_runs = np.zeros(n, dtype=np.int64)
+        """Junctions each AV entered from a minor link while it had to give way (to a SUMO vehicle on the
+        priority road arriving within PRIORITY_GAP, or in the junction)."""
+        self._must_yield = np.zeros(n, dtype=bool)
+        self._yielding = np.zeros(n, dtype=bool)
+        self._junction_distance = np.full(n, np.inf)
+        """Last reading per slot: it had to give way, it was stopping for that, and its front bumper's
+        distance to the next junction [m]."""
         self.entry_step = np.zeros(n, dtype=np.int64)
         self.steps = np.zeros(n, dtype=np.int64)
         v = self.vehicle
@@ -287,6 +298,8 @@ class CoSimulation:
             self._withdraw()
         if self.signalised:
             self._read_signals()
+        if self.keep_priority:
+            self._read_priority()
         self._check()
         if (self._waiting or self._arrivals) and not self._entry_at(self._next_decision_step()):
             self._drop_waiting()
@@ -441,6 +454,65 @@ class CoSimulation:
         self.signal_ahead[active], self._signal_red[active] = distance, red
         self.signal_priority[active] = np.array([state == "G" for state in states], dtype=bool)
 
+    def _read_priority(self) -> None:
+        """Each active AV approaching a junction on a minor link gives way to SUMO's vehicles on the priority
+        road: while one of them is in that junction or reaches it within PRIORITY_GAP, the junction's entry
+        is the AV's stop line. An AV that meets the obligation too close to stop comfortably, or that has
+        taken a gap and is moving into the junction, goes on. An AV that enters while a SUMO vehicle on the
+        priority road is less than PRIORITY_CONFLICT from the junction counts a priority violation. AV-AV
+        negotiation stays the HLL's."""
+        if not self.signalised:
+            self.stop_line[:] = np.inf
+        active = np.flatnonzero(self.active)
+        if not len(active):
+            return
+        s_front = self.s[active] + self.vehicle.rear_to_front
+        distance, minor = self.network.next_junction(self.route[active], s_front)
+        speed = self.speed[active]
+        braking = speed**2 / (2.0 * COMFORT_DECEL)
+        entered = minor & (distance <= 0.0) & (self._junction_distance[active] > 0.0)
+        watch = minor & (distance > 0.0) & (distance < braking + PRIORITY_LOOKAHEAD)
+        self._junction_distance[active] = distance
+        approach, inside = np.full(len(active), np.inf), np.zeros(len(active), dtype=bool)
+        asked = watch | entered
+        if asked.any() and self.background:
+            nodes = self.network.next_junction_node(self.route[active[asked]], s_front[asked])
+            arrival = self._priority_arrivals(set(nodes.tolist()))
+            approach[asked] = [arrival.get(node, (np.inf, False))[0] for node in nodes]
+            inside[asked] = [arrival.get(node, (np.inf, False))[1] for node in nodes]
+        self.priority_runs[active] += entered & (approach < PRIORITY_CONFLICT)
+        # one that took a gap (no obligation at the last reading) and is within its braking distance plus a
+        # car's length goes on, as does one that meets the obligation too close to stop comfortably; one
+        # already stopping for it keeps stopping (its plan may brake harder than COMFORT_DECEL near the line)
+        taken = ~self._must_yield[active] & (distance < braking + self.vehicle.length)
+        must = watch & ((approach < PRIORITY_GAP) | inside) & ~taken
+        obey = must & ((distance >= braking) | self._yielding[active])
+        self._must_yield[active], self._yielding[active] = must, obey
+        line = np.where(obey, self.s[active] + distance - STOP_MARGIN, np.inf)
+        self.stop_line[active] = np.minimum(self.stop_line[active], line)
+
+    def _priority_arrivals(self, nodes: set[str]) -> dict[str, tuple[float, bool]]:
+        """Per junction of `nodes`: the soonest a SUMO vehicle on a priority link reaches it [s] (at its
+        speed), and whether a SUMO vehicle is in it, from SUMO's next links of the vehicles within
+        PRIORITY_RADIUS of it."""
+        centres = np.array([self.network.net.getNode(node).getCoord()[:2] for node in nodes])
+        gap = np.linalg.norm(self.background_pose[:, None, :2] - centres[None, :, :], axis=2).min(axis=1)
+        ids = [vid for vid, near in zip(self.background, gap < PRIORITY_RADIUS, strict=True) if near]
+        speeds = {vid: float(self.background_pose[k, 3]) for k, vid in enumerate(self.background)}
+        arrival: dict[str, tuple[float, bool]] = {}
+        for vid, (lane, position, internal, priority) in zip(ids, self.bridge.approaches(ids), strict=True):
+            if lane.startswith(":"):
+                node, time, is_inside = internal_lane_node(lane), np.inf, True
+            elif internal and priority:
+                node, is_inside = internal_lane_node(internal), False
+                time = (self.network.net.getLane(lane).getLength() - position) / max(speeds[vid], 0.1)
+            else:
+                continue
+            if node in nodes:
+                soonest, any_inside = arrival.get(node, (np.inf, False))
+                arrival[node] = (min(soonest, time), any_inside or is_inside)
+        return arrival
+
     def _enter(self, k: int) -> None:
         """SUMO inserted the AV of slot k: start tracking it from SUMO's pose."""
         vid = self.vehicle_id[k]
@@ -455,6 +527,8 @@ class CoSimulation:
         self._sum_steer_rate[k] = self._sum_accel[k] = self._sum_jerk[k] = 0.0
         self.entry_step[k] = self.step_count
         self.red_runs[k] = 0
+        self.priority_runs[k], self._junction_distance[k] = 0, np.inf
+        self._must_yield[k] = self._yielding[k] = False
         self.signal_ahead[k], self._signal_red[k], self.stop_line[k] = np.inf, False, np.inf
         frenet = self.network.paths.to_frenet(self.route[k : k + 1], rear[None, :])
         self.s[k], self.d[k], self.segment[k] = frenet.s[0], frenet.d[0], frenet.segment[0]
@@ -577,6 +651,7 @@ class CoSimulation:
             end_x=float(centre[0]),
             end_y=float(centre[1]),
             red_light_runs=int(self.red_runs[k]),
+            priority_violations=int(self.priority_runs[k]),
         )
 
     def _queue(self, placement: Placement, slot: int | None = None) -> None:
@@ -648,6 +723,16 @@ COMFORT_DECEL = 3.0
 """Deceleration [m/s^2] up to which an AV stops for a yellow light (beyond it, it goes on)."""
 STOP_MARGIN = 0.5
 """An AV stops with its front bumper this far [m] behind a stop line."""
+PRIORITY_GAP = 4.0
+"""An AV on a minor link gives way while a SUMO vehicle on the priority road reaches the junction within
+this time [s] (at its present speed), or is in it."""
+PRIORITY_CONFLICT = 2.0
+"""An AV that enters a junction from a minor link while a SUMO vehicle on the priority road is less than this
+from it [s] counts a priority violation (that vehicle must brake for it)."""
+PRIORITY_LOOKAHEAD = 15.0
+"""An AV starts to look for priority traffic this far [m] beyond its comfortable stopping distance."""
+PRIORITY_RADIUS = 80.0
+"""SUMO vehicles within this distance [m] of the junction are asked which link they approach."""
 HUMAN_PREFIX = "human"
 """Id prefix of the SUMO-driven cars of `background_count` (`human0`, `human1`, ...)."""
 

@@ -24,9 +24,11 @@ import pandas as pd
 OUTCOMES = ("success", "offroad", "no_trajectory", "timeout", "collision")
 """The five ways an AV's run ends, in the order of the rate KPIs."""
 RATE_KPIS = ("SR", "OR", "WR", "TR", "CR")
-KPIS = (*RATE_KPIS, "EFF", "ATS", "Avg SCR", "Avg Acc", "Avg ACR", "RLV")
-"""The paper's ten KPIs in its Table 1 order, and red-light violations (RLV: AVs per episode that crossed a
-stop line on red; 0 on networks without traffic lights)."""
+KPIS = (*RATE_KPIS, "EFF", "ATS", "Avg SCR", "Avg Acc", "Avg ACR", "RLV", "PV")
+"""The paper's ten KPIs in its Table 1 order, red-light violations (RLV: AVs per episode that crossed a
+stop line on red; 0 on networks without traffic lights) and priority violations (PV: AVs per episode that
+entered a junction from a minor link while a SUMO vehicle on the priority road had the right of way; 0
+without SUMO's vehicles)."""
 KPI_UNITS = {
     "SR": "%",
     "OR": "%",
@@ -39,6 +41,7 @@ KPI_UNITS = {
     "Avg Acc": "m/s^2",
     "Avg ACR": "m/s^3",
     "RLV": "AVs",
+    "PV": "AVs",
 }
 
 
@@ -78,6 +81,8 @@ class VehicleRecord:
     """... and y [m]."""
     red_light_runs: int = 0
     """Stop lines it crossed on red (detected by us: SUMO does not flag a moved vehicle that runs a red)."""
+    priority_violations: int = 0
+    """Junctions it entered from a minor link while it had to give way to a SUMO vehicle (`cosim`)."""
 
 
 VEHICLE_COLUMNS = ("episode", *(f.name for f in fields(VehicleRecord)))
@@ -101,6 +106,7 @@ def episode_kpis(records: pd.DataFrame, episode_steps: int) -> dict[str, float]:
         "Avg Acc": float(records["mean_abs_accel"].mean()) if count else np.nan,
         "Avg ACR": float(records["mean_abs_jerk"].mean()) if count else np.nan,
         "RLV": float(np.sum(records["red_light_runs"] > 0)) if "red_light_runs" in records else 0.0,
+        "PV": float(np.sum(records["priority_violations"] > 0)) if "priority_violations" in records else 0.0,
     }
 
 

@@ -156,6 +156,8 @@ class TakeOver(CoSimulation):
             self._sync_with_sumo(moved)
             if self.signalised:
                 self._read_signals()
+            if self.keep_priority:
+                self._read_priority()
             # SUMO's simulation is over: no vehicle left or to come, or its end time reached (it would
             # close the connection on the next step)
             self._sumo_done = self.bridge.remaining_vehicles() == 0 or (

@@ -370,6 +370,24 @@ class SumoBridge:
             raise self._refused("to report traffic lights", error) from None
         return distance, state
 
+    def approaches(self, vehicle_ids: Sequence[str]) -> list[tuple[str, float, str, bool]]:
+        """Per vehicle: (its lane, position on it [m], the internal lane of the next junction link it
+        approaches ('' when none), whether that link has priority (SUMO's `getNextLinks`)). A vehicle on an
+        internal lane reports that lane and ('', False)."""
+        rows = []
+        try:
+            for vid in vehicle_ids:
+                lane = self.api.vehicle.getLaneID(vid)
+                position = self.api.vehicle.getLanePosition(vid)
+                links = () if lane.startswith(":") else self.api.vehicle.getNextLinks(vid)
+                if links:
+                    rows.append((lane, position, str(links[0][4]), bool(links[0][1])))
+                else:
+                    rows.append((lane, position, "", False))
+        except _SUMO_ERRORS as error:
+            raise self._refused("to report the links ahead", error) from None
+        return rows
+
     def take_over(self, vehicle_id: str) -> None:
         """Hand a SUMO vehicle to us: SUMO's car-following checks and lane changing off (SUMO-FACTS §11);
         from now on it moves where `move_to_xy` puts it."""

@@ -338,6 +338,28 @@ class Network:
         return np.where(found, np.maximum(start - s, 0.0), np.inf), found & self._junction_minor[route, first]
 
     @cached_property
+    def _junction_nodes(self) -> np.ndarray:
+        """(routes, J) id of the junction (SUMO node) each junction stretch lies in, padded with ''."""
+        table = np.full(self._junction_table.shape[:2], "", dtype=object)
+        for i, route in enumerate(self.routes):
+            nodes = [internal_lane_node(lane) for lane in route.lanes if lane.startswith(":")]
+            table[i, : len(nodes)] = nodes
+        return table
+
+    def next_junction_node(self, route: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """Id of the junction the next junction stretch on each route lies in ('' past the last)."""
+        route = np.asarray(route)
+        table = self._junction_table[route]
+        ahead = table[..., 1] > np.asarray(s, dtype=np.float64)[:, None]
+        first = np.argmax(ahead, axis=1)
+        return np.where(ahead.any(axis=1), self._junction_nodes[route, first], "")
+
+    @cached_property
+    def has_minor_links(self) -> bool:
+        """Some route enters a junction on a minor link (give way, stop): priority is there to keep."""
+        return bool(self._junction_minor.any())
+
+    @cached_property
     def _junction_minor(self) -> np.ndarray:
         """(routes, J) the route enters junction stretch j on a minor link, padded with False."""
         table = np.zeros(self._junction_table.shape[:2], dtype=bool)
@@ -578,6 +600,11 @@ def _cell_kinds(kinds, fine_index, fine, x0, y0, px, py):
     for i in range(len(px)):
         out[i] = road_kind(kinds, fine_index, fine, x0, y0, px[i], py[i])
     return out
+
+
+def internal_lane_node(lane_id: str) -> str:
+    """The junction (node) id of a SUMO internal lane, `:<node>_<link>_<lane>`."""
+    return lane_id[1:].rsplit("_", 2)[0]
 
 
 def _read_net(path: Path) -> sumolib.net.Net:
