@@ -6,8 +6,9 @@ every step and advances when every client has stepped). From then on the vehicle
 AV vType (or a seeded share of the passenger cars) are ours (`takeover.TakeOver`); the vehicles already
 driving when we join stay SUMO's.
 
-The tables of `evaluate` (vehicles.csv, episodes.csv with one row for the run, summary.csv, run.json) are
-rewritten atomically whenever AVs end, so nothing is lost whenever the run stops: after `steps` SUMO steps,
+The tables of `evaluate` (vehicles.csv, episodes.csv with one row for the run, summary.csv, run.json) and
+humans.csv (the trips of SUMO's own drivers: travel time, time loss, waiting time) are rewritten
+atomically whenever AVs end, so nothing is lost whenever the run stops: after `steps` SUMO steps,
 when SUMO's simulation ends (no vehicles left or its end time reached: we do not step past it), on Ctrl-C,
 or when SUMO goes away (one line, exit 2, and the tables of what ran).
 
@@ -22,10 +23,12 @@ import threading
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from .config import Config, ConfigError
 from .env.arrays import Mach3ArrayEnv
 from .evaluate import provenance, scatter
+from .io import atomic_write_text
 from .kpi import VehicleRecord
 from .policy.registry import is_hierarchical
 from .results import ResultWriter
@@ -33,6 +36,8 @@ from .sim.bridge import BridgeError, SumoBridge
 from .sim.scenario import read_scenario, substeps
 from .takeover import TakeOver
 
+HUMAN_COLUMNS = ("vehicle_id", "depart", "arrival", "travel_time", "time_loss", "waiting_time")
+"""humans.csv: each of SUMO's drivers that arrived while we were attached (times [s])."""
 MIN_TRACI_API = 22
 """Oldest TraCI API version (SUMO's `getVersion`) tested: SUMO 1.28's."""
 
@@ -220,6 +225,8 @@ def attach(
         extra = {"sumo_step_length": step_length}
 
         def save() -> None:
+            humans = pd.DataFrame(sim.human_trips, columns=list(HUMAN_COLUMNS))
+            atomic_write_text(out / "humans.csv", humans.to_csv(index=False))
             writer.set_episode(0, seed, attachment.records, sim.step_count, {**extra, **sim.takeover_counts()})
 
         try:

@@ -48,10 +48,10 @@ class _RecordingBridge(SumoBridge):
             self.log[-1].append(("move", (list(vehicle_ids), list(edge_ids), *(a.tolist() for a in arrays))))
         super().move_to_xy(vehicle_ids, edge_ids, lane_indices, front_xy, angle_deg, speed, accel)
 
-    def subscribe_pose(self, vehicle_id):
+    def subscribe_pose(self, vehicle_id, trip=False):
         if self.recording:
             self.log[-1].append(("subscribe", (vehicle_id,)))
-        return super().subscribe_pose(vehicle_id)
+        return super().subscribe_pose(vehicle_id, trip)
 
     def pose(self, vehicle_id):
         if self.recording:

@@ -105,6 +105,8 @@ class CoSimulation:
         (inf when none is ahead), and whether it was red."""
         self.red_runs = np.zeros(n, dtype=np.int64)
         """Stop lines each AV crossed on red this drive (SUMO does not flag a moved vehicle's)."""
+        self.trip_stats = False
+        """Background vehicles report their time loss and waiting time (`takeover`: SUMO's drivers' trips)."""
         self.keep_priority = self.network.has_minor_links
         """Some route enters a junction on a minor link: every SUMO step, an AV there gives way to SUMO's
         vehicles on the priority road (`_read_priority`)."""
@@ -395,7 +397,7 @@ class CoSimulation:
         for vid in self.bridge.departed:
             k = self._slot_of.get(vid)
             if k is None:
-                length, width = self.bridge.subscribe_pose(vid)
+                length, width = self.bridge.subscribe_pose(vid, trip=self.trip_stats)
                 self.background[vid] = (0.5 * length, 0.5 * width)
             else:
                 self._enter(k)

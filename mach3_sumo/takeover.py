@@ -33,6 +33,8 @@ from .sim.scenario import Scenario, read_scenario, substeps
 
 PASSENGER = "passenger"
 """The vehicle class `av_share` draws from."""
+HUMAN_MEASURES = ("travel_time", "time_loss", "waiting_time")
+"""SUMO's trip measures of its own drivers that `takeover` reports [s]."""
 SPEED_SLACK = 0.05
 """A chosen vehicle is taken over once SUMO has it within this of our AV's speed limit [m/s] (a car
 inserted faster is first slowed by SUMO)."""
@@ -101,13 +103,23 @@ class TakeOver(CoSimulation):
         self.left_to_sumo = {"no_slot": 0, "unknown_route": 0}
         """Chosen vehicles that stayed SUMO's: every slot was taken, or their route is not the scenario's."""
         self.chosen_count = 0
+        self.trip_stats = True
+        self.human_trips: list[dict[str, object]] = []
+        """SUMO-driven vehicles that arrived this run: id, vType, depart and arrival time, travel time,
+        time loss and waiting time [s] (SUMO's own measures, as in its tripinfo output)."""
+        self._departed_at: dict[str, float] = {}
 
-    def takeover_counts(self) -> dict[str, int]:
-        """This run's chosen vehicles: how many, and how many stayed SUMO's and why (episodes.csv)."""
+    def takeover_counts(self) -> dict[str, float]:
+        """This run's chosen vehicles (how many, how many stayed SUMO's and why) and the trips of SUMO's
+        drivers that arrived (how many; mean travel time, time loss and waiting time [s]): episodes.csv."""
+        trips = self.human_trips
+        mean = {key: float(np.mean([t[key] for t in trips])) if trips else np.nan for key in HUMAN_MEASURES}
         return {
             "avs_chosen": self.chosen_count,
             "left_to_sumo_no_slot": self.left_to_sumo["no_slot"],
             "left_to_sumo_unknown_route": self.left_to_sumo["unknown_route"],
+            "human_trips": len(trips),
+            **{f"human_{key}_mean": value for key, value in mean.items()},
         }
 
     def _size_slots(self, config: SimConfig) -> float:
@@ -129,6 +141,7 @@ class TakeOver(CoSimulation):
         self._chosen.clear()
         self.left_to_sumo = dict.fromkeys(self.left_to_sumo, 0)
         self.chosen_count = 0
+        self.human_trips, self._departed_at = [], {}
         self._tell_sumo = self.substeps == 1
 
     @property
@@ -193,8 +206,18 @@ class TakeOver(CoSimulation):
                 self._chosen[vid] = None
                 self.chosen_count += 1
                 self.bridge.limit_speed(vid, self.vehicle.max_speed)
+        now = self.bridge.time
         for vid in self.bridge.arrived:
             self._chosen.pop(vid, None)
+            if vid in self.background and vid in self._departed_at:  # one of SUMO's drivers ended its trip
+                time_loss, waiting = self.bridge.trip_stats.get(vid, (np.nan, np.nan))
+                depart = self._departed_at.pop(vid)
+                self.human_trips.append(
+                    {"vehicle_id": vid, "depart": depart, "arrival": now, "travel_time": now - depart,
+                     "time_loss": time_loss, "waiting_time": waiting}
+                )  # fmt: skip
+        for vid in self.bridge.departed:
+            self._departed_at[vid] = now
         departed = set(self.bridge.departed)
         if self._chosen and self.step_count % self.config.decision_interval == 0:
             for vid in list(self._chosen):
@@ -205,6 +228,7 @@ class TakeOver(CoSimulation):
     def _take(self, vid: str, just_departed: bool) -> None:
         """Hand a chosen vehicle to a free slot (it becomes active at once), or leave it to SUMO."""
         del self._chosen[vid]
+        self._departed_at.pop(vid, None)  # ours now: not one of SUMO's drivers' trips
         route = self.network.route_of_edges.get(self.bridge.route_of(vid))
         free = np.flatnonzero(self.vehicle_id == "")
         if route is None or not len(free):

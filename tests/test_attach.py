@@ -76,6 +76,9 @@ def test_attach_beside_the_users_own_client_drives_the_av_type_and_keeps_the_tab
     assert len(vehicles) == episodes.loc[0, "avs_chosen"] == 15  # every av of the scenario, as embedded
     assert (vehicles["outcome"] == "success").all() and (vehicles["red_light_runs"] == 0).all()
     assert episodes.loc[0, "sumo_step_length"] == 1.0
+    humans = pd.read_csv(tmp_path / "out" / "humans.csv")  # SUMO's own drivers: 21 cars, 2 buses, 2 trucks
+    assert len(humans) == episodes.loc[0, "human_trips"] == 25 and not humans["vehicle_id"].str.startswith("avs_").any()
+    assert (humans["travel_time"] > 0).all() and episodes.loc[0, "human_time_loss_mean"] >= 0
     manifest = json.loads((tmp_path / "out" / "run.json").read_text())
     assert manifest["command"] == "attach" and manifest["episodes_finished"] == 1
 

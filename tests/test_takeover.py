@@ -113,3 +113,25 @@ def test_evaluate_runs_a_users_scenario_and_refuses_what_it_cannot_run_with_one_
         refused = cli("evaluate", *args, "--episodes", "1", "--quiet", "--out", str(tmp_path / "x"))
         assert refused.returncode == 2 and message in refused.stderr, (args, refused.stderr)
         assert len(refused.stderr.strip().splitlines()) == 1
+
+
+def test_the_trips_of_sumos_own_drivers_are_those_of_sumos_tripinfo(user_scenario, tmp_path):
+    """Travel time, time loss and waiting time of the vehicles SUMO drove, as episodes.csv reports them,
+    against SUMO's own tripinfo output of the same run (time loss is read one SUMO step before arrival)."""
+    import xml.etree.ElementTree as ElementTree
+
+    cfg = user_scenario(tmp_path / "s", 1.0)
+    result = cli("evaluate", "--sumocfg", str(cfg), "--av-type", "av", "--episodes", "1", "--quiet", "--out",
+                 str(tmp_path / "out"), "--sumo-output", str(tmp_path / "sumo"))  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    trips = [t.attrib for t in ElementTree.parse(tmp_path / "sumo" / "seed0.tripinfo.xml").getroot().iter("tripinfo")]
+    humans = [t for t in trips if not t["id"].startswith("avs_")]
+    episode = pd.read_csv(tmp_path / "out" / "episodes.csv").iloc[0]
+    assert episode["human_trips"] == len(humans) == 25  # 12 + 9 cars, 2 buses, 2 trucks in 100 s of flows
+
+    def mean(key: str) -> float:
+        return float(np.mean([float(t[key]) for t in humans]))
+
+    assert episode["human_travel_time_mean"] == pytest.approx(mean("duration"))
+    assert episode["human_waiting_time_mean"] == pytest.approx(mean("waitingTime"), abs=1.0)
+    assert episode["human_time_loss_mean"] == pytest.approx(mean("timeLoss"), abs=1.0)

@@ -35,6 +35,7 @@ pose."""
 MOVE_MATCH_THRESHOLD = 100.0
 """moveToXY map-matching radius [m]; with keepRoute 1 only the route's lanes are searched (4 us a call)."""
 _POSE_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION)
+_TRIP_VARS = (tc.VAR_TIMELOSS, tc.VAR_ACCUMULATED_WAITING_TIME)
 
 CO_SIMULATION_OPTIONS = (
     "--time-to-teleport",
@@ -120,6 +121,9 @@ class SumoBridge:
         """Vehicles SUMO inserted during the last step."""
         self.arrived: tuple[str, ...] = ()
         """Vehicles that left the simulation during the last step (or were removed since)."""
+        self._trips = False
+        self.trip_stats: dict[str, tuple[float, float]] = {}
+        """Vehicles subscribed with `trip`: (time loss [s], accumulated waiting time [s]) at the last `poses`."""
         self.advance = None
         """Set by `attach.Follower`: SUMO is stepped by someone else, and this returns once they have."""
 
@@ -329,10 +333,12 @@ class SumoBridge:
             raise self._refused(f"to move vehicle {vid}", error) from None
         self._speeds = (vehicle_ids, speed.tolist(), accel.tolist())
 
-    def subscribe_pose(self, vehicle_id: str) -> tuple[float, float]:
-        """Report the vehicle's pose every step from now on; returns its (length, width) [m]."""
+    def subscribe_pose(self, vehicle_id: str, trip: bool = False) -> tuple[float, float]:
+        """Report the vehicle's pose every step from now on (and with `trip` its time loss and waiting
+        time so far, in `trip_stats`); returns its (length, width) [m]."""
         try:
-            self.api.vehicle.subscribe(vehicle_id, _POSE_VARS)
+            self.api.vehicle.subscribe(vehicle_id, _POSE_VARS + (_TRIP_VARS if trip else ()))
+            self._trips |= trip
             self._subscribed.add(vehicle_id)
             return self.api.vehicle.getLength(vehicle_id), self.api.vehicle.getWidth(vehicle_id)
         except _SUMO_ERRORS as error:
@@ -342,6 +348,9 @@ class SumoBridge:
         """Subscribed vehicles -> (front x [m], front y [m], angle [deg, north clockwise], speed [m/s],
         acceleration [m/s^2])."""
         results = self.api.vehicle.getAllSubscriptionResults()
+        if self._trips:
+            time_loss, waiting = _TRIP_VARS
+            self.trip_stats = {vid: (r[time_loss], r[waiting]) for vid, r in results.items() if time_loss in r}
         return {
             vid: (*r[tc.VAR_POSITION], r[tc.VAR_ANGLE], r[tc.VAR_SPEED], r[tc.VAR_ACCELERATION])
             for vid, r in results.items()
