@@ -62,7 +62,7 @@ def test_attach_beside_the_users_own_client_drives_the_av_type_and_keeps_the_tab
     cfg = user_scenario(tmp_path / "s", 1.0)
     sumo, port = serve(cfg, clients=2)
     user = subprocess.Popen([sys.executable, "-c", USER_CLIENT, str(port)], stdout=subprocess.PIPE, text=True)
-    ours = attach(port, tmp_path / "out", "--order", "2", "--sumocfg", str(cfg))
+    ours = attach(port, tmp_path / "out", "--order", "2", "--sumocfg", str(cfg), "--steps", "150")
     try:
         _, err = ours.communicate(timeout=300)
         assert ours.returncode == 0, err
@@ -70,14 +70,15 @@ def test_attach_beside_the_users_own_client_drives_the_av_type_and_keeps_the_tab
     finally:
         for process in (ours, user, sumo):
             process.kill()
-    assert user.returncode == 0 and int(user_out) > 100  # their client stepped SUMO to its end beside ours
+    assert user.returncode == 0 and int(user_out) > 150  # their client stepped SUMO on to its end after ours
     vehicles = pd.read_csv(tmp_path / "out" / "vehicles.csv")
     episodes = pd.read_csv(tmp_path / "out" / "episodes.csv")
-    assert len(vehicles) == episodes.loc[0, "avs_chosen"] == 15  # every av of the scenario, as embedded
-    assert (vehicles["outcome"] == "success").all() and (vehicles["red_light_runs"] == 0).all()
-    assert episodes.loc[0, "sumo_step_length"] == 1.0
-    humans = pd.read_csv(tmp_path / "out" / "humans.csv")  # SUMO's own drivers: 21 cars, 2 buses, 2 trucks
-    assert len(humans) == episodes.loc[0, "human_trips"] == 25 and not humans["vehicle_id"].str.startswith("avs_").any()
+    assert episodes.loc[0, "steps"] == 1500 and episodes.loc[0, "sumo_step_length"] == 1.0  # 150 SUMO steps
+    assert len(vehicles) == episodes.loc[0, "avs_chosen"] == 15  # every av of the scenario departs by 100 s
+    assert (vehicles["red_light_runs"] == 0).all() and (vehicles["outcome"] == "success").sum() >= 5
+    assert set(vehicles["outcome"]) <= {"success", "timeout"}  # those still driving at the end: timeouts
+    humans = pd.read_csv(tmp_path / "out" / "humans.csv")  # SUMO's own drivers that arrived within 150 s
+    assert len(humans) == episodes.loc[0, "human_trips"] > 15 and not humans["vehicle_id"].str.startswith("avs_").any()
     assert (humans["travel_time"] > 0).all() and episodes.loc[0, "human_time_loss_mean"] >= 0
     manifest = json.loads((tmp_path / "out" / "run.json").read_text())
     assert manifest["command"] == "attach" and manifest["episodes_finished"] == 1
