@@ -122,19 +122,12 @@ class ResultWriter:
         self.write()
         return kpis
 
-    def set_episode(
-        self,
-        episode: int,
-        seed: int,
-        records: list[VehicleRecord],
-        episode_steps: int,
-        extra: dict[str, object] | None = None,
-    ) -> dict:
-        """As `add_episode` for an episode still running: its rows so far replace those written before
-        (`attach` keeps its one run's tables up to date this way)."""
+    def set_episode(self, episode: int, *args, **kwargs) -> dict:
+        """`add_episode` (same arguments) for an episode still running: its rows so far replace those
+        written before (`attach` keeps its one run's tables up to date this way)."""
         self.vehicles = [row for row in self.vehicles if row["episode"] != episode]
         self.episodes = [row for row in self.episodes if row["episode"] != episode]
-        return self.add_episode(episode, seed, records, episode_steps, extra)
+        return self.add_episode(episode, *args, **kwargs)
 
     def write(self) -> None:
         """Rewrite the three tables and then the manifest; SIGINT / SIGTERM wait until all four are done."""

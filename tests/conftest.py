@@ -172,3 +172,31 @@ def _scenario(folder: Path, step_length: float, net: str) -> Path:
         f'<time><begin value="0"/><end value="250"/><step-length value="{step_length}"/></time></configuration>'
     )
     return cfg
+
+
+def sumo_sees_speeds(sim, slots) -> int:
+    """Assert that SUMO's speed and acceleration of each AV of `slots` are ours (moved AVs tell SUMO with
+    setPreviousSpeed after each SUMO step); return how many were checked."""
+    import numpy as np
+
+    for k in np.asarray(slots).tolist():
+        vid = str(sim.vehicle_id[k])
+        assert sim.bridge.api.vehicle.getSpeed(vid) == pytest.approx(sim.speed[k], abs=1e-9)
+        assert sim.bridge.api.vehicle.getAcceleration(vid) == pytest.approx(sim.accel[k], abs=1e-9)
+    return len(slots)
+
+
+TINY_TRAINING = """
+[sim]
+net = "intersection"
+agents = 4
+horizon = 80
+[learner]
+hidden = 32
+gat_heads = 2
+warmup_intervals = 20
+batch_intervals = 2
+actor_pairs = 8
+buffer_intervals = 500
+"""
+"""A training run of a few seconds: 4 AVs, 80-step episodes, tiny networks (tests of `train`)."""

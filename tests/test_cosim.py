@@ -6,6 +6,7 @@ import collections
 
 import numpy as np
 import pytest
+from conftest import sumo_sees_speeds
 
 from mach3_sumo.config import SimConfig
 from mach3_sumo.cosim import CoSimulation
@@ -202,12 +203,7 @@ def test_sumo_sees_the_speed_and_acceleration_of_moved_avs():
     try:
         for _ in range(150):
             sim.step(*policy.act(sim))
-            for k in np.flatnonzero(sim.active):
-                vid = str(sim.vehicle_id[k])
-                if sim.steps[k] >= 1:
-                    assert sim.bridge.api.vehicle.getSpeed(vid) == pytest.approx(sim.speed[k], abs=1e-9)
-                    assert sim.bridge.api.vehicle.getAcceleration(vid) == pytest.approx(sim.accel[k], abs=1e-9)
-                    checked += 1
+            checked += sumo_sees_speeds(sim, np.flatnonzero(sim.active & (sim.steps >= 1)))
     finally:
         sim.close()
     assert checked > 500

@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import TINY_TRAINING
 
 pytest.importorskip("ray")  # a test extra: installed by scripts/setup.sh
 
@@ -54,21 +55,6 @@ def test_ray_runs_give_the_tables_of_a_serial_run(tmp_path, ray_cluster):
     assert serial.returncode == 0, serial.stderr
     for table in ("vehicles.csv", "episodes.csv", "summary.csv"):
         assert (tmp_path / "ray" / table).read_bytes() == (tmp_path / "serial" / table).read_bytes(), table
-
-
-TINY_TRAINING = """
-[sim]
-net = "intersection"
-agents = 4
-horizon = 80
-[learner]
-hidden = 32
-gat_heads = 2
-warmup_intervals = 20
-batch_intervals = 2
-actor_pairs = 8
-buffer_intervals = 500
-"""
 
 
 def test_train_with_ray_actors_is_the_run_of_as_many_rollout_processes(tmp_path, ray_cluster):

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import sumo_sees_speeds
 
 from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
@@ -77,11 +78,7 @@ def test_sumo_sees_the_speed_of_a_taken_over_vehicle_after_each_of_its_steps(use
             _, decision = env.step(scatter(choice, env.n_slots, slots))
             assert sim.step_count % 4 == 0 and sim._phase == (sim.step_count % 5)
             if sim._phase == 0:  # a SUMO step just ended
-                for k in np.flatnonzero(sim.active & (sim.steps >= 5)):
-                    vid = str(sim.vehicle_id[k])
-                    assert sim.bridge.api.vehicle.getSpeed(vid) == pytest.approx(sim.speed[k], abs=1e-9)
-                    assert sim.bridge.api.vehicle.getAcceleration(vid) == pytest.approx(sim.accel[k], abs=1e-9)
-                    checked += 1
+                checked += sumo_sees_speeds(sim, np.flatnonzero(sim.active & (sim.steps >= 5)))
     finally:
         env.close()
     assert checked > 20

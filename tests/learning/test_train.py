@@ -10,21 +10,10 @@ import sys
 import numpy as np
 import pandas as pd
 import torch
+from conftest import TINY_TRAINING
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-TINY = """
-[sim]
-net = "intersection"
-agents = 4
-horizon = 80
-[learner]
-hidden = 32
-gat_heads = 2
-warmup_intervals = 20
-batch_intervals = 2
-actor_pairs = 8
-buffer_intervals = 500
-"""
+TINY = TINY_TRAINING
 
 
 def cli(*args: str) -> subprocess.CompletedProcess:
