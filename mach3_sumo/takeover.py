@@ -105,7 +105,7 @@ class TakeOver(CoSimulation):
         self.chosen_count = 0
         self.trip_stats = True
         self.human_trips: list[dict[str, object]] = []
-        """SUMO-driven vehicles that arrived this run: id, vType, depart and arrival time, travel time,
+        """SUMO-driven vehicles that arrived this run: id, depart and arrival time, travel time,
         time loss and waiting time [s] (SUMO's own measures, as in its tripinfo output)."""
         self._departed_at: dict[str, float] = {}
 
