@@ -466,6 +466,10 @@ class CoSimulation:
         if not self.signalised:
             self.stop_line[:] = np.inf
         active = np.flatnonzero(self.active)
+        if not self.background:  # nobody to give way to (our own protocol without SUMO's drivers): no cost
+            self._must_yield[:] = self._yielding[:] = False
+            self._junction_distance[:] = 0.0  # no entry counts until a reading with SUMO's drivers
+            return
         if not len(active):
             return
         s_front = self.s[active] + self.vehicle.rear_to_front
@@ -477,7 +481,7 @@ class CoSimulation:
         self._junction_distance[active] = distance
         approach, inside = np.full(len(active), np.inf), np.zeros(len(active), dtype=bool)
         asked = watch | entered
-        if asked.any() and self.background:
+        if asked.any():
             nodes = self.network.next_junction_node(self.route[active[asked]], s_front[asked])
             arrival = self._priority_arrivals(set(nodes.tolist()))
             approach[asked] = [arrival.get(node, (np.inf, False))[0] for node in nodes]

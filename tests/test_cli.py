@@ -299,7 +299,9 @@ def test_ctrl_c_during_start_up_is_one_line(tmp_path, delay, default_sigint):
     time.sleep(delay)
     process.send_signal(signal.SIGINT)
     _, stderr = process.communicate(timeout=60)
-    assert process.returncode == 130, stderr
+    # exit 130, or (seen once, 0.3 s in, on a loaded machine) the interpreter ending itself by SIGINT after
+    # our line, which a shell reports as 130 too
+    assert process.returncode in (130, -signal.SIGINT), stderr
     assert "Traceback" not in stderr and len(stderr.strip().splitlines()) == 1
 
 
