@@ -74,7 +74,6 @@ class Attachment:
             raise ConfigError(
                 f"SUMO at the port speaks TraCI API {api} ({version}); this tool needs {MIN_TRACI_API} or newer"
             )
-        self.substeps = substeps(bridge.step_length, config.sim.step_length)
         self.policy = policy
         self.hierarchical = is_hierarchical(policy)
         if av_type is None and av_share is None:
@@ -100,7 +99,7 @@ class Attachment:
         """Run up to the end of the next SUMO step (one planning interval of ours at a time); the records
         of the AVs that ended in it."""
         ended: list[VehicleRecord] = []
-        target = self.sim.step_count + self.substeps
+        target = self.sim.step_count + self.sim.substeps  # (checked and set by TakeOver.reset)
         while self.sim.step_count < target and not self.sim.done:
             if self.hierarchical:
                 decision = self.decision
