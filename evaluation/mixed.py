@@ -2,12 +2,13 @@
 the roundabout, 30 on the intersection) with SUMO's drivers making 0, 25 and 50 % of it, every policy on
 the same seeds; the AVs' KPIs and SUMO's trip statistics of its own drivers.
 
-    .venv/bin/python evaluation/mixed.py [--episodes 10] [--workers 2] [--policy yield cruise ...]
+    .venv/bin/python evaluation/mixed.py [--episodes 10] [--workers 2] [--policy mach3 hrl-itd3 ...]
 
 runs `mach3-sumo evaluate --agents A --background-count H --sumo-output ...` for every network, share and
 policy into evaluation/mixed/NETWORK/share-P/ (P = % of SUMO's drivers) and writes evaluation/mixed/table.csv
-and table.md. SUMO's drivers' figures are over their finished trips (travel time, time loss against their
-ideal speed, waiting time, from SUMO's tripinfo).
+and table.md. PV is the AVs per episode that took a junction against a SUMO car's priority. SUMO's
+drivers' figures are over their finished trips (travel time, time loss against their ideal speed, waiting
+time, from SUMO's tripinfo).
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=10)
     parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--policy", nargs="+", default=["yield", "cruise"])
+    parser.add_argument("--policy", nargs="+", default=["mach3", "hrl-itd3", "cruise", "yield", "sumo"])
     args = parser.parse_args()
     rows = []
     for net, total in TOTALS.items():
@@ -64,7 +65,7 @@ def main() -> None:
                         "AVs": total - humans,
                         "SUMO cars": humans,
                         "policy": policy,
-                        **{k: summary[k] for k in ("SR", "CR", "TR", "EFF", "Avg ACR")},
+                        **{k: summary[k] for k in ("SR", "CR", "TR", "EFF", "Avg ACR", "PV")},
                         "SUMO trips": len(people),
                         "SUMO travel time [s]": people["duration"].mean() if len(people) else float("nan"),
                         "SUMO time loss [s]": people["time_loss"].mean() if len(people) else float("nan"),
