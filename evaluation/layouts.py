@@ -8,7 +8,7 @@ many real networks have), then runs `mach3-sumo evaluate --policy yield --agents
     .venv/bin/python evaluation/layouts.py --build    # only (re)build the networks
     .venv/bin/python evaluation/layouts.py --only roundabout-1lane-r20 --episodes 2
 
-Layouts (all lanes 3.2 m wide, priority junctions unless said otherwise; AVs ignore traffic lights):
+Layouts (all lanes 3.2 m wide, priority junctions, none with traffic lights):
   roundabout-1lane-r20   one-lane ring of 20 m radius found by `--roundabouts.guess`, four 90-degree entries
                          drawn with few points
   roundabout-3lane-r40   three-lane ring of 40 m radius, two-lane arms
@@ -159,7 +159,9 @@ def measure(name: str, episodes: int, agents: int, out: Path, config: str | None
     """`yield` on layout `name`: seeds 0 .. episodes - 1; one summary row."""
     run_dir = out / name
     command = [
-        str(ROOT / ".venv" / "bin" / "mach3-sumo"),
+        sys.executable,  # this interpreter, this checkout's package (cwd below)
+        "-m",
+        "mach3_sumo.cli",
         "evaluate",
         "--net",
         str(OUT / f"{name}.net.xml"),
@@ -175,7 +177,7 @@ def measure(name: str, episodes: int, agents: int, out: Path, config: str | None
         str(run_dir),
         *(["--config", config] if config else []),
     ]
-    subprocess.run(command, check=True, capture_output=True, text=True)
+    subprocess.run(command, check=True, capture_output=True, text=True, cwd=ROOT)
     summary = pd.read_csv(run_dir / "summary.csv").set_index("kpi")["avg"]
     return {"layout": name, **{k: round(float(summary[k]), 2) for k in ("SR", "OR", "WR", "TR", "CR", "Avg SCR")}}
 

@@ -311,16 +311,17 @@ def evaluate(
         identity = {
             "package_version": __version__,
             "policy": policy.name,
-            "checkpoint": policy_file,
-            "network": str(network_path),
             "seed": seed,
             "agents": sim.n_agents,
-            # where SUMO's own outputs go does not make another run (a resume may add or move them)
+            # where SUMO's own outputs go does not make another run (a resume may add or move them), nor
+            # where the network file lies (its SHA-256 below is what counts)
             "config": dataclasses.asdict(
-                dataclasses.replace(config, sim=dataclasses.replace(config.sim, sumo_output=None))
+                dataclasses.replace(config, sim=dataclasses.replace(config.sim, sumo_output=None, net=sim.network.name))
             ),
         }
-        source = provenance(network_path, policy_file)
+        # the files' contents (their SHA-256) make the run, not where they lie: a run moved with its
+        # checkout, or resumed from another one, is still the same run
+        source = {"checkpoint": policy_file, "network": str(network_path), **provenance(network_path, policy_file)}
         source["sumo_output"] = config.sim.sumo_output
         for key in ("network_sha256", "checkpoint_sha256", "sumo_version"):  # compared on --resume too
             identity[key] = source.pop(key)

@@ -28,6 +28,7 @@ import pandas as pd
 from .config import Config, ConfigError, with_defaults
 from .io import atomic_write_text
 from .kpi import VEHICLE_COLUMNS, VehicleRecord, episode_kpis, summarise
+from .sim.network import network_name
 
 TABLES = ("vehicles.csv", "episodes.csv", "summary.csv")
 MANIFEST = "run.json"
@@ -163,6 +164,8 @@ class ResultWriter:
             was = manifest.get(key)
             if key == "config" and isinstance(was, dict):  # options added since it ran keep their defaults
                 was = json.loads(json.dumps(with_defaults(was, json.loads(json.dumps(asdict(Config()))))))
+                if was["sim"]["net"]:  # a run written before the network was named by its file name alone
+                    was["sim"]["net"] = network_name(was["sim"]["net"])
             if was != value:
                 where, was, now = _first_difference(key, was, value)
                 raise ConfigError(

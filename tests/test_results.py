@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -56,6 +57,25 @@ def test_resume_gives_the_tables_of_an_uninterrupted_run(tmp_path):
     for name in TABLES:
         assert (tmp_path / "whole" / name).read_bytes() == (tmp_path / "parts" / name).read_bytes(), name
     assert agree(tmp_path / "parts")
+
+
+def test_a_run_resumes_from_another_copy_of_its_files_but_not_from_another_network(tmp_path):
+    """The network's and checkpoint's contents make a run, not their paths (a checkout moved or cloned)."""
+    bundled = (Path(__file__).parents[1] / "networks" / "intersection.net.xml").read_text()
+    here, there = tmp_path / "here" / "junction.net.xml", tmp_path / "there" / "junction.net.xml"
+    for path in (here, there):
+        path.parent.mkdir()
+        path.write_text(bundled)
+    run = tuple(str(here) if arg == "intersection" else arg for arg in RUN)
+    moved = tuple(str(there) if arg == "intersection" else arg for arg in RUN)
+    out = str(tmp_path / "run")
+    assert cli(*run, "--episodes", "1", "--out", out).returncode == 0
+    assert cli(*moved, "--episodes", "2", "--out", out, "--resume").returncode == 0
+    assert len(pd.read_csv(tmp_path / "run" / "episodes.csv")) == 2
+    assert json.loads((tmp_path / "run" / "run.json").read_text())["network"] == str(there.resolve())
+    there.write_text(bundled + "<!-- edited -->\n")
+    refused = cli(*moved, "--episodes", "3", "--out", out, "--resume")
+    assert refused.returncode == 2 and "network_sha256" in refused.stderr
 
 
 def test_a_run_from_before_a_new_option_resumes_while_the_option_keeps_its_default(tmp_path):
