@@ -457,12 +457,13 @@ class CoSimulation:
         self.signal_priority[active] = np.array([state == "G" for state in states], dtype=bool)
 
     def _read_priority(self) -> None:
-        """Each active AV approaching a junction on a minor link gives way to SUMO's vehicles on the priority
-        road: while one of them is in that junction or reaches it within PRIORITY_GAP, the junction's entry
-        is the AV's stop line. An AV that meets the obligation too close to stop comfortably, or that has
-        taken a gap and is moving into the junction, goes on. An AV that enters while a SUMO vehicle on the
-        priority road is less than PRIORITY_CONFLICT from the junction counts a priority violation. AV-AV
-        negotiation stays the HLL's."""
+        """Each active AV approaching a junction on a minor link gives way to SUMO's vehicles on the links
+        that SUMO's right-of-way table puts before its own (the priority road, a roundabout's ring going
+        past the entry): while one of them reaches the junction within PRIORITY_GAP, or a SUMO vehicle is
+        in it on a crossing link, the junction's entry is the AV's stop line. An AV that meets the
+        obligation too close to stop comfortably, or that has taken a gap and is moving into the junction,
+        goes on. An AV that enters while such a vehicle is less than PRIORITY_CONFLICT from the junction
+        counts a priority violation. AV-AV negotiation stays the HLL's."""
         if not self.signalised:
             self.stop_line[:] = np.inf
         active = np.flatnonzero(self.active)
@@ -482,10 +483,10 @@ class CoSimulation:
         approach, inside = np.full(len(active), np.inf), np.zeros(len(active), dtype=bool)
         asked = watch | entered
         if asked.any():
-            nodes = self.network.next_junction_node(self.route[active[asked]], s_front[asked])
-            arrival = self._priority_arrivals(set(nodes.tolist()))
-            approach[asked] = [arrival.get(node, (np.inf, False))[0] for node in nodes]
-            inside[asked] = [arrival.get(node, (np.inf, False))[1] for node in nodes]
+            lanes = self.network.next_junction_lane(self.route[active[asked]], s_front[asked])
+            arrival = self._priority_arrivals(set(lanes.tolist()))
+            approach[asked] = [arrival.get(lane, (np.inf, False))[0] for lane in lanes]
+            inside[asked] = [arrival.get(lane, (np.inf, False))[1] for lane in lanes]
         self.priority_runs[active] += entered & (approach < PRIORITY_CONFLICT)
         # one that took a gap (no obligation at the last reading) and is within its braking distance plus a
         # car's length goes on, as does one that meets the obligation too close to stop comfortably; one
@@ -497,26 +498,27 @@ class CoSimulation:
         line = np.where(obey, self.s[active] + distance - STOP_MARGIN, np.inf)
         self.stop_line[active] = np.minimum(self.stop_line[active], line)
 
-    def _priority_arrivals(self, nodes: set[str]) -> dict[str, tuple[float, bool]]:
-        """Per junction of `nodes`: the soonest a SUMO vehicle on a priority link reaches it [s] (at its
-        speed), and whether a SUMO vehicle is in it, from SUMO's next links of the vehicles within
-        PRIORITY_RADIUS of it."""
+    def _priority_arrivals(self, lanes: set[str]) -> dict[str, tuple[float, bool]]:
+        """Per AV link into a junction (its internal lane, of `lanes`): the soonest a SUMO vehicle on a link
+        it must give way to reaches the junction [s] (at its speed; SUMO's right-of-way table, so a car
+        leaving a roundabout at this entry does not count), and whether a SUMO vehicle is in the junction
+        on a link that crosses it; from SUMO's next links of the vehicles within PRIORITY_RADIUS of it."""
+        nodes = {internal_lane_node(lane) for lane in lanes}
         centres = np.array([self.network.net.getNode(node).getCoord()[:2] for node in nodes])
         gap = np.linalg.norm(self.background_pose[:, None, :2] - centres[None, :, :], axis=2).min(axis=1)
         ids = [vid for vid, near in zip(self.background, gap < PRIORITY_RADIUS, strict=True) if near]
         speeds = {vid: float(self.background_pose[k, 3]) for k, vid in enumerate(self.background)}
-        arrival: dict[str, tuple[float, bool]] = {}
-        for vid, (lane, position, internal, priority) in zip(ids, self.bridge.approaches(ids), strict=True):
+        arrival = dict.fromkeys(lanes, (np.inf, False))
+        for vid, (lane, position, internal) in zip(ids, self.bridge.approaches(ids), strict=True):
             if lane.startswith(":"):
-                node, time, is_inside = internal_lane_node(lane), np.inf, True
-            elif internal and priority:
-                node, is_inside = internal_lane_node(internal), False
+                for mine in lanes:
+                    if self.network.crosses(mine, lane):
+                        arrival[mine] = (arrival[mine][0], True)
+            elif internal:
                 time = (self.network.net.getLane(lane).getLength() - position) / max(speeds[vid], 0.1)
-            else:
-                continue
-            if node in nodes:
-                soonest, any_inside = arrival.get(node, (np.inf, False))
-                arrival[node] = (min(soonest, time), any_inside or is_inside)
+                for mine in lanes:
+                    if time < arrival[mine][0] and self.network.gives_way(mine, internal):
+                        arrival[mine] = (time, arrival[mine][1])
         return arrival
 
     def _enter(self, k: int) -> None:

@@ -379,20 +379,17 @@ class SumoBridge:
             raise self._refused("to report traffic lights", error) from None
         return distance, state
 
-    def approaches(self, vehicle_ids: Sequence[str]) -> list[tuple[str, float, str, bool]]:
+    def approaches(self, vehicle_ids: Sequence[str]) -> list[tuple[str, float, str]]:
         """Per vehicle: (its lane, position on it [m], the internal lane of the next junction link it
-        approaches ('' when none), whether that link has priority (SUMO's `getNextLinks`)). A vehicle on an
-        internal lane reports that lane and ('', False)."""
+        approaches, '' when none: SUMO's `getNextLinks`). A vehicle on an internal lane reports that lane
+        and ''."""
         rows = []
         try:
             for vid in vehicle_ids:
                 lane = self.api.vehicle.getLaneID(vid)
                 position = self.api.vehicle.getLanePosition(vid)
                 links = () if lane.startswith(":") else self.api.vehicle.getNextLinks(vid)
-                if links:
-                    rows.append((lane, position, str(links[0][4]), bool(links[0][1])))
-                else:
-                    rows.append((lane, position, "", False))
+                rows.append((lane, position, str(links[0][4]) if links else ""))
         except _SUMO_ERRORS as error:
             raise self._refused("to report the links ahead", error) from None
         return rows

@@ -348,11 +348,59 @@ class Network:
 
     def next_junction_node(self, route: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Id of the junction the next junction stretch on each route lies in ('' past the last)."""
+        return self._next_junction(self._junction_nodes, route, s)
+
+    def next_junction_lane(self, route: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """The internal lane of the next junction stretch on each route ('' past the last)."""
+        return self._next_junction(self._junction_lanes, route, s)
+
+    def _next_junction(self, table_of: np.ndarray, route: np.ndarray, s: np.ndarray) -> np.ndarray:
         route = np.asarray(route)
         table = self._junction_table[route]
         ahead = table[..., 1] > np.asarray(s, dtype=np.float64)[:, None]
         first = np.argmax(ahead, axis=1)
-        return np.where(ahead.any(axis=1), self._junction_nodes[route, first], "")
+        return np.where(ahead.any(axis=1), table_of[route, first], "")
+
+    @cached_property
+    def _junction_lanes(self) -> np.ndarray:
+        """(routes, J) the internal lane of each junction stretch, padded with ''."""
+        table = np.full(self._junction_table.shape[:2], "", dtype=object)
+        for i, route in enumerate(self.routes):
+            lanes = [lane for lane in route.lanes if lane.startswith(":")]
+            table[i, : len(lanes)] = lanes
+        return table
+
+    @cached_property
+    def _links(self) -> dict[str, tuple[sumolib.net.node.Node, int]]:
+        """Internal lane id -> (its junction, the index of the link it belongs to in that junction's
+        right-of-way table); every internal lane of a link split at an internal junction maps to the link."""
+        links: dict[str, tuple[sumolib.net.node.Node, int]] = {}
+        for node in self.net.getNodes():
+            for connection in node.getConnections():
+                lane, index = connection.getViaLaneID(), node.getLinkIndex(connection)
+                while lane and index >= 0 and lane not in links:
+                    links[lane] = (node, index)
+                    after = self.net.getLane(lane).getOutgoing()
+                    lane = after[0].getViaLaneID() if after else ""
+        return links
+
+    def gives_way(self, lane: str, foe_lane: str) -> bool:
+        """SUMO's right of way at a junction: the link of internal lane `lane` must give way to the link of
+        internal lane `foe_lane` (they conflict, and the foe's has priority: the junction's `response`).
+        A roundabout's entry gives way to the ring going past it, not to a car leaving the ring there."""
+        return self._right_of_way(lane, foe_lane, "_prohibits")
+
+    def crosses(self, lane: str, foe_lane: str) -> bool:
+        """The links of internal lanes `lane` and `foe_lane` conflict (the junction's `foes`): a vehicle on
+        the one blocks the other, whoever has priority."""
+        return self._right_of_way(lane, foe_lane, "_foes") or self._right_of_way(foe_lane, lane, "_foes")
+
+    def _right_of_way(self, lane: str, foe_lane: str, table: str) -> bool:
+        mine, theirs = self._links.get(lane), self._links.get(foe_lane)
+        if mine is None or theirs is None or mine[0] is not theirs[0]:
+            return False
+        row = getattr(mine[0], table).get(mine[1], "")  # bit k from the right: link k
+        return theirs[1] < len(row) and row[-(theirs[1] + 1)] == "1"
 
     @cached_property
     def has_minor_links(self) -> bool:

@@ -263,3 +263,18 @@ def test_speed_limits_from_bends_and_lanes():
     assert limits.min() == pytest.approx(np.sqrt(4.0 / np.abs(network.paths.curvature).max()), rel=0.01)
     assert limits.min() == pytest.approx(4.1, abs=0.05)
     assert limits[:, 0].max() == pytest.approx(13.89)
+
+
+def test_right_of_way_at_a_roundabout_entry_is_the_ring_going_past(roundabout):
+    """At entry node E_ring of the bundled roundabout (its <request> rows, read by hand): the entry from
+    E_in lane 0 (link 0, via :E_ring_0_0) gives way to the ring's lane 0 going on to ring_EN (link 4,
+    :E_ring_4_0) and not to its lane 1 (link 5); from lane 1 (link 1) to both ring lanes; neither gives
+    way to a car leaving the ring to E_out there (links 2, 3), nor does the ring to the entry."""
+    assert roundabout.gives_way(":E_ring_0_0", ":E_ring_4_0") and not roundabout.gives_way(":E_ring_0_0", ":E_ring_4_1")
+    assert roundabout.gives_way(":E_ring_0_1", ":E_ring_4_0") and roundabout.gives_way(":E_ring_0_1", ":E_ring_4_1")
+    for leaving in (":E_ring_2_0", ":E_ring_2_1"):
+        assert not roundabout.gives_way(":E_ring_0_0", leaving) and not roundabout.gives_way(":E_ring_0_1", leaving)
+        assert not roundabout.crosses(":E_ring_0_1", leaving)
+    assert not roundabout.gives_way(":E_ring_4_0", ":E_ring_0_0")
+    assert roundabout.crosses(":E_ring_4_0", ":E_ring_0_0") and roundabout.crosses(":E_ring_0_0", ":E_ring_4_0")
+    assert not roundabout.gives_way(":E_ring_0_0", ":N_ring_4_0")  # another junction's link
