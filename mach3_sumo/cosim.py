@@ -101,8 +101,9 @@ class CoSimulation:
         """Per slot: the next light shows a priority green (SUMO's G) for the AV's link."""
         self.signal_ahead = np.full(n, np.inf)
         self._signal_red = np.zeros(n, dtype=bool)
+        self._signal_tls, self._signal_index = np.full(n, "", dtype=object), np.full(n, -1, dtype=np.int64)
         """Last reading per slot: distance from the front bumper to the next traffic light's stop line [m]
-        (inf when none is ahead), and whether it was red."""
+        (inf when none is ahead), whether it was red, and its link (light id, link index)."""
         self.red_runs = np.zeros(n, dtype=np.int64)
         """Stop lines each AV crossed on red this drive (SUMO does not flag a moved vehicle's)."""
         self.trip_stats = False
@@ -436,24 +437,33 @@ class CoSimulation:
 
     def _read_signals(self) -> None:
         """Each active AV's next traffic light: the stop line to obey (red; yellow when it can still stop at
-        COMFORT_DECEL) and whether it crossed one on red in this step (the line it had ahead is gone and
-        was red at the last reading, when it was within this step's reach)."""
+        COMFORT_DECEL) and whether it crossed one on red in this step (the line it had ahead is gone, was
+        red at the last reading, when it was within this step's reach, and is red still: a light that
+        turned green during the step lets a car waiting at the line go, as SUMO's drivers do at 1 s steps)."""
         active = np.flatnonzero(self.active)
         self.stop_line[:] = np.inf
         self.signal_priority[:] = False
         if not len(active):
             return
-        distance, states = self.bridge.next_signals(self.vehicle_id[active].tolist())
+        distance, states, links = self.bridge.next_signals(self.vehicle_id[active].tolist())
         red = np.array([state in RED for state in states], dtype=bool)
         yellow = np.array([state in YELLOW for state in states], dtype=bool)
         speed = self.speed[active]
         passed = np.isfinite(self.signal_ahead[active]) & (distance > self.signal_ahead[active] + 1.0)
         reach = speed * self.sumo_step_length + 1.0
-        self.red_runs[active] += passed & self._signal_red[active] & (self.signal_ahead[active] <= reach)
+        crossed = np.flatnonzero(passed & self._signal_red[active] & (self.signal_ahead[active] <= reach))
+        if len(crossed):
+            slots = active[crossed]
+            still = self.bridge.signal_states(
+                list(zip(self._signal_tls[slots], self._signal_index[slots], strict=True))
+            )
+            self.red_runs[slots] += np.array([state in RED for state in still], dtype=np.int64)
         stoppable = distance >= speed**2 / (2.0 * COMFORT_DECEL)
         obey = red | (yellow & stoppable)
         self.stop_line[active] = np.where(obey, self.s[active] + distance - STOP_MARGIN, np.inf)
         self.signal_ahead[active], self._signal_red[active] = distance, red
+        self._signal_tls[active] = [tls for tls, _ in links]
+        self._signal_index[active] = [index for _, index in links]
         self.signal_priority[active] = np.array([state == "G" for state in states], dtype=bool)
 
     def _read_priority(self) -> None:

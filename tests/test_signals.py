@@ -66,3 +66,20 @@ def test_an_av_stands_at_red_and_goes_at_green(signalised):
         assert not sim.red_runs.any()
     finally:
         env.close()
+
+
+def test_going_on_green_within_a_long_step_is_no_red_run(user_scenario, tmp_path):
+    """At SUMO's 1 s step a car waiting at the line reads red, and one step later it is past the line on
+    the green that came in between: not a red run (SUMO's own drivers, `sumo`, had RLV 3 here). `track`
+    ignores the lights and still counts its runs at that step."""
+    config = user_scenario(tmp_path / "scenario", 1.0)
+    runs = {}
+    for policy in ("sumo", "track"):
+        result = subprocess.run(
+            [sys.executable, "-m", "mach3_sumo.cli", "evaluate", "--sumocfg", str(config), "--av-type", "av",
+             "--policy", policy, "--episodes", "1", "--quiet", "--out", str(tmp_path / policy)],
+            capture_output=True, text=True,
+        )  # fmt: skip
+        assert result.returncode == 0, result.stderr
+        runs[policy] = pd.read_csv(tmp_path / policy / "episodes.csv").loc[0, "RLV"]
+    assert runs["sumo"] == 0 and runs["track"] > 0

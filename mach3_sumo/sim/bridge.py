@@ -364,20 +364,30 @@ class SumoBridge:
         except _SUMO_ERRORS as error:
             raise self._refused(f"to report vehicle {vehicle_id}", error) from None
 
-    def next_signals(self, vehicle_ids: Sequence[str]) -> tuple[np.ndarray, list[str]]:
+    def next_signals(self, vehicle_ids: Sequence[str]) -> tuple[np.ndarray, list[str], list[tuple[str, int]]]:
         """The next traffic light on each vehicle's route: distance from its front bumper to the stop line
-        [m] (inf when none is ahead) and the light's state letter for its link (SUMO's r, y, G, g, ...; ''
-        when none). Right for moved vehicles too (SUMO-FACTS §11)."""
+        [m] (inf when none is ahead), the light's state letter for its link (SUMO's r, y, G, g, ...; ''
+        when none) and that link as (light id, link index) (('', -1) when none). Right for moved vehicles
+        too (SUMO-FACTS §11)."""
         distance = np.full(len(vehicle_ids), np.inf)
         state = [""] * len(vehicle_ids)
+        link = [("", -1)] * len(vehicle_ids)
         try:
             for i, vid in enumerate(vehicle_ids):
                 ahead = self.api.vehicle.getNextTLS(vid)
                 if ahead:
                     distance[i], state[i] = float(ahead[0][2]), str(ahead[0][3])
+                    link[i] = (str(ahead[0][0]), int(ahead[0][1]))
         except _SUMO_ERRORS as error:
             raise self._refused("to report traffic lights", error) from None
-        return distance, state
+        return distance, state, link
+
+    def signal_states(self, links: Sequence[tuple[str, int]]) -> list[str]:
+        """The state letter each (light id, link index) shows now."""
+        try:
+            return [self.api.trafficlight.getRedYellowGreenState(tls)[index] for tls, index in links]
+        except _SUMO_ERRORS as error:
+            raise self._refused("to report traffic lights", error) from None
 
     def approaches(self, vehicle_ids: Sequence[str]) -> list[tuple[str, float, str]]:
         """Per vehicle: (its lane, position on it [m], the internal lane of the next junction link it
