@@ -7,7 +7,9 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import signal
 import sys
+import threading
 from pathlib import Path
 
 from . import __version__
@@ -879,25 +881,41 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (`kill`, `timeout`, a batch scheduler ending a job): handled as Ctrl-C is, so that worker
+    processes are stopped, tables stay whole and a training run saves its checkpoint."""
+
+
+def _terminate(number: int, frame) -> None:
+    raise Terminated
+
+
 def main(argv: list[str] | None = None) -> int:
+    main_thread = threading.current_thread() is threading.main_thread()  # signals are the main thread's
+    previous = signal.signal(signal.SIGTERM, _terminate) if main_thread else None
     try:
         return _run(argv)
     except BaseException as error:
-        if not _interrupted(error):
+        interrupt = _interrupted(error)
+        if interrupt is None:
             raise
-        print("mach3-sumo: interrupted (finished episodes are kept)", file=sys.stderr)
-        return 130
+        word = "terminated" if isinstance(interrupt, Terminated) else "interrupted"
+        print(f"mach3-sumo: {word} (finished episodes are kept)", file=sys.stderr)
+        return 143 if isinstance(interrupt, Terminated) else 130
+    finally:
+        if main_thread:
+            signal.signal(signal.SIGTERM, previous)
 
 
-def _interrupted(error: BaseException | None) -> bool:
-    """Ctrl-C, also when it arrived inside compiled code and comes back wrapped (numba then raises
-    SystemError with the KeyboardInterrupt as its context)."""
+def _interrupted(error: BaseException | None) -> KeyboardInterrupt | None:
+    """Ctrl-C or SIGTERM, also when it arrived inside compiled code and comes back wrapped (numba then
+    raises SystemError with the KeyboardInterrupt as its context)."""
     seen = 0
     while error is not None and seen < 10:
         if isinstance(error, KeyboardInterrupt):
-            return True
+            return error
         error, seen = error.__cause__ or error.__context__, seen + 1
-    return False
+    return None
 
 
 def _run(argv: list[str] | None) -> int:

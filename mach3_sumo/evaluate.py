@@ -29,6 +29,7 @@ from .cosim import CoSimulation
 from .env.arrays import Mach3ArrayEnv
 from .kpi import VehicleRecord
 from .policy.registry import is_hierarchical
+from .processes import exit_with_parent
 from .provenance import file_sha256, git_commit
 from .results import ResultWriter
 from .sim.bridge import sumo_version
@@ -160,6 +161,7 @@ def _start_worker(config: Config, policy_name: str, checkpoint: str | None) -> N
     first episode, so that it reaches the user as it is rather than as a dead worker."""
     global _worker, _worker_error
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    exit_with_parent()
     try:
         from .policy.registry import make_policy
 

@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 import pandas as pd
+import pytest
 
 from mach3_sumo.kpi import KPIS
 from mach3_sumo.sim.network import resolve_net
@@ -153,3 +154,41 @@ def test_bad_batch_input_is_one_line(tmp_path):
     checkpoint = tmp_path / "c.pt"
     checkpoint.write_bytes(b"x")
     one_line_error(cli("evaluate", "--policy", "yield", "cruise", "--checkpoint", str(checkpoint)), "--checkpoint")
+
+
+@pytest.mark.parametrize("kill", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
+def test_a_killed_run_takes_its_workers_with_it(tmp_path, kill):
+    """SIGTERM is handled as Ctrl-C (one line, exit 143, workers stopped, tables whole); after a SIGKILL,
+    which nothing can handle, the workers see their parent gone and end themselves."""
+    args = ("evaluate", "--net", "intersection", "--policy", "track", "--episodes", "20", *SMALL)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "mach3_sumo.cli", *args, "--workers", "2", "--out", str(tmp_path)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.monotonic() + 300
+    workers: list[int] = []
+    while len(workers) < 2 and time.monotonic() < deadline and process.poll() is None:
+        workers = _workers_of(process.pid)
+        time.sleep(0.05)
+    assert len(workers) == 2, "the run ended before its workers were seen"
+    process.send_signal(kill)
+    _, stderr = process.communicate(timeout=300)
+    if kill == signal.SIGTERM:
+        assert process.returncode == 143 and stderr.strip().splitlines() == [
+            "mach3-sumo: terminated (finished episodes are kept)"
+        ], stderr
+    deadline = time.monotonic() + 120
+    while any(_alive(pid) for pid in workers) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert not any(_alive(pid) for pid in workers)
+
+
+def _alive(pid: int) -> bool:
+    """The process runs (a zombie waiting to be reaped has ended)."""
+    try:
+        state = (Path("/proc") / str(pid) / "stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"

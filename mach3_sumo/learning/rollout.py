@@ -27,6 +27,7 @@ from ..env.arrays import TRAIN_SEED_START, Decision, Interval, Mach3ArrayEnv
 from ..evaluate import MAX_ATTEMPTS, scatter
 from ..policy.learned import with_fallbacks
 from ..policy.scripted import CruiseHLL, YieldHLL
+from ..processes import exit_with_parent
 from .networks import Actor
 
 GUIDE_HLLS = {"yield": YieldHLL, "cruise": CruiseHLL}
@@ -141,6 +142,7 @@ def _start(config: Config) -> None:
     first task, as itself)."""
     global _worker, _worker_error
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    exit_with_parent()
     try:
         _worker = RolloutWorker(config)
     except Exception as error:  # noqa: BLE001 - handed to the learner with the first task
