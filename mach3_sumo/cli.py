@@ -883,7 +883,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 class Terminated(KeyboardInterrupt):
     """SIGTERM (`kill`, `timeout`, a batch scheduler ending a job): handled as Ctrl-C is, so that worker
-    processes are stopped, tables stay whole and a training run saves its checkpoint."""
+    processes are stopped and tables stay whole (a training run goes on from its last checkpoint with
+    `--resume`, as after Ctrl-C)."""
 
 
 def _terminate(number: int, frame) -> None:
