@@ -337,29 +337,13 @@ class Network:
         found = ahead.any(axis=1)
         return np.where(found, np.maximum(start - s, 0.0), np.inf), found & self._junction_minor[route, first]
 
-    @cached_property
-    def _junction_nodes(self) -> np.ndarray:
-        """(routes, J) id of the junction (SUMO node) each junction stretch lies in, padded with ''."""
-        table = np.full(self._junction_table.shape[:2], "", dtype=object)
-        for i, route in enumerate(self.routes):
-            nodes = [internal_lane_node(lane) for lane in route.lanes if lane.startswith(":")]
-            table[i, : len(nodes)] = nodes
-        return table
-
-    def next_junction_node(self, route: np.ndarray, s: np.ndarray) -> np.ndarray:
-        """Id of the junction the next junction stretch on each route lies in ('' past the last)."""
-        return self._next_junction(self._junction_nodes, route, s)
-
     def next_junction_lane(self, route: np.ndarray, s: np.ndarray) -> np.ndarray:
         """The internal lane of the next junction stretch on each route ('' past the last)."""
-        return self._next_junction(self._junction_lanes, route, s)
-
-    def _next_junction(self, table_of: np.ndarray, route: np.ndarray, s: np.ndarray) -> np.ndarray:
         route = np.asarray(route)
         table = self._junction_table[route]
         ahead = table[..., 1] > np.asarray(s, dtype=np.float64)[:, None]
         first = np.argmax(ahead, axis=1)
-        return np.where(ahead.any(axis=1), table_of[route, first], "")
+        return np.where(ahead.any(axis=1), self._junction_lanes[route, first], "")
 
     @cached_property
     def _junction_lanes(self) -> np.ndarray:
