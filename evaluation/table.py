@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from mach3_sumo.kpi import KPIS
+from mach3_sumo.results.kpi import KPIS
 
 print("| network | policy | " + " | ".join(KPIS) + " |")
 print("|---|---|" + "---|" * len(KPIS))

@@ -474,13 +474,13 @@ SCENARIO_MAX_STEPS = 10**9
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
     from .config import ConfigError
-    from .evaluate import evaluate
-    from .kpi import format_summary
     from .policy.registry import make_policy
-    from .results import holds_results
+    from .results.kpi import format_summary
+    from .results.tables import comparison, latex, markdown
+    from .results.writer import holds_results
+    from .runs.evaluate import evaluate
+    from .runs.suite import Suite, load_suite
     from .sim.network import network_name, resolve_net
-    from .suite import Suite, load_suite
-    from .tables import comparison, latex, markdown
 
     if args.suite is not None:
         given = [name for name in ("net", "policy", "checkpoint") if getattr(args, name) is not None]
@@ -641,12 +641,12 @@ def _write_tables(out: Path, table, markdown_text: str, latex_text: str) -> None
 def cmd_compare(args: argparse.Namespace) -> int:
     import pandas as pd
 
-    from .compare import compare_markdown, comparison_plot, conflict_map, layout_report
     from .config import ConfigError
-    from .evaluate import evaluate
     from .io import atomic_write_text
     from .policy.registry import make_policy
-    from .results import holds_results
+    from .results.writer import holds_results
+    from .runs.compare import compare_markdown, comparison_plot, conflict_map, layout_report
+    from .runs.evaluate import evaluate
     from .sim.network import Network, network_name, resolve_net
     from .sim.traffic import AV_TYPE
 
@@ -722,7 +722,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
 def cmd_render(args: argparse.Namespace) -> int:
     from .policy.registry import make_policy
-    from .render import draw, output_kind, record
+    from .runs.render import draw, output_kind, record
 
     output_kind(args.out)  # an MP4 without ffmpeg is refused before the episode runs
     name = args.policy or DEFAULT_POLICY
@@ -737,7 +737,7 @@ def cmd_render(args: argparse.Namespace) -> int:
 
 def cmd_sweep(args: argparse.Namespace) -> int:
     from .policy.registry import make_policy
-    from .sweep import parse_agents, sweep
+    from .runs.sweep import parse_agents, sweep
 
     agents = parse_agents(args.agents)
     _check_seeds(args.seed, args.episodes)
@@ -768,9 +768,9 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_attach(args: argparse.Namespace) -> int:
-    from .attach import attach
-    from .kpi import format_summary
     from .policy.registry import make_policy
+    from .results.kpi import format_summary
+    from .runs.attach import attach
     from .sim.scenario import read_scenario
 
     for name in ("horizon", "av_max_steps", "background", "background_count", "demand", "backend", "gui"):
@@ -857,7 +857,10 @@ def cmd_net(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from .bench import bench_attach, bench_cosim, bench_stack, bench_train
+    from .bench.attach import bench_attach
+    from .bench.cosim import bench_cosim
+    from .bench.stack import bench_stack
+    from .bench.train import bench_train
 
     if args.part in ("cosim", "all"):
         bench_cosim(args.net, args.agents, args.steps, args.repeats)
@@ -921,7 +924,7 @@ def _interrupted(error: BaseException | None) -> KeyboardInterrupt | None:
 
 def _run(argv: list[str] | None) -> int:
     from .config import ConfigError
-    from .evaluate import EvaluationError
+    from .episodes import EvaluationError
     from .sim.bridge import BridgeError
     from .sim.network import NetworkError
 

@@ -14,9 +14,9 @@ import pandas as pd
 import pytest
 import traci
 
-from mach3_sumo.attach import Follower
 from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.policy.registry import make_policy
+from mach3_sumo.runs.attach import Follower
 from mach3_sumo.sim.bridge import sumo_binary
 
 USER_CLIENT = """

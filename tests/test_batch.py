@@ -16,7 +16,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from mach3_sumo.kpi import KPIS
+from mach3_sumo.results.kpi import KPIS
 from mach3_sumo.sim.network import resolve_net
 
 SMALL = ("--agents", "4", "--horizon", "200", "--quiet")

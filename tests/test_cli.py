@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from mach3_sumo.kpi import KPIS, VEHICLE_COLUMNS, episode_kpis
+from mach3_sumo.results.kpi import KPIS, VEHICLE_COLUMNS, episode_kpis
 
 
 def cli(*args: str, cwd: Path | None = None, env: dict | None = None) -> subprocess.CompletedProcess:

@@ -9,7 +9,7 @@ import sys
 import pandas as pd
 import pytest
 
-from mach3_sumo.compare import layout_report, level_of_service, read_conflicts
+from mach3_sumo.runs.compare import layout_report, level_of_service, read_conflicts
 from mach3_sumo.sim.bridge import sumo_binary
 from mach3_sumo.sim.network import Network, resolve_net
 

@@ -9,10 +9,10 @@ import pytest
 from conftest import sumo_sees_speeds
 
 from mach3_sumo.config import SimConfig
-from mach3_sumo.cosim import CoSimulation
-from mach3_sumo.evaluate import run_episode
-from mach3_sumo.kpi import OUTCOMES
+from mach3_sumo.episodes import run_episode
 from mach3_sumo.policy.scripted import SumoPolicy, TrackPolicy
+from mach3_sumo.results.kpi import OUTCOMES
+from mach3_sumo.sim.cosim import CoSimulation
 
 
 def episode(net, policy, horizon=500, seed=0, **kwargs):

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from mach3_sumo.kpi import episode_kpis
+from mach3_sumo.results.kpi import episode_kpis
 
 
 def test_kpis_of_a_hand_built_episode():

@@ -12,7 +12,7 @@ import pytest
 
 from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
-from mach3_sumo.evaluate import run_hll_episode
+from mach3_sumo.episodes import run_hll_episode
 from mach3_sumo.policy.registry import make_policy
 
 LAYOUTS = Path(__file__).resolve().parents[1] / "evaluation" / "layouts"

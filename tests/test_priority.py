@@ -10,10 +10,10 @@ import pytest
 
 from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
-from mach3_sumo.evaluate import run_episode, run_hll_episode
-from mach3_sumo.kpi import episode_kpis
+from mach3_sumo.episodes import run_episode, run_hll_episode
 from mach3_sumo.policy.scripted import TrackPolicy, YieldHLL
-from mach3_sumo.takeover import simulation
+from mach3_sumo.results.kpi import episode_kpis
+from mach3_sumo.sim import simulation
 
 DEMAND = """<routes>
   <vType id="car" vClass="passenger"/>

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from mach3_sumo.render import box_corners
+from mach3_sumo.runs.render import box_corners
 
 SCENARIO = ["--net", "intersection", "--agents", "3", "--horizon", "40", "--background", "600", "--seed", "1"]
 

@@ -16,10 +16,10 @@ import pandas as pd
 import pytest
 
 from mach3_sumo.config import SimConfig
-from mach3_sumo.cosim import CoSimulation
-from mach3_sumo.evaluate import run_episode
+from mach3_sumo.episodes import run_episode
 from mach3_sumo.policy.scripted import TrackPolicy
 from mach3_sumo.sim.bridge import BridgeError
+from mach3_sumo.sim.cosim import CoSimulation
 
 TABLES = ("vehicles.csv", "episodes.csv", "summary.csv")
 RUN = ("evaluate", "--net", "intersection", "--policy", "track", "--agents", "6", "--horizon", "100", "--quiet")

@@ -11,7 +11,7 @@ import pandas as pd
 
 from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
-from mach3_sumo.evaluate import scatter
+from mach3_sumo.episodes import scatter
 from mach3_sumo.policy.scripted import YieldHLL
 
 

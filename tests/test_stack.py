@@ -9,9 +9,9 @@ import pytest
 
 from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
-from mach3_sumo.evaluate import run_hll_episode
+from mach3_sumo.env.driver import waypoint
+from mach3_sumo.episodes import run_hll_episode
 from mach3_sumo.policy.registry import make_policy
-from mach3_sumo.stack import waypoint
 
 
 def outcomes(net, policy, horizon=1000, seed=0):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from mach3_sumo.config import ConfigError
-from mach3_sumo.suite import load_suite
+from mach3_sumo.runs.suite import load_suite
 
 
 def test_a_suite_names_networks_policies_seeds_and_checkpoints(tmp_path):

@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 
 from mach3_sumo.config import ConfigError
-from mach3_sumo.sweep import parse_agents
+from mach3_sumo.runs.sweep import parse_agents
 
 
 def test_agent_counts_from_a_range_or_a_list():

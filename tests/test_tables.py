@@ -6,8 +6,8 @@ import math
 
 import pandas as pd
 
-from mach3_sumo.kpi import KPIS, summarise
-from mach3_sumo.tables import comparison, latex, markdown, ranks
+from mach3_sumo.results.kpi import KPIS, summarise
+from mach3_sumo.results.tables import comparison, latex, markdown, ranks
 
 
 def test_ranks_follow_each_kpis_direction_and_share_ties():

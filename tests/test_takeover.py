@@ -14,7 +14,7 @@ from conftest import sumo_sees_speeds
 
 from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
-from mach3_sumo.evaluate import run_hll_episode, scatter
+from mach3_sumo.episodes import run_hll_episode, scatter
 from mach3_sumo.policy.scripted import YieldHLL
 
 

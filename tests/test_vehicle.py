@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from mach3_sumo.config import VehicleConfig
-from mach3_sumo.vehicle import bicycle_step, from_sumo_angle, offset_along, to_sumo_angle
+from mach3_sumo.sim.vehicle import bicycle_step, from_sumo_angle, offset_along, to_sumo_angle
 
 CAR = VehicleConfig()
 DT = 0.1

@@ -35,7 +35,7 @@ import numpy as np
 
 from ..config import TrackerConfig, VehicleConfig
 from ..planning.lattice import ACCEL, CURVATURE, HEADING, SPEED, X, Y
-from ..vehicle import advance
+from ..sim.vehicle import advance
 
 N_STATE, N_INPUT, N_OUTPUT = 4, 2, 9
 

@@ -26,9 +26,9 @@ from typing import NamedTuple
 import numpy as np
 
 from ..config import Config, ConfigError
-from ..kpi import VehicleRecord
-from ..stack import HierarchicalDriver
-from ..takeover import simulation
+from ..sim import simulation
+from ..sim.records import VehicleRecord
+from .driver import HierarchicalDriver
 from .observation import OBSERVATION_SIZE, STATE_SIZE, Observer, agent_states
 from .reward import OUTCOME_CODES, TERMINAL_OUTCOMES, global_step_reward, lane_progress, step_rewards
 

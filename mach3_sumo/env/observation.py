@@ -34,9 +34,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..cosim import CoSimulation
 from ..geometry.lidar import lidar_scan
-from ..vehicle import wrap_angle
+from ..sim.cosim import CoSimulation
+from ..sim.vehicle import wrap_angle
 
 OBSERVATION_SIZE = 93
 EGO, NAVIGATION, LIDAR = slice(0, 9), slice(9, 21), slice(21, 93)

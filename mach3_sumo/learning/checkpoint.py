@@ -9,16 +9,11 @@ from pathlib import Path
 
 import torch
 
-from .. import __version__, provenance
-from ..config import ConfigError
-from ..env.observation import OBSERVATION_SIZE
+from .. import __version__
 from ..io import atomic_write_bytes
-from ..provenance import file_sha256
-
-FORMAT = 1
-"""Version of the checkpoint layout."""
-OBSERVATION_LAYOUT = f"mach3-sumo observation v1, {OBSERVATION_SIZE} entries (env/observation.py)"
-"""What a policy was trained to see; a checkpoint with another layout is refused."""
+from ..policy.actor import FORMAT, OBSERVATION_LAYOUT
+from ..results import provenance
+from ..results.provenance import file_sha256
 
 
 def git_commit() -> str:
@@ -45,22 +40,3 @@ def save(path: str | Path, description: dict, learner_state: dict, training_stat
     buffer = io.BytesIO()
     torch.save({**description, "learner": learner_state, "training": training_state}, buffer)
     atomic_write_bytes(path, buffer.getvalue())
-
-
-def load(path: str | Path) -> dict:
-    """Read a checkpoint; ConfigError (one line) when it is not one of ours or sees another observation."""
-    path = Path(path)
-    try:
-        data = torch.load(path, map_location="cpu", weights_only=True)  # no code runs from a foreign file
-    except FileNotFoundError:
-        raise ConfigError(f"{path}: no such checkpoint") from None
-    except Exception as error:  # torch raises assorted errors on foreign or broken files
-        raise ConfigError(f"{path}: not a mach3-sumo checkpoint ({type(error).__name__})") from None
-    if not isinstance(data, dict) or data.get("format") != FORMAT or "learner" not in data:
-        raise ConfigError(f"{path}: not a mach3-sumo checkpoint (format {FORMAT} expected)")
-    if data.get("observation_layout") != OBSERVATION_LAYOUT:
-        raise ConfigError(
-            f"{path}: trained on another observation layout ({data.get('observation_layout')!r}, "
-            f"this version has {OBSERVATION_LAYOUT!r})"
-        )
-    return data

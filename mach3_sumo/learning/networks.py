@@ -13,35 +13,12 @@ import torch
 from torch import nn
 
 from ..env.observation import OBSERVATION_SIZE, STATE_SIZE
+from ..policy.actor import ACTION_SIZE, mlp
 
-ACTION_SIZE = 2
 STATE_SCALE = (100.0, 100.0, 3.1416, 15.0, 15.0, 1.0, 5.0, 5.0, 1.0)
 """What the global critic divides the joint state s = (x, y, theta, x', y', theta', x'', y'', theta'') by
 [m, m, rad, m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2] before its node MLP, so that every entry is of order
 one as the observation's are (positions on the bundled networks reach 190 m)."""
-
-
-def mlp(sizes: list[int], out_activation: nn.Module | None = None) -> nn.Sequential:
-    """Linear layers with ReLU between them (and `out_activation` after the last)."""
-    layers: list[nn.Module] = []
-    for k, (a, b) in enumerate(zip(sizes[:-1], sizes[1:], strict=True)):
-        layers.append(nn.Linear(a, b))
-        if k < len(sizes) - 2:
-            layers.append(nn.ReLU())
-    if out_activation is not None:
-        layers.append(out_activation)
-    return nn.Sequential(*layers)
-
-
-class Actor(nn.Module):
-    """pi(o) -> u in [0, 1]^2 (sigmoid output), shared by every agent."""
-
-    def __init__(self, hidden: int = 256):
-        super().__init__()
-        self.net = mlp([OBSERVATION_SIZE, hidden, hidden, ACTION_SIZE], nn.Sigmoid())
-
-    def forward(self, observation: torch.Tensor) -> torch.Tensor:
-        return self.net(observation)
 
 
 class LocalCritic(nn.Module):

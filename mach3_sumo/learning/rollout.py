@@ -24,11 +24,11 @@ import torch
 
 from ..config import Config, ConfigError
 from ..env.arrays import TRAIN_SEED_START, Decision, Interval, Mach3ArrayEnv
-from ..evaluate import MAX_ATTEMPTS, scatter
+from ..episodes import MAX_ATTEMPTS, hll_choice, scatter
+from ..policy.actor import Actor
 from ..policy.learned import with_fallbacks
 from ..policy.scripted import CruiseHLL, YieldHLL
-from ..processes import exit_with_parent
-from .networks import Actor
+from ..workers.processes import exit_with_parent
 
 GUIDE_HLLS = {"yield": YieldHLL, "cruise": CruiseHLL}
 """The scripted HLLs that `LearnerConfig.guide` names."""
@@ -78,9 +78,7 @@ def choose(
     guide_action = None
     if guide is not None:  # (M, K, 2): alternatives in order of preference; the one the planner takes is
         # stored (yield's stop, u_nu = 0, is out of reach at speed: it then slows by 3 m/s)
-        choice = guide.macro_actions(
-            decision.observation[slots], decision.previous_macro_action[slots], env.sim.view(slots)
-        )
+        slots, choice = hll_choice(env, guide, decision)
         guide_action = scatter(env.driver.first_valid(slots, choice), env.n_slots, slots)
     if actor is None:
         if guide is not None:
@@ -205,7 +203,7 @@ class RayRollouts:
     """The same as ProcessRollouts on a Ray cluster: `workers` Ray actors, one SUMO each (`train --ray`)."""
 
     def __init__(self, address: str, config: Config, workers: int):
-        from ..distributed import connect
+        from ..workers.ray_runner import connect
 
         self.ray = connect(address)
         from ray.exceptions import RayActorError

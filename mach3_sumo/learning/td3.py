@@ -25,8 +25,9 @@ import numpy as np
 import torch
 
 from ..config import LearnerConfig
+from ..policy.actor import Actor
 from .buffer import IntervalBatch
-from .networks import Actor, GlobalCritic, LocalCritic, polyak_update
+from .networks import GlobalCritic, LocalCritic, polyak_update
 
 
 class Losses(NamedTuple):

@@ -30,11 +30,11 @@ from tqdm import tqdm
 
 from ..config import Config, ConfigError, with_defaults
 from ..env.arrays import TRAIN_SEED_START, Mach3ArrayEnv
-from ..evaluate import run_hll_episode
+from ..episodes import run_hll_episode
 from ..io import atomic_write_text
-from ..kpi import episode_kpis
 from ..policy.learned import with_fallbacks
-from ..results import check_out_dir
+from ..results.kpi import episode_kpis
+from ..results.writer import check_out_dir
 from . import checkpoint
 from .buffer import IntervalBuffer
 from .curves import plot_training

@@ -8,8 +8,7 @@ import numpy as np
 import torch
 
 from ..config import ConfigError
-from ..learning.checkpoint import load
-from ..learning.networks import Actor
+from .actor import Actor, load
 from .scripted import SPEED_STEP
 
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..cosim import CoSimulation, WorldView
+from ..sim.cosim import CoSimulation, WorldView
 
 
 class SumoPolicy:

@@ -34,7 +34,7 @@ sees the AV on the centre of the lane it is on (no sublane model), while our own
 pose."""
 MOVE_MATCH_THRESHOLD = 100.0
 """moveToXY map-matching radius [m]; with keepRoute 1 only the route's lanes are searched (4 us a call)."""
-_POSE_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION)
+POSE_VARS = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION)
 _TRIP_VARS = (tc.VAR_TIMELOSS, tc.VAR_ACCUMULATED_WAITING_TIME)
 
 CO_SIMULATION_OPTIONS = (
@@ -337,7 +337,7 @@ class SumoBridge:
         """Report the vehicle's pose every step from now on (and with `trip` its time loss and waiting
         time so far, in `trip_stats`); returns its (length, width) [m]."""
         try:
-            self.api.vehicle.subscribe(vehicle_id, _POSE_VARS + (_TRIP_VARS if trip else ()))
+            self.api.vehicle.subscribe(vehicle_id, POSE_VARS + (_TRIP_VARS if trip else ()))
             self._trips |= trip
             self._subscribed.add(vehicle_id)
             return self.api.vehicle.getLength(vehicle_id), self.api.vehicle.getWidth(vehicle_id)

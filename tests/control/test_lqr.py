@@ -8,9 +8,9 @@ import pytest
 
 from mach3_sumo.config import PlannerConfig, TrackerConfig, VehicleConfig
 from mach3_sumo.control.lqr import LqrTracker, linearise, riccati_gains
+from mach3_sumo.env.driver import REPLAN_TOLERANCE
 from mach3_sumo.planning.lattice import D_DDOT, D_DOT, LatticePlanner, frenet_state
-from mach3_sumo.stack import REPLAN_TOLERANCE
-from mach3_sumo.vehicle import bicycle_step
+from mach3_sumo.sim.vehicle import bicycle_step
 
 CAR = VehicleConfig()
 

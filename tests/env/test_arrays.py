@@ -12,7 +12,7 @@ from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
 from mach3_sumo.env.observation import LIDAR
 from mach3_sumo.env.reward import OUTCOME_CODES
-from mach3_sumo.evaluate import run_hll_episode
+from mach3_sumo.episodes import run_hll_episode
 from mach3_sumo.policy.scripted import CruiseHLL
 
 KEEP_LANE_STAND_STILL = (0.5, 0.0)

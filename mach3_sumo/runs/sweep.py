@@ -13,11 +13,11 @@ from pathlib import Path
 
 import pandas as pd
 
-from .config import Config, ConfigError
+from ..config import Config, ConfigError
+from ..io import atomic_write_bytes, atomic_write_text, figure_png
+from ..results.tables import comparison
+from ..sim.network import network_name
 from .evaluate import evaluate
-from .io import atomic_write_bytes, atomic_write_text, figure_png
-from .sim.network import network_name
-from .tables import comparison
 
 
 def parse_agents(text: str) -> list[int]:

@@ -13,15 +13,15 @@ from __future__ import annotations
 import sys
 from collections.abc import Iterator
 
-from .config import Config, ConfigError
-from .evaluate import MAX_ATTEMPTS, EpisodeResult, EpisodeRunner, EvaluationError
+from ..config import Config, ConfigError
+from ..episodes import MAX_ATTEMPTS, EpisodeResult, EpisodeRunner, EvaluationError
 
 
 class _EpisodeActor:
     """One SUMO and one policy in a Ray actor process."""
 
     def __init__(self, config: Config, policy_name: str, checkpoint: str | None):
-        from .policy.registry import make_policy
+        from ..policy.registry import make_policy
 
         self.runner = EpisodeRunner(config, make_policy(policy_name, checkpoint))
 

@@ -18,7 +18,7 @@ import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .config import ConfigError
+from ..config import ConfigError
 
 SUITE_KEYS = ("nets", "policies", "episodes", "seed", "config", "checkpoints")
 

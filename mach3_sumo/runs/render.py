@@ -18,9 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import Config, ConfigError
-from .evaluate import EpisodeRunner
-from .planning.lattice import X, Y
+from ..config import Config, ConfigError
+from ..episodes import EpisodeRunner
+from ..planning.lattice import X, Y
 
 OUTCOME_COLOURS = {
     "success": "#2ca02c",

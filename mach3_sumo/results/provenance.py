@@ -7,6 +7,9 @@ import hashlib
 import subprocess
 from pathlib import Path
 
+from .. import __version__
+from ..sim.bridge import sumo_version
+
 
 def file_sha256(path: str | Path) -> str:
     """SHA-256 of a file's bytes (hex), read in 1 MiB blocks."""
@@ -21,7 +24,7 @@ def file_sha256(path: str | Path) -> str:
 def git_commit() -> str | None:
     """The commit of the source tree this package runs from, "-dirty" if tracked files differ from it;
     None outside a git checkout of this project. Read once per process, before any result is written."""
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
 
     def git(*args: str) -> str:
         return subprocess.run(
@@ -34,3 +37,15 @@ def git_commit() -> str | None:
         return git("rev-parse", "HEAD") + ("-dirty" if git("status", "--porcelain", "--untracked-files=no") else "")
     except (OSError, subprocess.SubprocessError):
         return None
+
+
+def provenance(network_path: Path, checkpoint: str | None) -> dict[str, object]:
+    """Where a result comes from: package, git commit of the source tree (None outside a checkout),
+    SUMO version, SHA-256 of the network file and of the checkpoint."""
+    return {
+        "package_version": __version__,
+        "git_commit": git_commit(),
+        "sumo_version": sumo_version(),
+        "network_sha256": file_sha256(network_path),
+        "checkpoint_sha256": file_sha256(checkpoint) if checkpoint else None,
+    }

@@ -22,19 +22,19 @@ import dataclasses
 import threading
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
-from .config import Config, ConfigError
-from .env.arrays import Mach3ArrayEnv
-from .evaluate import provenance, scatter
-from .io import atomic_write_text
-from .kpi import VehicleRecord
-from .policy.registry import is_hierarchical
-from .results import ResultWriter
-from .sim.bridge import BridgeError, SumoBridge
-from .sim.scenario import read_scenario, substeps
-from .takeover import TakeOver
+from ..config import Config, ConfigError
+from ..env.arrays import Mach3ArrayEnv
+from ..episodes import hll_step
+from ..io import atomic_write_text
+from ..policy.registry import is_hierarchical
+from ..results.provenance import provenance
+from ..results.writer import ResultWriter
+from ..sim.bridge import BridgeError, SumoBridge
+from ..sim.records import VehicleRecord
+from ..sim.scenario import read_scenario, substeps
+from ..sim.takeover import TakeOver
 
 HUMAN_COLUMNS = ("vehicle_id", "depart", "arrival", "travel_time", "time_loss", "waiting_time")
 """humans.csv: each of SUMO's drivers that arrived while we were attached (times [s])."""
@@ -102,11 +102,7 @@ class Attachment:
         target = self.sim.step_count + self.sim.substeps  # (checked and set by TakeOver.reset)
         while self.sim.step_count < target and not self.sim.done:
             if self.hierarchical:
-                decision = self.decision
-                slots = np.flatnonzero(decision.mask)
-                observation, previous = decision.observation[slots], decision.previous_macro_action[slots]
-                choice = self.policy.macro_actions(observation, previous, self.sim.view(slots))
-                interval, self.decision = self.env.step(scatter(choice, self.env.n_slots, slots))
+                interval, self.decision = hll_step(self.env, self.policy, self.decision)
                 ended += interval.records
             else:
                 ended += self.sim.step(*self.policy.act(self.sim))

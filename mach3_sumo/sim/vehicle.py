@@ -22,7 +22,7 @@ from typing import NamedTuple
 import numba
 import numpy as np
 
-from .config import VehicleConfig
+from ..config import VehicleConfig
 
 
 class BicycleStep(NamedTuple):

@@ -18,10 +18,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .config import PlannerConfig, TrackerConfig
-from .control.lqr import LqrTracker
-from .cosim import CoSimulation
-from .planning.lattice import D_DDOT, D_DOT, TRAJECTORY_FIELDS, FrenetState, LatticePlanner, X, Y, frenet_state, take
+from ..config import PlannerConfig, TrackerConfig
+from ..control.lqr import LqrTracker
+from ..planning.lattice import D_DDOT, D_DOT, TRAJECTORY_FIELDS, FrenetState, LatticePlanner, X, Y, frenet_state, take
+from ..sim.cosim import CoSimulation
 
 REPLAN_TOLERANCE = 0.3
 """Largest distance from the current plan [m] at which a new plan continues its lateral motion."""

@@ -31,12 +31,12 @@ import numba
 import numpy as np
 import shapely
 
-from .config import ConfigError, SimConfig
-from .geometry.collision import _sweep, corner, struck_from_behind
-from .kpi import VehicleRecord
-from .sim.bridge import SumoBridge
-from .sim.network import ROAD_BORDER, ROAD_INSIDE, Network, internal_lane_node, resolve_net, road_kind
-from .sim.traffic import AV_TYPE, BACKGROUND_TYPE, Demand, Placement, approach_rates, route_files
+from ..config import ConfigError, SimConfig
+from ..geometry.collision import _sweep, corner, struck_from_behind
+from .bridge import SumoBridge
+from .network import ROAD_BORDER, ROAD_INSIDE, Network, internal_lane_node, resolve_net, road_kind
+from .records import VehicleRecord
+from .traffic import AV_TYPE, BACKGROUND_TYPE, Demand, Placement, approach_rates, route_files
 from .vehicle import advance, from_sumo_angle, offset_along, wrap_angle
 
 PARK_XY = (1e6, 1e6)

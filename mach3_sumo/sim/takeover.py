@@ -25,11 +25,11 @@ import dataclasses
 
 import numpy as np
 
-from .config import ConfigError, SimConfig
+from ..config import ConfigError, SimConfig
+from .bridge import SumoBridge
 from .cosim import CoSimulation
-from .sim.bridge import SumoBridge
-from .sim.network import Network, resolve_net
-from .sim.scenario import Scenario, read_scenario, substeps
+from .network import Network, resolve_net
+from .scenario import Scenario, substeps
 
 PASSENGER = "passenger"
 """The vehicle class `av_share` draws from."""
@@ -38,17 +38,6 @@ HUMAN_MEASURES = ("travel_time", "time_loss", "waiting_time")
 SPEED_SLACK = 0.05
 """A chosen vehicle is taken over once SUMO has it within this of our AV's speed limit [m/s] (a car
 inserted faster is first slowed by SUMO)."""
-
-
-def simulation(
-    config: SimConfig, sumo_driven: bool = False, network: Network | None = None, bridge: SumoBridge | None = None
-) -> CoSimulation:
-    """The co-simulation a configuration asks for: a user's scenario with AVs taken over (`sumocfg`), or
-    our own protocol on a network."""
-    if config.sumocfg is None:
-        return CoSimulation(config, sumo_driven=sumo_driven, network=network, bridge=bridge)
-    share = None if config.av_type is not None else config.av_share
-    return TakeOver(config, read_scenario(config.sumocfg), config.av_type, share, sumo_driven, network, bridge)
 
 
 class TakeOver(CoSimulation):

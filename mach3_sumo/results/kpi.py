@@ -21,8 +21,8 @@ from dataclasses import dataclass, fields
 import numpy as np
 import pandas as pd
 
-OUTCOMES = ("success", "offroad", "no_trajectory", "timeout", "collision")
-"""The five ways an AV's run ends, in the order of the rate KPIs."""
+from ..sim.records import OUTCOMES, VehicleRecord
+
 RATE_KPIS = ("SR", "OR", "WR", "TR", "CR")
 KPIS = (*RATE_KPIS, "EFF", "ATS", "Avg SCR", "Avg Acc", "Avg ACR", "RLV", "PV")
 """The paper's ten KPIs in its Table 1 order, red-light violations (RLV: AVs per episode that crossed a
@@ -43,46 +43,6 @@ KPI_UNITS = {
     "RLV": "AVs",
     "PV": "AVs",
 }
-
-
-@dataclass(frozen=True)
-class VehicleRecord:
-    """What one AV did, from entry to its outcome."""
-
-    vehicle_id: str
-    route: str
-    entry_step: int
-    """Episode step at which SUMO inserted the AV."""
-    end_step: int
-    """Episode step of its outcome."""
-    outcome: str
-    """One of OUTCOMES."""
-    steps: int
-    """Primitive steps driven (end_step - entry_step)."""
-    distance: float
-    """Progress along its reference path [m]."""
-    mean_abs_steer_rate: float
-    """Mean |d steer / dt| over its steps [rad/s]; NaN (left out of the comfort KPIs) with fewer than two
-    steps, as for the two below."""
-    mean_abs_accel: float
-    """Mean |acceleration| [m/s^2]."""
-    mean_abs_jerk: float
-    """Mean |d acceleration / dt| [m/s^3]."""
-    collided_with: str = ""
-    """Id of the vehicle it collided with (an AV or a background vehicle); '' without a collision."""
-    collided_with_kind: str = ""
-    """`av` or `background` for a collision, '' otherwise."""
-    rear_ended: bool = False
-    """The collision was a background vehicle running into the AV from behind (a rear-end by SUMO's driver:
-    same direction of travel, its centre behind the AV's; `geometry.collision.struck_from_behind`)."""
-    end_x: float = float("nan")
-    """Where the AV ended: its body centre x [m] (network coordinates)."""
-    end_y: float = float("nan")
-    """... and y [m]."""
-    red_light_runs: int = 0
-    """Stop lines it crossed on red (detected by us: SUMO does not flag a moved vehicle that runs a red)."""
-    priority_violations: int = 0
-    """Junctions it entered from a minor link while it had to give way to a SUMO vehicle (`cosim`)."""
 
 
 VEHICLE_COLUMNS = ("episode", *(f.name for f in fields(VehicleRecord)))

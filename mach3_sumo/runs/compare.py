@@ -213,7 +213,7 @@ def conflict_map(events: pd.DataFrame, network, out: Path, title: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .io import atomic_write_bytes, figure_png
+    from ..io import atomic_write_bytes, figure_png
     from .render import draw_network
 
     figure, axis = plt.subplots(figsize=(7, 7))
@@ -243,7 +243,7 @@ def comparison_plot(table: pd.DataFrame, out: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .io import atomic_write_bytes, figure_png
+    from ..io import atomic_write_bytes, figure_png
 
     measures = [
         ("SR", "SR [%]"),

@@ -1,0 +1,60 @@
+"""The HLL's actor (paper §3.1), shared by every agent, and reading it from a checkpoint: what a learned
+policy needs to act. The critics and the writing of checkpoints are the learner's (`learning/`)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import torch
+from torch import nn
+
+from ..config import ConfigError
+from ..env.observation import OBSERVATION_SIZE
+
+ACTION_SIZE = 2
+FORMAT = 1
+"""Version of the checkpoint layout."""
+OBSERVATION_LAYOUT = f"mach3-sumo observation v1, {OBSERVATION_SIZE} entries (env/observation.py)"
+"""What a policy was trained to see; a checkpoint with another layout is refused."""
+
+
+def mlp(sizes: list[int], out_activation: nn.Module | None = None) -> nn.Sequential:
+    """Linear layers with ReLU between them (and `out_activation` after the last)."""
+    layers: list[nn.Module] = []
+    for k, (a, b) in enumerate(zip(sizes[:-1], sizes[1:], strict=True)):
+        layers.append(nn.Linear(a, b))
+        if k < len(sizes) - 2:
+            layers.append(nn.ReLU())
+    if out_activation is not None:
+        layers.append(out_activation)
+    return nn.Sequential(*layers)
+
+
+class Actor(nn.Module):
+    """pi(o) -> u in [0, 1]^2 (sigmoid output), shared by every agent."""
+
+    def __init__(self, hidden: int = 256):
+        super().__init__()
+        self.net = mlp([OBSERVATION_SIZE, hidden, hidden, ACTION_SIZE], nn.Sigmoid())
+
+    def forward(self, observation: torch.Tensor) -> torch.Tensor:
+        return self.net(observation)
+
+
+def load(path: str | Path) -> dict:
+    """Read a checkpoint; ConfigError (one line) when it is not one of ours or sees another observation."""
+    path = Path(path)
+    try:
+        data = torch.load(path, map_location="cpu", weights_only=True)  # no code runs from a foreign file
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: no such checkpoint") from None
+    except Exception as error:  # torch raises assorted errors on foreign or broken files
+        raise ConfigError(f"{path}: not a mach3-sumo checkpoint ({type(error).__name__})") from None
+    if not isinstance(data, dict) or data.get("format") != FORMAT or "learner" not in data:
+        raise ConfigError(f"{path}: not a mach3-sumo checkpoint (format {FORMAT} expected)")
+    if data.get("observation_layout") != OBSERVATION_LAYOUT:
+        raise ConfigError(
+            f"{path}: trained on another observation layout ({data.get('observation_layout')!r}, "
+            f"this version has {OBSERVATION_LAYOUT!r})"
+        )
+    return data
