@@ -118,14 +118,12 @@ class PlannerConfig:
     on the bundled networks, the paper's)."""
     lateral_t_min: float = 1.0
     """Shortest duration of the lateral move [s]: a candidate with terminal time T moves sideways over
-    max(T, lateral_t_min) while its speed profile keeps T. The paper's lattice has one T for both
-    (lateral_t_min <= t_min, e.g. 0.4): its cost then picks the shortest lateral move nearly always and the
-    steering chatters (a documented deviation; measured in the README)."""
+    max(T, lateral_t_min) while its speed profile keeps T; the paper's lattice has one T for both
+    (lateral_t_min <= t_min). Why and what it changes: README, Deviations from the paper."""
     max_lateral_accel: float | None = None
     """Target speeds are capped at each lane's speed limit from the network and, if set, where the
-    reference path bends: v <= sqrt(max_lateral_accel / |kappa|) [m/s^2] (not in the paper). Off by
-    default: measured over 20 seeds of `yield` on the roundabout, a cap of 4 or 6 m/s^2 raised CR from
-    16.9 to 21 % (slower entries crowd the ring), and the real-world layouts stay on the road without it."""
+    reference path bends: v <= sqrt(max_lateral_accel / |kappa|) [m/s^2] (not in the paper; off by default,
+    measured in the README's Deviations from the paper)."""
     footprint_clearance: float = 0.0
     """Least signed distance [m] from each body corner to the edge of the drivable area (lanes and junction
     areas) along a feasible plan: 0 keeps the corners on it, leaving the off-road check's tolerance for
@@ -180,25 +178,18 @@ class TrackerConfig:
     """The LLL time-varying LQR (paper §3.3, §4.1); see control/lqr.py for the cost."""
 
     position_weight: float = 1000.0
-    """Q entries of x and y [1/m^2]. The paper has 5 (against 7 on the other outputs); with it the car
-    drifts 0.14-0.22 m outward through every turn and each new plan starts from the drifted pose, which
-    leaves the road on 3.2 m lanes. 1000 holds the plan within a few centimetres and halves Avg SCR on
-    the bundled networks (a documented deviation; `position_weight = 5.0` in `[tracker]` gives the
-    paper's)."""
+    """Q entries of x and y [1/m^2]; the paper has 5 (`position_weight = 5.0` gives it). Why: README,
+    Deviations from the paper."""
     heading_weight: float = 10000.0
-    """Q entry of the heading [1/rad^2]. The paper has 7; with it the heading lags the plan's where the
-    bend tightens fast, and a 3 degree lag swings the front corner 0.1 m out, 3.6 m ahead of the rear
-    axle: on a one-lane 20 m ring drawn as chords, 3 % of `yield`'s AVs left the road with their plans on
-    it (none with this weight and `steer_weight`; a documented deviation, measured in the README)."""
+    """Q entry of the heading [1/rad^2]; the paper has 7. Why: README, Deviations from the paper."""
     other_weight: float = 7.0
     """Q entries of the six other outputs (velocities, yaw rate, accelerations)."""
     steer_weight: float = 1000.0
-    """R entry of steering [1/rad^2], on its deviation from the plan's nominal steering. The paper has 0.01;
-    with the heading weight alone the steering chattered (Avg SCR of `yield` on the roundabout 0.05 ->
-    0.11 rad/s over 20 seeds), and 1000 brings it back (a documented deviation)."""
+    """R entry of steering [1/rad^2], on its deviation from the plan's nominal steering; the paper has 0.01.
+    Why: README, Deviations from the paper."""
     input_weight: float = 0.01
-    """R entry of acceleration [s^4/m^2] (the paper's 0.01; at 1000 too, AVs braked late and `yield`'s CR
-    on the skewed T junction rose from 5.6 to 9.5 % over 20 seeds)."""
+    """R entry of acceleration [s^4/m^2], on its deviation from the plan's nominal acceleration (the
+    paper's 0.01; README, Deviations from the paper)."""
     horizon_steps: int = 4
     """N^P: prediction and control horizon [primitive steps]."""
     iterations: int = 3
@@ -444,12 +435,11 @@ class LearnerConfig:
     hidden: int = 256
     """Hidden units of every MLP."""
     gat_heads: int = 1
-    """Attention heads of each GAT layer (their outputs are averaged); the paper does not say. Measured on
-    one thread, 8 intervals x 40 agents, 64 actor pairs: 4 heads 155 ms per update, 1 head 60 ms."""
+    """Attention heads of each GAT layer (their outputs are averaged); the paper does not say (README,
+    Deviations from the paper)."""
     exploration_noise: float = 0.05
     """Std of the Gaussian exploration noise on the actor's macro-actions, in macro-action units ([0, 1]):
-    CleanRL's 0.1 of the half-range. (0.1 here changed the lane, |noise| > 1/6 of u_lambda, at 10 % of the
-    decisions: an actor cloned from yield dropped from SR 61 % to 0 % in training episodes.)"""
+    CleanRL's 0.1 of the half-range (README, Deviations from the paper)."""
     warmup_intervals: int = 250
     """Planning intervals of uniformly random macro-actions before the actor acts (and learning starts)."""
     buffer_intervals: int = 50_000
@@ -458,8 +448,7 @@ class LearnerConfig:
     """Intervals per critic update, with all their agents."""
     actor_pairs: int = 16
     """(interval, agent) pairs per actor update; each is one graph pass with only that agent's action
-    replaced by the policy's (exact in expectation). Measured with 1 head: 64 pairs 60 ms per update
-    (an actor step every 3), 16 pairs 40-43 ms."""
+    replaced by the policy's (exact in expectation; timings in the README, Deviations from the paper)."""
     updates_per_interval: float = 1.0
     """Replay ratio: critic updates per collected planning interval."""
     guide: str = "none"
@@ -474,14 +463,12 @@ class LearnerConfig:
     without it, everywhere, as TD3+BC's w = 1 / 2.5), so the actor stays near the guide and leaves it
     where the critics have learned better."""
     guide_filter: bool = False
-    """Clone the guide only where the critics rate its macro-action above the actor's. Measured on the
-    intersection (weight 1): the actor climbs to maxima of the young critics and the filter never opens
-    (SR 0 % over 6,000 steps after the warm-up), so it is off by default."""
+    """Clone the guide only where the critics rate its macro-action above the actor's (off by default:
+    README, Deviations from the paper)."""
     clone_steps: int = 0
     """Pre-training at the end of the warm-up, before the actor drives: behaviour-cloning steps of the actor
     on the guide's macro-actions, each on every agent of `clone_intervals` sampled intervals (needs a
-    guide). Measured offline on 5,000 intervals of yield on the intersection (222k agent samples), 256-256
-    actor: stop/go agreement with yield 84 % after 3,000 steps at 1e-3, 89 % after 10,000."""
+    guide; measured in the README, Deviations from the paper)."""
     clone_intervals: int = 8
     """Intervals per cloning step."""
     clone_lr: float = 1e-3
