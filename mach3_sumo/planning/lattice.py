@@ -35,7 +35,7 @@ import numpy as np
 from ..config import PlannerConfig, VehicleConfig
 from ..geometry.collision import corner
 from ..geometry.frenet import PathSet
-from ..sim.network import ROAD_INSIDE, ROAD_SUBCELLS, RoadClearance, road_clearance
+from ..sim.road import ROAD_INSIDE, ROAD_SUBCELLS, RoadClearance, road_clearance
 
 # Columns of a planned trajectory, (N, H + 1, TRAJECTORY_FIELDS).
 X, Y, HEADING, SPEED, ACCEL, CURVATURE, S, D, S_DOT, D_DOT, S_DDOT, D_DDOT = range(12)

@@ -34,8 +34,10 @@ import shapely
 from ..config import ConfigError, SimConfig
 from ..geometry.collision import _sweep, corner, struck_from_behind
 from .bridge import SumoBridge
-from .network import ROAD_BORDER, ROAD_INSIDE, Network, internal_lane_node, resolve_net, road_kind
+from .netfile import internal_lane_node
+from .network import Network, resolve_net
 from .records import VehicleRecord
+from .road import ROAD_BORDER, ROAD_INSIDE, road_kind
 from .traffic import AV_TYPE, BACKGROUND_TYPE, Demand, Placement, approach_rates, route_files
 from .vehicle import advance, from_sumo_angle, offset_along, wrap_angle
 

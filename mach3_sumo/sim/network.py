@@ -6,14 +6,11 @@ Reads `.net.xml` files with sumolib (no running simulation needed). Bundled netw
 from __future__ import annotations
 
 import os
-import xml.etree.ElementTree as ElementTree
-from dataclasses import dataclass
 from functools import cached_property
 from itertools import pairwise
 from pathlib import Path
 from typing import Sequence
 
-import numba
 import numpy as np
 import shapely
 import sumolib
@@ -22,6 +19,8 @@ from scipy.ndimage import maximum_filter1d, uniform_filter1d
 from ..config import VehicleConfig
 from ..geometry.collision import box_corners
 from ..geometry.frenet import PathSet, smooth_polyline
+from .netfile import NetworkError, Route, entry_exit_pairs, poly_length, read_net, route_lanes
+from .road import ROAD_BORDER, ROAD_INSIDE, RoadClearance, RoadGrid, cell_kinds
 
 BUNDLED_NETWORKS = ("roundabout", "intersection")
 DEFAULT_AGENTS = {"roundabout": 40, "intersection": 30}
@@ -42,18 +41,6 @@ FIT_MARGIN = 0.15
 """Room kept between a fitted path's car body and the edge of the drivable area [m]."""
 FIT_REACH = 3.0
 """A fitted path's sideways move ramps in and out over this distance [m]."""
-ROAD_CELL = 1.0
-"""Cell size of the grid that answers most on-road queries without shapely [m]."""
-ROAD_SUBCELLS = 4
-"""Finer cells per side of a border cell."""
-ROAD_MARGIN = 1e-6
-"""Margin around each cell when it is classified [m] (covers the rounding of a point into a cell)."""
-ROAD_OUTSIDE, ROAD_INSIDE, ROAD_BORDER = 0, 1, 2
-"""Kinds of road-grid cell: wholly outside the drivable area, within its interior, on its border."""
-
-
-class NetworkError(ValueError):
-    """A network file is missing, malformed or unusable; the message names the file and the problem."""
 
 
 def data_dir(kind: str) -> Path:
@@ -92,35 +79,6 @@ def resolve_net(net: str | os.PathLike) -> Path:
     return path
 
 
-@dataclass(frozen=True)
-class Route:
-    """One entry->exit route and the continuous lane sequence its reference path follows."""
-
-    id: str
-    """SUMO route id, `r_<entry>_<exit>`."""
-    edges: tuple[str, ...]
-    """Normal edges from entry to exit (the SUMO route)."""
-    lanes: tuple[str, ...]
-    """Lane ids the reference path runs on, internal junction lanes included."""
-    lane_start: tuple[float, ...]
-    """Arc length at which each of `lanes` begins on the reference path [m]."""
-    entry_lane: int
-    """Index of the reference lane on the entry edge (where AVs on this route are inserted)."""
-    turn: str
-    """Movement at the junction(s): SUMO connection directions joined, e.g. `s`, `l`, `r`, `rssr`."""
-    link_states: tuple[str, ...] = ()
-    """Per lane of `lanes`: SUMO's state of the connection an internal lane belongs to (`M` major, `m`
-    minor: give way, `=`, `s` stop, `w` all-way stop, ...); '' for normal lanes."""
-
-    @property
-    def entry(self) -> str:
-        return self.edges[0]
-
-    @property
-    def exit(self) -> str:
-        return self.edges[-1]
-
-
 class Network:
     """Routes, reference paths and drivable area of one SUMO network.
 
@@ -136,11 +94,11 @@ class Network:
     def __init__(self, path: str | os.PathLike, extra_routes: Sequence[Sequence[str]] = ()):
         self.path = Path(path)
         self.name = network_name(self.path)
-        self.net = _read_net(self.path)
+        self.net = read_net(self.path)
         self.routes: list[Route] = []
         polylines = []
         candidates = []
-        for entry, exit_ in _entry_exit_pairs(self.net):
+        for entry, exit_ in entry_exit_pairs(self.net):
             edges, _cost = self.net.getShortestPath(entry, exit_, vClass="passenger")
             if edges:
                 candidates.append((f"r_{entry.getID()}_{exit_.getID()}", edges))
@@ -156,7 +114,7 @@ class Network:
             if key in seen:
                 continue
             seen.add(key)
-            found = _route_lanes(self.net, edges)
+            found = route_lanes(self.net, edges)
             if found is None:
                 continue
             while route_id in names:  # another route between the same two edges
@@ -164,7 +122,7 @@ class Network:
             names.add(route_id)
             lanes, turn, link_states = found
             shapes = [np.asarray(self.net.getLane(lane).getShape(), dtype=np.float64) for lane in lanes]
-            lane_start = np.concatenate([[0.0], np.cumsum([_poly_length(s) for s in shapes])[:-1]])
+            lane_start = np.concatenate([[0.0], np.cumsum([poly_length(s) for s in shapes])[:-1]])
             polyline = np.concatenate(
                 [shapes[0]] + [s[1:] if np.allclose(s[0], prev[-1]) else s for prev, s in pairwise(shapes)]
             )
@@ -490,7 +448,7 @@ class Network:
         xy = np.asarray(xy, dtype=np.float64)
         flat = xy.reshape(-1, 2)
         px, py = np.ascontiguousarray(flat[:, 0]), np.ascontiguousarray(flat[:, 1])
-        cells = _cell_kinds(grid.kinds, grid.fine_index, grid.fine, grid.x0, grid.y0, px, py)
+        cells = cell_kinds(grid.kinds, grid.fine_index, grid.fine, grid.x0, grid.y0, px, py)
         inside = cells == ROAD_INSIDE
         border = np.flatnonzero(cells == ROAD_BORDER)
         if len(border):
@@ -510,205 +468,3 @@ class Network:
             shapely.prepare(area)
             cache[tolerance] = (area, RoadGrid.of(area))
         return cache[tolerance]
-
-
-@dataclass(frozen=True)
-class RoadGrid:
-    """Square cells of ROAD_CELL over an area's bounds, each ROAD_INSIDE (within the area's interior),
-    ROAD_OUTSIDE (apart from it) or ROAD_BORDER; a border cell is split once more into ROAD_SUBCELLS x
-    ROAD_SUBCELLS cells of the same three kinds. Each cell is classified with a margin of ROAD_MARGIN
-    around it, so a point rounded into a neighbouring cell still gets a true answer."""
-
-    kinds: np.ndarray
-    """(rows, columns) int8, row = y."""
-    fine_index: np.ndarray
-    """(rows, columns) int64: a border cell's index into `fine` (-1 for the others)."""
-    fine: np.ndarray
-    """(border cells, ROAD_SUBCELLS, ROAD_SUBCELLS) int8 kinds of the finer cells."""
-    x0: float
-    y0: float
-
-    @staticmethod
-    def of(area: shapely.Geometry) -> "RoadGrid":
-        x_min, y_min, x_max, y_max = area.bounds
-        x0, y0 = x_min - ROAD_CELL, y_min - ROAD_CELL
-        columns = int(np.ceil((x_max - x0) / ROAD_CELL)) + 1
-        rows = int(np.ceil((y_max - y0) / ROAD_CELL)) + 1
-        gx, gy = np.meshgrid(x0 + ROAD_CELL * np.arange(columns), y0 + ROAD_CELL * np.arange(rows))
-        kinds = _classify(area, gx, gy, ROAD_CELL)
-        border_rows, border_columns = np.nonzero(kinds == ROAD_BORDER)
-        fine_index = np.full(kinds.shape, -1, dtype=np.int64)
-        fine_index[border_rows, border_columns] = np.arange(len(border_rows))
-        sub = ROAD_CELL / ROAD_SUBCELLS
-        offset = sub * np.arange(ROAD_SUBCELLS)
-        fx = gx[border_rows, border_columns][:, None, None] + offset[None, None, :]
-        fy = gy[border_rows, border_columns][:, None, None] + offset[None, :, None]
-        fx, fy = np.broadcast_arrays(fx, fy)
-        fine = _classify(area, fx, fy, sub) if len(border_rows) else np.zeros((0, ROAD_SUBCELLS, ROAD_SUBCELLS))
-        return RoadGrid(kinds, fine_index, fine.astype(np.int8), float(x0), float(y0))
-
-
-@dataclass(frozen=True)
-class RoadClearance:
-    """Signed distance [m] to the edge of an area (positive inside) on the border cells of its `RoadGrid`,
-    sampled on their subcell corners (every ROAD_CELL / ROAD_SUBCELLS m) and bilinear in between: exact on
-    straight edges, within 6 cm near the edges' vertices. `road_clearance` answers a point."""
-
-    grid: RoadGrid
-    distance: np.ndarray
-    """(border cells, ROAD_SUBCELLS + 1, ROAD_SUBCELLS + 1) signed distance [m], row = y."""
-
-    @staticmethod
-    def of(area: shapely.Geometry, grid: RoadGrid) -> "RoadClearance":
-        rows, columns = np.nonzero(grid.fine_index >= 0)
-        order = np.argsort(grid.fine_index[rows, columns])
-        rows, columns = rows[order], columns[order]
-        offset = ROAD_CELL / ROAD_SUBCELLS * np.arange(ROAD_SUBCELLS + 1)
-        x = grid.x0 + ROAD_CELL * columns[:, None, None] + offset[None, None, :]
-        y = grid.y0 + ROAD_CELL * rows[:, None, None] + offset[None, :, None]
-        x, y = np.broadcast_arrays(x, y)
-        distance = shapely.distance(area.boundary, shapely.points(x, y))
-        distance = np.where(shapely.contains_xy(area, x, y), distance, -distance)
-        return RoadClearance(grid, np.ascontiguousarray(distance, dtype=np.float64))
-
-
-@numba.njit(cache=True)
-def road_clearance(kinds, fine_index, distance, x0, y0, px, py):
-    """Signed distance [m] from point (px, py) to the area's edge where the point lies in a border cell;
-    in a cell wholly inside it, ROAD_CELL (at least 0), wholly outside, -ROAD_CELL (less than 0)."""
-    u = (px - x0) / ROAD_CELL
-    v = (py - y0) / ROAD_CELL
-    if not (u >= 0.0 and v >= 0.0):
-        return -ROAD_CELL
-    column, row = int(u), int(v)
-    if column >= kinds.shape[1] or row >= kinds.shape[0]:
-        return -ROAD_CELL
-    kind = kinds[row, column]
-    if kind == ROAD_INSIDE:
-        return ROAD_CELL
-    if kind == ROAD_OUTSIDE:
-        return -ROAD_CELL
-    table = distance[fine_index[row, column]]
-    fu, fv = (u - column) * ROAD_SUBCELLS, (v - row) * ROAD_SUBCELLS
-    i, j = min(int(fu), ROAD_SUBCELLS - 1), min(int(fv), ROAD_SUBCELLS - 1)
-    a, b = fu - i, fv - j
-    return (1.0 - b) * ((1.0 - a) * table[j, i] + a * table[j, i + 1]) + b * (
-        (1.0 - a) * table[j + 1, i] + a * table[j + 1, i + 1]
-    )
-
-
-def _classify(area: shapely.Geometry, x: np.ndarray, y: np.ndarray, size: float) -> np.ndarray:
-    """Kinds of the square cells with lower-left corners (x, y) [m] and side `size` [m], grown by
-    ROAD_MARGIN."""
-    cells = shapely.box(x - ROAD_MARGIN, y - ROAD_MARGIN, x + size + ROAD_MARGIN, y + size + ROAD_MARGIN)
-    kinds = np.full(x.shape, ROAD_BORDER, dtype=np.int8)
-    kinds[shapely.contains_properly(area, cells)] = ROAD_INSIDE
-    kinds[~shapely.intersects(area, cells)] = ROAD_OUTSIDE
-    return kinds
-
-
-@numba.njit(cache=True)
-def road_kind(kinds, fine_index, fine, x0, y0, px, py):
-    """Kind of the road-grid cell (the finer one inside a border cell) under point (px, py) [m]."""
-    u = (px - x0) / ROAD_CELL
-    v = (py - y0) / ROAD_CELL
-    if not (u >= 0.0 and v >= 0.0):  # also NaN
-        return ROAD_OUTSIDE
-    column, row = int(u), int(v)  # truncation is the floor here
-    if column >= kinds.shape[1] or row >= kinds.shape[0]:
-        return ROAD_OUTSIDE
-    kind = kinds[row, column]
-    if kind != ROAD_BORDER:
-        return kind
-    sub_column = min(int((u - column) * ROAD_SUBCELLS), ROAD_SUBCELLS - 1)
-    sub_row = min(int((v - row) * ROAD_SUBCELLS), ROAD_SUBCELLS - 1)
-    return fine[fine_index[row, column], sub_row, sub_column]
-
-
-@numba.njit(cache=True)
-def _cell_kinds(kinds, fine_index, fine, x0, y0, px, py):
-    """`road_kind` of each point."""
-    out = np.empty(len(px), dtype=np.int8)
-    for i in range(len(px)):
-        out[i] = road_kind(kinds, fine_index, fine, x0, y0, px[i], py[i])
-    return out
-
-
-def internal_lane_node(lane_id: str) -> str:
-    """The junction (node) id of a SUMO internal lane, `:<node>_<link>_<lane>`."""
-    return lane_id[1:].rsplit("_", 2)[0]
-
-
-def _read_net(path: Path) -> sumolib.net.Net:
-    if not path.exists():
-        raise NetworkError(f"{path}: no such network file")
-    try:
-        root = ElementTree.parse(path).getroot()
-    except ElementTree.ParseError as error:
-        raise NetworkError(f"{path}: not valid XML ({error})") from None
-    if root.tag != "net":
-        raise NetworkError(f"{path}: not a SUMO network (root element <{root.tag}>, expected <net>)")
-    try:
-        return sumolib.net.readNet(str(path), withInternal=True)
-    except Exception as error:  # sumolib raises assorted errors on broken content
-        raise NetworkError(f"{path}: unreadable SUMO network ({type(error).__name__}: {error})") from None
-
-
-def _poly_length(shape: np.ndarray) -> float:
-    return float(np.sum(np.linalg.norm(np.diff(shape, axis=0), axis=1)))
-
-
-def _connections(edge, to_edge=None) -> list:
-    """Connections out of `edge` (optionally only those to `to_edge`), turnarounds excluded."""
-    outgoing = edge.getOutgoing()
-    targets = [to_edge] if to_edge is not None else list(outgoing)
-    return [c for t in targets for c in outgoing.get(t, []) if c.getDirection() != "t"]
-
-
-def _drives_passenger(edge) -> bool:
-    return edge.getFunction() != "internal" and any(lane.allows("passenger") for lane in edge.getLanes())
-
-
-def _entry_exit_pairs(net) -> list[tuple]:
-    """Fringe entries (no way in but a U-turn) x fringe exits (no way on), not back to the same node."""
-    edges = [e for e in net.getEdges(withInternal=False) if _drives_passenger(e)]
-    has_in = {c.getTo() for e in edges for c in _connections(e)}
-    entries = [e for e in edges if e not in has_in and _connections(e)]
-    exits = [e for e in edges if not _connections(e) and e in has_in]
-    return [(a, b) for a in entries for b in exits if b.getToNode() is not a.getFromNode()]
-
-
-def _route_lanes(net, edges):
-    """Along an edge path, the lane sequence with the rightmost lanes that is connected end to end
-    (internal lanes included), the turns and the link states; None when no such sequence exists."""
-    # Lanes reachable backwards from the exit, per edge: best[edge_k][lane] = (cost, connection to next).
-    best: list[dict] = [dict() for _ in edges]
-    best[-1] = {lane: (lane.getIndex(), None) for lane in edges[-1].getLanes() if lane.allows("passenger")}
-    for k in range(len(edges) - 2, -1, -1):
-        for conn in _connections(edges[k], edges[k + 1]):
-            to_lane = conn.getToLane()
-            if to_lane not in best[k + 1] or not conn.getFromLane().allows("passenger"):
-                continue
-            cost = conn.getFromLane().getIndex() + best[k + 1][to_lane][0]
-            from_lane = conn.getFromLane()
-            if from_lane not in best[k] or cost < best[k][from_lane][0]:
-                best[k][from_lane] = (cost, conn)
-        if not best[k]:
-            return None
-    lane = min(best[0], key=lambda la: best[0][la][0])
-    lanes, turn, states = [], [], []
-    for k in range(len(edges)):
-        lanes.append(lane.getID())
-        states.append("")
-        conn = best[k][lane][1]
-        if conn is None:
-            break
-        turn.append(conn.getDirection())
-        via = conn.getViaLaneID()
-        while via:  # a connection can cross several internal lanes
-            lanes.append(via)
-            states.append(conn.getState())
-            outs = net.getLane(via).getOutgoing()
-            via = outs[0].getViaLaneID() if outs else ""
-        lane = conn.getToLane()
-    return lanes, "".join(turn), tuple(states)

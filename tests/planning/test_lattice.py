@@ -127,7 +127,7 @@ def test_the_body_corners_must_stay_on_the_drivable_area():
     import shapely
 
     from mach3_sumo.geometry.frenet import PathSet
-    from mach3_sumo.sim.network import RoadClearance, RoadGrid
+    from mach3_sumo.sim.road import RoadClearance, RoadGrid
 
     road = shapely.box(-20.0, -1.6, 520.0, 1.6)
     shapely.prepare(road)

@@ -182,7 +182,7 @@ def test_road_clearance_is_the_signed_distance_to_the_edge(roundabout):
     shapely's distance to the drivable area's edge (positive inside); the right sign elsewhere."""
     import shapely
 
-    from mach3_sumo.sim.network import road_clearance
+    from mach3_sumo.sim.road import road_clearance
 
     clearance = roundabout.clearance
     grid = clearance.grid
