@@ -116,7 +116,7 @@ def test_a_step_length_that_is_not_a_multiple_of_ours_is_refused(user_scenario, 
 
 def test_a_server_older_than_the_tested_api_is_refused(user_scenario, tmp_path, monkeypatch):
     """The real SUMO's API version against a minimum raised above it."""
-    import mach3_sumo.attach as attach_module
+    import mach3_sumo.runs.attach as attach_module
 
     cfg = user_scenario(tmp_path / "s", 0.1)
     traci.start([sumo_binary("sumo"), "-c", str(cfg)], label="old-api")
