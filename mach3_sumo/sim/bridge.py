@@ -113,6 +113,8 @@ class SumoBridge:
         self.api = libsumo  # a traci connection once started with the traci backend
         self._label = f"mach3-{id(self)}"  # each traci bridge has its own SUMO process and connection
         self._running = False
+        self._unloaded = False
+        """libsumo refused a reload and holds no simulation: a step would crash the process (close or start)."""
         self._step_length = 0.1
         self._speeds: tuple = ((), (), ())
         """Vehicles moved for the coming step, with the speeds and accelerations to tell SUMO after it."""
@@ -176,8 +178,11 @@ class SumoBridge:
                 self.api = traci.getConnection(self._label)
                 self._running = True
         except _SUMO_ERRORS as error:
-            self._running = False
+            # a refused libsumo reload leaves it half-loaded: closing and starting again still work
+            self._unloaded = self._running and self.backend == "libsumo"
+            self._running = self._unloaded
             raise BridgeError(f"SUMO refused to start on {what}: {error}") from None
+        self._unloaded = False
         self.departed, self.arrived = (), ()
         self._speeds = ((), (), ())
         self._subscribed.clear()
@@ -264,6 +269,8 @@ class SumoBridge:
 
     def step(self) -> None:
         """Advance one step; `departed` and `arrived` then list what changed in it."""
+        if self._unloaded:
+            raise BridgeError("SUMO holds no simulation: its last reload was refused (start it again or close it)")
         vid = ""
         try:
             if self.advance is None:
