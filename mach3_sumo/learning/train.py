@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import collections
 import dataclasses
+import math
 import time
 from pathlib import Path
 
@@ -32,6 +33,7 @@ from ..config import Config, ConfigError, with_defaults
 from ..env.arrays import TRAIN_SEED_START, Mach3ArrayEnv
 from ..episodes import run_hll_episode
 from ..io import atomic_write_text
+from ..policy.actor import load as load_checkpoint
 from ..policy.learned import with_fallbacks
 from ..results.kpi import episode_kpis
 from ..results.writer import check_out_dir
@@ -41,7 +43,87 @@ from .curves import plot_training
 from .rollout import GUIDE_HLLS, EpisodeTask, ProcessRollouts, RayRollouts, Step, choose, training_env
 from .td3 import Mach3Learner
 
-COUNTERS = ("steps", "intervals", "transitions", "episodes", "updates", "wall_s", "update_credit")
+RECENT_OUTCOMES = 200
+"""Outcomes of the last AVs that the log's recent SR and CR are taken over."""
+
+
+@dataclasses.dataclass
+class Counters:
+    """What a run has done so far (all counted across resumes)."""
+
+    steps: int = 0
+    """Primitive simulation steps collected."""
+    intervals: int = 0
+    """Planning intervals stored."""
+    transitions: int = 0
+    """Agent transitions stored (acting AVs summed over the intervals)."""
+    episodes: int = 0
+    """Training episodes finished."""
+    updates: int = 0
+    """Critic updates."""
+    wall_s: float = 0.0
+    """Wall time [s]."""
+    update_credit: float = 0.0
+    """Updates owed at `updates_per_interval` below one per interval (the fraction carried over)."""
+
+
+@dataclasses.dataclass
+class TrainingState:
+    """The counters, and the marks and flags that steer a run: all of it goes into the checkpoint, flat (the
+    layout of the checkpoint's `training.counters`, which older checkpoints share)."""
+
+    counters: Counters = dataclasses.field(default_factory=Counters)
+    next_episode: int = 0
+    """Number of the next training episode to send to a worker."""
+    next_eval: int | None = None
+    """Step count of the next periodic evaluation (None: off)."""
+    pretrained: bool = False
+    """The clone and the critics' pre-training are done."""
+    refill_until: int = 0
+    """Learning waits until this many intervals (a resume that refills an empty buffer)."""
+    best_eval_SR: float = -1.0
+    """Best periodic evaluation SR so far [%] (`best.pt`)."""
+    best_steps: int = -1
+    """Step count of that evaluation."""
+    clone_loss: float = math.nan
+    last_actor_loss: float = math.nan
+    recent: list[str] = dataclasses.field(default_factory=list)
+    """Outcomes of the last RECENT_OUTCOMES AVs."""
+
+    def to_checkpoint(self) -> dict:
+        """The flat dict stored as the checkpoint's `training.counters`."""
+        flat = {**dataclasses.asdict(self.counters), **dataclasses.asdict(self)}
+        del flat["counters"]
+        return flat
+
+    @classmethod
+    def from_checkpoint(cls, flat: dict) -> TrainingState:
+        """Read `to_checkpoint`'s dict, or an older checkpoint's (keys it lacks keep their defaults)."""
+        counters = {f.name: flat[f.name] for f in dataclasses.fields(Counters) if f.name in flat}
+        marks = {f.name: flat[f.name] for f in dataclasses.fields(cls) if f.name != "counters" and f.name in flat}
+        state = cls(Counters(**counters), **marks)
+        state.next_episode = flat.get("next_episode", state.counters.episodes)
+        state.recent = list(state.recent)
+        return state
+
+
+@dataclasses.dataclass(frozen=True)
+class Schedule:
+    """When a run logs, evaluates and checkpoints [primitive steps]."""
+
+    eval_every: int = 20_000
+    """Periodic evaluation every this many steps; 0 switches it off."""
+    eval_episodes: int = 2
+    """Episodes per periodic evaluation (seeds 0, 1, ...)."""
+    log_every: int = 2_000
+    """A row of train.csv every this many steps."""
+    checkpoint_every: int = 20_000
+    """Checkpoint and replay buffer (about 1.7 GB with 40 slots) every this many steps."""
+
+    def check(self) -> Schedule:
+        if self.log_every < 1 or self.checkpoint_every < 1 or self.eval_every < 0:
+            raise ConfigError("train: log_every and checkpoint_every must be >= 1 step, eval_every >= 0")
+        return self
 
 
 class _ActorHLL:
@@ -73,233 +155,303 @@ def train(
     ray_address: str | None = None,
 ) -> pd.DataFrame:
     """Train for `steps` primitive simulation steps in all (counting those of a resumed run) and return the
-    log. `eval_every`, `log_every` (a row of train.csv) and `checkpoint_every` (checkpoint and replay buffer,
-    which grows to about 1.7 GB with 40 slots) are in primitive steps; eval_every 0 switches the evaluation
-    off. The replay buffer, the log and then the checkpoint are written, so the checkpoint is the commit
-    point: a resume checks that the buffer belongs to it and drops the log rows past it.
+    log: `Trainer` with the `Schedule` of `eval_every`, `eval_episodes`, `log_every` and `checkpoint_every`.
+    `resume` goes on from the checkpoint in `out_dir` (`refill`: also without its replay buffer);
+    `overwrite` starts again over one."""
+    schedule = Schedule(eval_every, eval_episodes, log_every, checkpoint_every)
+    trainer = Trainer(config, out_dir, seed, schedule, workers, ray_address, progress)
+    return trainer.run(steps, "resume" if resume else "overwrite" if overwrite else "new", refill)
+
+
+class Trainer:
+    """One training run in `out_dir`. The replay buffer, the log and then the checkpoint are written, so the
+    checkpoint is the commit point: a resume checks that the buffer belongs to it and drops the log rows
+    past it.
 
     `workers` 0 collects in this process, taking turns with the learner interval by interval; N >= 1 runs
     N rollout processes (or, with `ray_address`, N Ray actors) that collect whole episodes while the
     learner learns (the two give different runs; processes and Ray actors the same one for the same N)."""
-    if log_every < 1 or checkpoint_every < 1 or eval_every < 0:
-        raise ConfigError("train: log_every and checkpoint_every must be >= 1 step, eval_every >= 0")
-    if workers < 0 or (ray_address and workers < 1):
-        raise ConfigError(f"--workers {workers}: must be >= 0 (>= 1 with --ray)")
-    out = Path(out_dir)
-    check_out_dir(out)
-    ckpt, replay, log_file = out / "checkpoint.pt", out / "replay.npz", out / "train.csv"
-    if ckpt.exists() and not (resume or overwrite):
-        raise ConfigError(
-            f"--out {out}: holds a training run already (give --resume to continue it or --overwrite to start again)"
+
+    def __init__(
+        self,
+        config: Config,
+        out_dir: str | Path,
+        seed: int = 0,
+        schedule: Schedule = Schedule(),
+        workers: int = 0,
+        ray_address: str | None = None,
+        progress: bool = True,
+    ):
+        self.schedule = schedule.check()
+        if workers < 0 or (ray_address and workers < 1):
+            raise ConfigError(f"--workers {workers}: must be >= 0 (>= 1 with --ray)")
+        self.config, self.seed, self.workers, self.ray_address = config, seed, workers, ray_address
+        self.progress = progress
+        self.out = Path(out_dir)
+        self.ckpt, self.replay, self.log_file = (
+            self.out / "checkpoint.pt",
+            self.out / "replay.npz",
+            self.out / "train.csv",
         )
-    if resume and not ckpt.exists():
-        raise ConfigError(f"--resume: {out} holds no checkpoint.pt")
-    torch.set_num_threads(1)  # the other core runs SUMO
-    env = training_env(config)
-    learner = Mach3Learner(config.learner, seed)
-    guide = GUIDE_HLLS[config.learner.guide]() if config.learner.guide != "none" else None
-    buffer = IntervalBuffer(config.learner.buffer_intervals, env.n_slots)
-    rng = np.random.default_rng(seed)
-    count = dict.fromkeys(COUNTERS, 0)
-    rows: list[dict] = []
-    in_flight: collections.deque[EpisodeTask] = collections.deque()
-    if resume:
-        data = checkpoint.load(ckpt)
-        if with_defaults(data["config"]) != dataclasses.asdict(config) or data["training"]["seed"] != seed:
-            env.close()
-            raise ConfigError(f"--resume: {ckpt} was trained with another configuration or seed")
-        learner.load_state_dict(data["learner"])
-        if data["network_sha256"] != checkpoint.file_sha256(env.sim.network.path):
-            env.close()
-            raise ConfigError(f"--resume: {ckpt} was trained on another version of {env.sim.network.path}")
-        count.update(data["training"]["counters"])
-        if data["training"].get("workers", 0) != workers:
-            env.close()
+
+    def run(self, steps: int, mode: str = "new", refill: bool = False) -> pd.DataFrame:
+        """Train until `steps` primitive steps in all; `mode` "new", "overwrite" or "resume"."""
+        self._check_out(mode)
+        torch.set_num_threads(1)  # the other core runs SUMO
+        learner_config = self.config.learner
+        self.env = training_env(self.config)
+        self.writer = self.bar = rollouts = None
+        try:
+            self.learner = Mach3Learner(learner_config, self.seed)
+            self.guide = GUIDE_HLLS[learner_config.guide]() if learner_config.guide != "none" else None
+            self.buffer = IntervalBuffer(learner_config.buffer_intervals, self.env.n_slots)
+            self.rng = np.random.default_rng(self.seed)
+            self.state, self.rows, self.losses = TrainingState(), [], None
+            self.in_flight: collections.deque[EpisodeTask] = collections.deque()
+            if mode == "resume":
+                self._resume(refill)
+            self._start(steps, resuming=mode == "resume")
+            if not self.workers:
+                self._collect_here(steps)
+            else:
+                rollouts = self._rollouts()
+                self._collect_with_workers(steps, rollouts)
+        finally:
+            for part in (rollouts, self.bar, self.writer, self.env):
+                if part is not None:
+                    part.close()
+        return pd.DataFrame(self.rows)
+
+    def _check_out(self, mode: str) -> None:
+        check_out_dir(self.out)
+        if self.ckpt.exists() and mode == "new":
             raise ConfigError(
-                f"--workers {workers}: {ckpt} was trained with --workers {data['training'].get('workers', 0)} "
+                f"--out {self.out}: holds a training run already (give --resume to continue it or --overwrite to "
+                "start again)"
+            )
+        if mode == "resume" and not self.ckpt.exists():
+            raise ConfigError(f"--resume: {self.out} holds no checkpoint.pt")
+
+    def _resume(self, refill: bool) -> None:
+        """Restore the learner, counters, episodes in flight, random states and replay buffer of the checkpoint
+        (ConfigError where it belongs to another run), and the log rows up to it."""
+        data, ckpt = load_checkpoint(self.ckpt), self.ckpt
+        training = data["training"]
+        if with_defaults(data["config"]) != dataclasses.asdict(self.config) or training["seed"] != self.seed:
+            raise ConfigError(f"--resume: {ckpt} was trained with another configuration or seed")
+        self.learner.load_state_dict(data["learner"])
+        if data["network_sha256"] != checkpoint.file_sha256(self.env.sim.network.path):
+            raise ConfigError(f"--resume: {ckpt} was trained on another version of {self.env.sim.network.path}")
+        self.state = TrainingState.from_checkpoint(training["counters"])
+        if training.get("workers", 0) != self.workers:
+            raise ConfigError(
+                f"--workers {self.workers}: {ckpt} was trained with --workers {training.get('workers', 0)} "
                 "(the number of episodes in flight shapes the run)"
             )
-        in_flight.extend(EpisodeTask(**task) for task in data["training"].get("in_flight", []))
-        rng.bit_generator.state = data["training"]["rng"]
-        torch.set_rng_state(data["training"]["torch_rng"])
+        self.in_flight.extend(EpisodeTask(**task) for task in training.get("in_flight", []))
+        self.rng.bit_generator.state = training["rng"]
+        torch.set_rng_state(training["torch_rng"])
+        self._restore_buffer(refill)
+        if self.log_file.exists():
+            rows = pd.read_csv(self.log_file).to_dict("records")
+            self.rows = [r for r in rows if r["steps"] <= self.state.counters.steps]
+
+    def _restore_buffer(self, refill: bool) -> None:
         try:
-            tag = buffer.load(replay)
+            tag = self.buffer.load(self.replay)
         except (OSError, ValueError, KeyError):
             tag = None
-        if tag != count["intervals"] and refill:
+        intervals = self.state.counters.intervals
+        if tag != intervals and refill:
             # an empty buffer refills with the restored actor (exploring) before learning goes on
-            buffer = IntervalBuffer(config.learner.buffer_intervals, env.n_slots)
-            count["refill_until"] = count["intervals"] + config.learner.warmup_intervals
-        elif tag != count["intervals"]:
-            env.close()
+            self.buffer = IntervalBuffer(self.config.learner.buffer_intervals, self.env.n_slots)
+            self.state.refill_until = intervals + self.config.learner.warmup_intervals
+        elif tag != intervals:
             raise ConfigError(
-                f"--resume: {replay} is missing or does not belong to {ckpt} (killed while saving?); "
+                f"--resume: {self.replay} is missing or does not belong to {self.ckpt} (killed while saving?); "
                 "--refill continues with a refilled buffer, --overwrite starts again"
             )
-        if log_file.exists():
-            rows = [r for r in pd.read_csv(log_file).to_dict("records") if r["steps"] <= count["steps"]]
-    description = checkpoint.describe(config, env.sim.network)
-    title = f"{config.learner.method} on {env.sim.network.name}: evaluation on seeds 0-{eval_episodes - 1}"
-    # TensorBoard: a resume drops the events past the checkpoint, as it drops those rows of train.csv
-    writer = SummaryWriter(str(out / "tensorboard"), purge_step=count["steps"] + 1 if resume else None)
-    recent: list[str] = list(count.pop("recent", []))
-    bar = tqdm(
-        total=steps,
-        initial=min(count["steps"], steps),
-        unit="step",
-        disable=not progress,
-        leave=False,
-        desc=f"train {config.learner.method} on {env.sim.network.name}",
-    )
-    started = time.perf_counter() - count["wall_s"]
-    next_log = (count["steps"] // log_every + 1) * log_every
-    next_checkpoint = (count["steps"] // checkpoint_every + 1) * checkpoint_every
-    count.setdefault("next_episode", count["episodes"])
-    next_eval = count.get("next_eval") or ((count["steps"] // eval_every + 1) * eval_every if eval_every else None)
-    losses = None
 
-    def training_state() -> dict:
-        count["wall_s"] = time.perf_counter() - started
-        count["next_eval"] = next_eval
+    def _start(self, steps: int, resuming: bool) -> None:
+        """The run's description, TensorBoard writer, progress bar, clock and next log, checkpoint and
+        evaluation marks."""
+        schedule, counters, method = self.schedule, self.state.counters, self.config.learner.method
+        network = self.env.sim.network
+        self.description = checkpoint.describe(self.config, network)
+        self.title = f"{method} on {network.name}: evaluation on seeds 0-{schedule.eval_episodes - 1}"
+        # TensorBoard: a resume drops the events past the checkpoint, as it drops those rows of train.csv
+        self.writer = SummaryWriter(str(self.out / "tensorboard"), purge_step=counters.steps + 1 if resuming else None)
+        self.bar = tqdm(
+            total=steps,
+            initial=min(counters.steps, steps),
+            unit="step",
+            disable=not self.progress,
+            leave=False,
+            desc=f"train {method} on {network.name}",
+        )
+        self.steps = steps
+        self.started = time.perf_counter() - counters.wall_s
+        self.next_log = _next_multiple(counters.steps, schedule.log_every)
+        self.next_checkpoint = _next_multiple(counters.steps, schedule.checkpoint_every)
+        if not self.state.next_eval:
+            self.state.next_eval = _next_multiple(counters.steps, schedule.eval_every) if schedule.eval_every else None
+
+    def _collect_here(self, steps: int) -> None:
+        """Collection and learning take turns, interval by interval, in this process; whole episodes, so that
+        every checkpoint falls between two."""
+        env, learner_config, counters = self.env, self.config.learner, self.state.counters
+        while counters.steps < steps:
+            decision = env.reset(TRAIN_SEED_START + counters.episodes)
+            while not decision.done:
+                actor = self.learner.act if counters.intervals >= learner_config.warmup_intervals else None
+                u, guide_action = choose(env, decision, self.guide, actor, learner_config.exploration_noise, self.rng)
+                before = env.sim.step_count
+                interval, next_decision = env.step(u)
+                taken = env.sim.step_count - before
+                self._learn(Step(decision.observation, decision.state, interval, guide_action, taken))
+                decision = next_decision
+                self.bar.update(taken)
+            self._end_episode()
+
+    def _rollouts(self) -> ProcessRollouts | RayRollouts:
+        if self.ray_address:
+            return RayRollouts(self.ray_address, self.config, self.workers)
+        return ProcessRollouts(self.config, self.workers)
+
+    def _collect_with_workers(self, steps: int, rollouts: ProcessRollouts | RayRollouts) -> None:
+        """`workers` episodes in flight, each collected with the actor as it was when the episode was sent out;
+        the next one leaves as soon as one comes back, before the learner learns from it. The episodes in
+        flight are part of the checkpoint (as tasks), also those still out when the budget is reached, so a
+        resumed or a longer run goes on exactly as one run would."""
+        for task in self.in_flight:
+            rollouts.submit(task)
+        self._dispatch(rollouts)
+        while self.state.counters.steps < steps:
+            data = rollouts.result(self.in_flight.popleft().episode)
+            self._dispatch(rollouts)
+            for step in data.steps:
+                self._learn(step)
+            self.bar.update(sum(step.steps for step in data.steps))
+            self._end_episode()
+
+    def _dispatch(self, rollouts: ProcessRollouts | RayRollouts) -> None:
+        """Send out episodes until `workers` are in flight (the actor's weights at this moment; none while the
+        warm-up drives)."""
+        while len(self.in_flight) < self.workers:
+            warm = self.state.counters.intervals < self.config.learner.warmup_intervals
+            weights = None if warm else {k: v.detach().clone() for k, v in self.learner.actor.state_dict().items()}
+            task = EpisodeTask(self.state.next_episode, weights, self.config.learner.exploration_noise, self.seed)
+            rollouts.submit(task)
+            self.in_flight.append(task)
+            self.state.next_episode += 1
+
+    def _learn(self, step: Step) -> None:
+        """Store one interval, count it, and learn: the clone and pre-training once the warm-up is full,
+        then `updates_per_interval` updates per interval."""
+        learner_config, state, counters = self.config.learner, self.state, self.state.counters
+        self.buffer.add(step.observation, step.state, step.interval, step.guide_action)
+        counters.steps += step.steps
+        counters.intervals += 1
+        counters.transitions += int(step.interval.acted.sum())
+        state.recent = (state.recent + [r.outcome for r in step.interval.records])[-RECENT_OUTCOMES:]
+        if counters.intervals == learner_config.warmup_intervals and not state.pretrained:
+            self._pretrain()
+        if counters.intervals >= max(learner_config.warmup_intervals, state.refill_until):
+            counters.update_credit += learner_config.updates_per_interval
+            while counters.update_credit >= 1.0:
+                self.losses = self.learner.update(
+                    self.buffer.sample(learner_config.batch_intervals, self.rng), self.rng
+                )
+                if self.losses.actor is not None:
+                    state.last_actor_loss = self.losses.actor
+                counters.updates += 1
+                counters.update_credit -= 1.0
+
+    def _pretrain(self) -> None:
+        """The actor clones the guide, then the critics learn its values, before it drives."""
+        learner_config, learner = self.config.learner, self.learner
+        learner.set_actor_lr(learner_config.clone_lr)
+        for _ in range(learner_config.clone_steps):
+            self.state.clone_loss = learner.clone_step(self.buffer.sample(learner_config.clone_intervals, self.rng))
+        learner.set_actor_lr(learner_config.actor_lr)
+        for _ in range(learner_config.pretrain_updates):
+            self.losses = learner.update(self.buffer.sample(learner_config.batch_intervals, self.rng), self.rng, True)
+            self.state.counters.updates += 1
+        self.state.pretrained = True
+
+    def _end_episode(self) -> None:
+        """Count the episode; log, evaluate and checkpoint when due."""
+        counters, schedule = self.state.counters, self.schedule
+        counters.episodes += 1
+        row = _log_row(self.state, self.started, self.losses)
+        if self.state.next_eval is not None and counters.steps >= self.state.next_eval:
+            self.state.next_eval += schedule.eval_every
+            row.update(_evaluate(self.env, self.learner, schedule.eval_episodes))
+            if row["eval_SR"] > self.state.best_eval_SR:
+                # the best actor so far by the periodic evaluation (a few seeds: a noisy pick), kept
+                # without its replay buffer
+                self.state.best_eval_SR, self.state.best_steps = row["eval_SR"], counters.steps
+                checkpoint.save(self.out / "best.pt", self.description, self.learner.state_dict(), self._training())
+        if counters.steps >= self.next_log or counters.steps >= self.steps or "eval_SR" in row:
+            self.next_log = _next_multiple(counters.steps, schedule.log_every)
+            self._write_row(row)
+        if counters.steps >= self.next_checkpoint or counters.steps >= self.steps:
+            self.next_checkpoint = _next_multiple(counters.steps, schedule.checkpoint_every)
+            self._save()
+
+    def _write_row(self, row: dict) -> None:
+        """A row of train.csv and TensorBoard."""
+        self.rows.append(row)
+        for key, value in row.items():
+            if key != "steps" and np.isfinite(value):
+                self.writer.add_scalar(f"train/{key}", value, row["steps"])
+        self.writer.flush()
+        self.bar.set_postfix(
+            SR=f"{row['recent_SR']:.0f}%", CR=f"{row['recent_CR']:.0f}%", upd_s=f"{row['updates_per_s']:.1f}"
+        )
+        atomic_write_text(self.log_file, pd.DataFrame(self.rows).to_csv(index=False))
+
+    def _training(self) -> dict:
+        """The checkpoint's `training` entry: seed, counters and marks, episodes in flight, random states."""
+        self.state.counters.wall_s = time.perf_counter() - self.started
         return {
-            "seed": seed,
-            "counters": {**count, "recent": list(recent)},
-            "workers": workers,
-            "in_flight": [task._asdict() for task in in_flight],
-            "rng": rng.bit_generator.state,
+            "seed": self.seed,
+            "counters": self.state.to_checkpoint(),
+            "workers": self.workers,
+            "in_flight": [task._asdict() for task in self.in_flight],
+            "rng": self.rng.bit_generator.state,
             "torch_rng": torch.get_rng_state(),
         }
 
-    def save() -> None:
-        buffer.save(replay, tag=count["intervals"])
-        atomic_write_text(log_file, pd.DataFrame(rows).to_csv(index=False))
-        if rows:
-            plot_training(pd.DataFrame(rows), out / "curve.png", title)
-        checkpoint.save(ckpt, description, learner.state_dict(), training_state())
-
-    def learn(step: Step) -> None:
-        """Store one interval, count it, and learn: the clone and pre-training once the warm-up is full,
-        then `updates_per_interval` updates per interval."""
-        nonlocal losses, recent
-        buffer.add(step.observation, step.state, step.interval, step.guide_action)
-        count["steps"] += step.steps
-        count["intervals"] += 1
-        count["transitions"] += int(step.interval.acted.sum())
-        recent = (recent + [r.outcome for r in step.interval.records])[-200:]
-        if count["intervals"] == config.learner.warmup_intervals and not count.get("pretrained"):
-            # the actor clones the guide, then the critics learn its values, before it drives
-            learner.set_actor_lr(config.learner.clone_lr)
-            for _ in range(config.learner.clone_steps):
-                count["clone_loss"] = learner.clone_step(buffer.sample(config.learner.clone_intervals, rng))
-            learner.set_actor_lr(config.learner.actor_lr)
-            for _ in range(config.learner.pretrain_updates):
-                losses = learner.update(buffer.sample(config.learner.batch_intervals, rng), rng, True)
-                count["updates"] += 1
-            count["pretrained"] = True
-        if count["intervals"] >= max(config.learner.warmup_intervals, count.get("refill_until", 0)):
-            count["update_credit"] += config.learner.updates_per_interval
-            while count["update_credit"] >= 1.0:
-                losses = learner.update(buffer.sample(config.learner.batch_intervals, rng), rng)
-                if losses.actor is not None:
-                    count["last_actor_loss"] = losses.actor
-                count["updates"] += 1
-                count["update_credit"] -= 1.0
-
-    def end_episode() -> None:
-        """Count the episode; log, evaluate and checkpoint when due."""
-        nonlocal next_eval, next_log, next_checkpoint
-        count["episodes"] += 1
-        row = _log_row(count, started, recent, losses)
-        if next_eval is not None and count["steps"] >= next_eval:
-            next_eval += eval_every
-            row.update(_evaluate(env, learner, eval_episodes))
-            if row["eval_SR"] > count.get("best_eval_SR", -1.0):
-                # the best actor so far by the periodic evaluation (a few seeds: a noisy pick), kept
-                # without its replay buffer
-                count["best_eval_SR"], count["best_steps"] = row["eval_SR"], count["steps"]
-                checkpoint.save(out / "best.pt", description, learner.state_dict(), training_state())
-        if count["steps"] >= next_log or count["steps"] >= steps or "eval_SR" in row:
-            next_log = (count["steps"] // log_every + 1) * log_every
-            rows.append(row)
-            for key, value in row.items():
-                if key != "steps" and np.isfinite(value):
-                    writer.add_scalar(f"train/{key}", value, row["steps"])
-            writer.flush()
-            bar.set_postfix(
-                SR=f"{row['recent_SR']:.0f}%", CR=f"{row['recent_CR']:.0f}%", upd_s=f"{row['updates_per_s']:.1f}"
-            )
-            atomic_write_text(log_file, pd.DataFrame(rows).to_csv(index=False))
-        if count["steps"] >= next_checkpoint or count["steps"] >= steps:
-            next_checkpoint = (count["steps"] // checkpoint_every + 1) * checkpoint_every
-            save()
-
-    def act(observation: np.ndarray) -> np.ndarray:
-        return learner.act(observation)
-
-    rollouts = None
-    try:
-        if not workers:  # collection and learning take turns, interval by interval, in this process
-            while count["steps"] < steps:  # whole episodes: every checkpoint falls between two
-                decision = env.reset(TRAIN_SEED_START + count["episodes"])
-                while not decision.done:
-                    actor = act if count["intervals"] >= config.learner.warmup_intervals else None
-                    u, guide_action = choose(env, decision, guide, actor, config.learner.exploration_noise, rng)
-                    before = env.sim.step_count
-                    interval, next_decision = env.step(u)
-                    taken = env.sim.step_count - before
-                    learn(Step(decision.observation, decision.state, interval, guide_action, taken))
-                    decision = next_decision
-                    bar.update(taken)
-                end_episode()
-        else:
-            # `workers` episodes in flight, each collected with the actor as it was when the episode was
-            # sent out; the next one leaves as soon as one comes back, before the learner learns from it.
-            # The episodes in flight are part of the checkpoint (as tasks), also those still out when the
-            # budget is reached, so a resumed or a longer run goes on exactly as one run would.
-            rollouts = RayRollouts(ray_address, config, workers) if ray_address else ProcessRollouts(config, workers)
-            for task in in_flight:
-                rollouts.submit(task)
-
-            def dispatch() -> None:
-                while len(in_flight) < workers:
-                    warm = count["intervals"] < config.learner.warmup_intervals
-                    weights = None if warm else {k: v.detach().clone() for k, v in learner.actor.state_dict().items()}
-                    task = EpisodeTask(count["next_episode"], weights, config.learner.exploration_noise, seed)
-                    rollouts.submit(task)
-                    in_flight.append(task)
-                    count["next_episode"] += 1
-
-            dispatch()
-            while count["steps"] < steps:
-                data = rollouts.result(in_flight.popleft().episode)
-                dispatch()
-                for step in data.steps:
-                    learn(step)
-                bar.update(sum(step.steps for step in data.steps))
-                end_episode()
-    finally:
-        if rollouts is not None:
-            rollouts.close()
-        bar.close()
-        writer.close()
-        env.close()
-    return pd.DataFrame(rows)
+    def _save(self) -> None:
+        """Replay buffer, log, curve, then the checkpoint (the commit point)."""
+        self.buffer.save(self.replay, tag=self.state.counters.intervals)
+        atomic_write_text(self.log_file, pd.DataFrame(self.rows).to_csv(index=False))
+        if self.rows:
+            plot_training(pd.DataFrame(self.rows), self.out / "curve.png", self.title)
+        checkpoint.save(self.ckpt, self.description, self.learner.state_dict(), self._training())
 
 
-def _log_row(count: dict, started: float, recent: list[str], losses) -> dict:
+def _next_multiple(steps: int, every: int) -> int:
+    """The first multiple of `every` above `steps`."""
+    return (steps // every + 1) * every
+
+
+def _log_row(state: TrainingState, started: float, losses) -> dict:
     wall = time.perf_counter() - started
-    outcomes = np.array(recent) if recent else np.array(["none"])
+    counters = state.counters
+    outcomes = np.array(state.recent) if state.recent else np.array(["none"])
     return {
-        **{k: count[k] for k in ("steps", "intervals", "transitions", "episodes", "updates")},
+        **{k: getattr(counters, k) for k in ("steps", "intervals", "transitions", "episodes", "updates")},
         "wall_s": round(wall, 3),
-        "steps_per_s": count["steps"] / max(wall, 1e-9),
-        "updates_per_s": count["updates"] / max(wall, 1e-9),
+        "steps_per_s": counters.steps / max(wall, 1e-9),
+        "updates_per_s": counters.updates / max(wall, 1e-9),
         "recent_SR": 100.0 * float(np.mean(outcomes == "success")),
         "recent_CR": 100.0 * float(np.mean(outcomes == "collision")),
         "loss_local": losses.local if losses else np.nan,
         "loss_global": losses.global_ if losses else np.nan,
-        "loss_actor": count.get("last_actor_loss", np.nan),
-        "loss_clone": count.get("clone_loss", np.nan),
+        "loss_actor": state.last_actor_loss,
+        "loss_clone": state.clone_loss,
     }
 
 
