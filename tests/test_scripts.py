@@ -48,7 +48,7 @@ def test_the_scripts_are_the_known_ones_each_guarded_or_listed():
     assert {"examples/ppo_supersuit.py", "evaluation/layouts.py", "evaluation/mixed.py", *UNGUARDED} <= set(SCRIPTS)
     for script in SCRIPTS:
         assert has_main_guard(REPOSITORY / script) != (script in UNGUARDED), (
-            f"{script}: give it a main guard (or list it in UNGUARDED with a run below)"
+            f"{script}: UNGUARDED must list exactly the scripts without a main guard (a new script: give it one)"
         )
 
 
