@@ -202,8 +202,9 @@ def test_attaching_to_a_port_that_is_not_sumo_is_one_line():
     assert message.startswith(f"--port {port}: no SUMO to attach to at 127.0.0.1:{port} (")
 
 
-def run_alone(script: str) -> subprocess.CompletedProcess:
-    """A script in a process of its own (libsumo's one simulation per process stays out of this one)."""
+def run_alone(script: str, cwd: Path) -> subprocess.CompletedProcess:
+    """A script in a process of its own (libsumo's one simulation per process stays out of this one), in `cwd`
+    (libsumo writes the refused configuration there, as `_0.00`)."""
     preamble = f"""
         from mach3_sumo.sim.bridge import BridgeError, SumoBridge
         NET, ROUTES = {str(NET)!r}, {str(ROUTES)!r}
@@ -219,10 +220,10 @@ def run_alone(script: str) -> subprocess.CompletedProcess:
             raise SystemExit("the reload was not refused")
     """
     code = textwrap.dedent(preamble) + textwrap.dedent(script)
-    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=cwd)
 
 
-def test_after_a_refused_reload_the_process_can_start_sumo_again():
+def test_after_a_refused_reload_the_process_can_start_sumo_again(tmp_path):
     """A reload SUMO refuses leaves no simulation; once the bridge is closed another one starts."""
     result = run_alone(
         """
@@ -232,12 +233,13 @@ def test_after_a_refused_reload_the_process_can_start_sumo_again():
         again.step()
         print("started again at", again.time)
         again.close()
-        """
+        """,
+        tmp_path,
     )
     assert result.returncode == 0 and "started again at 0.1" in result.stdout, result.stdout + result.stderr
 
 
-def test_a_command_after_a_refused_reload_is_a_bridge_error():
+def test_a_command_after_a_refused_reload_is_a_bridge_error(tmp_path):
     """The bridge's next command is refused in one line, whatever it is: SUMO is not to be asked (libsumo,
     half-loaded, crashes the process)."""
     result = run_alone(
@@ -247,7 +249,8 @@ def test_a_command_after_a_refused_reload_is_a_bridge_error():
         except BridgeError as error:
             print("step refused in one line:", "\\n" not in str(error) and bool(str(error)))
         bridge.close()
-        """
+        """,
+        tmp_path,
     )
     assert result.returncode == 0, f"exit {result.returncode}: " + result.stdout + result.stderr
     assert "step refused in one line: True" in result.stdout, result.stdout + result.stderr
