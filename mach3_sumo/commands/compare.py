@@ -1,0 +1,159 @@
+"""`mach3-sumo compare`: junction layouts side by side under the same demand: KPIs, delay and LOS per
+approach, queues, SSM conflicts, SUMO drivers' trips -> CSV, Markdown, PNG."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+from pathlib import Path
+
+from .common import (
+    DEFAULT_POLICY,
+    add_again_options,
+    build_config,
+    check_seeds,
+    checkpoint_owner,
+    demand,
+    integer,
+    mode,
+    output_folder,
+    policy_file,
+    positive_int,
+    share,
+    shipped,
+)
+
+
+def register(commands) -> None:
+    """Add `compare` to the sub-parsers `commands`."""
+    parser = commands.add_parser(
+        "compare",
+        help="junction layouts side by side under the same demand: KPIs, delay and LOS per approach, queues, "
+        "SSM conflicts, SUMO drivers' trips -> CSV, Markdown, PNG",
+    )
+    parser.set_defaults(func=cmd_compare)
+    parser.add_argument(
+        "--net", nargs="+", action="extend", required=True, help="the layouts: .net.xml paths or bundled names"
+    )
+    parser.add_argument(
+        "--policy", nargs="+", action="extend", help=f"one or more policies [default: {DEFAULT_POLICY}]"
+    )
+    parser.add_argument("--checkpoint", type=Path, help="weights of the one learned policy given")
+    parser.add_argument(
+        "--demand",
+        type=demand,
+        default=(600.0,),
+        metavar="VEH_PER_HOUR[:SHARES]",
+        help="veh/h on every approach, or in all with per-approach shares (approaches in entry-edge id order), "
+        "AVs and SUMO's drivers together [default: 600]",
+    )
+    parser.add_argument(
+        "--av-share", type=share, default=0.5, dest="av_share", help="share of the demand that are AVs [default: 0.5]"
+    )
+    parser.add_argument(
+        "--horizon", type=positive_int, default=3000, help="arrivals for this many 0.1 s steps, then drain [3000]"
+    )
+    parser.add_argument("--episodes", type=positive_int, default=3, help="episodes (seeds) per layout [default: 3]")
+    parser.add_argument("--seed", type=integer, default=0, help="seed of the first episode [default: 0]")
+    parser.add_argument("--workers", type=positive_int, default=1, help="processes, one SUMO each [default: 1]")
+    parser.add_argument("--config", type=Path, help="TOML file with [sim], [planner], [tracker], [reward] tables")
+    parser.add_argument("--out", type=Path, default=Path("results/compare"), help="folder for everything")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_again_options(parser, "continue an interrupted comparison in --out")
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    """Check every layout and policy, run each, then write the comparison and the conflict maps."""
+    import pandas as pd
+
+    from ..io import atomic_write_text
+    from ..runs.compare import compare_markdown, comparison_plot
+
+    plans = _plans(args)
+    rows, approach_tables, networks = [], [], {}
+    for name, policy_name, config, policy, checkpoint in plans:
+        row, approaches = _run(args, name, policy_name, config, policy, checkpoint, networks)
+        rows.append(row)
+        approach_tables.append(approaches)
+    table = pd.DataFrame(rows)
+    per_approach = pd.concat(approach_tables, ignore_index=True)[
+        ["network", "policy", "approach", "vehicles", "throughput_veh_h", "control_delay_s", "LOS", "queue_p95_m"]
+    ]
+    atomic_write_text(args.out / "compare.csv", table.to_csv(index=False))
+    atomic_write_text(args.out / "approaches.csv", per_approach.to_csv(index=False))
+    rates = "/".join(f"{r:g}" for r in args.demand)
+    text = compare_markdown(
+        table,
+        per_approach,
+        f"Demand {rates} veh/h per approach, {100 * args.av_share:g} % AVs, arrivals for {args.horizon / 10:g} s, "
+        f"{args.episodes} episodes (seeds {args.seed}-{args.seed + args.episodes - 1}).",
+    )
+    atomic_write_text(args.out / "compare.md", text)
+    comparison_plot(table, args.out / "compare.png")
+    print(text)
+    print(f"wrote {args.out}/compare.csv, approaches.csv, compare.md, compare.png, conflicts-*.png")
+    return 0
+
+
+def _plans(args: argparse.Namespace) -> list:
+    """[(layout name, policy name, config, policy, checkpoint)], everything checked before a run starts."""
+    from ..config import ConfigError
+    from ..policy.registry import make_policy
+    from ..results.writer import holds_results
+    from ..sim.network import network_name, resolve_net
+
+    check_seeds(args.seed, args.episodes)
+    names = tuple(dict.fromkeys(args.policy or [DEFAULT_POLICY]))
+    checkpoints = checkpoint_owner(names, args.checkpoint)
+    net_names = [network_name(resolve_net(net)) for net in args.net]
+    if len(set(net_names)) != len(net_names):
+        raise ConfigError("--net: two layouts of the same file name; give each its own name")
+    if mode(args) == "new" and holds_results(args.out):
+        raise ConfigError(f"--out {args.out}: holds results already (give --overwrite or --resume)")
+    plans = []
+    for net, name in zip(args.net, net_names, strict=True):
+        config = build_config(args.config, net=net, horizon=args.horizon, demand=args.demand, av_share=args.av_share)
+        for policy_name in names:
+            folder = args.out / name / policy_name
+            sim = dataclasses.replace(
+                config.sim,
+                sumo_output=str(output_folder(folder / "sumo")),
+                sumo_outputs=("tripinfo", "queue", "ssm"),
+            )
+            checkpoint = checkpoints.get(policy_name) or shipped(policy_name, net)
+            policy = make_policy(policy_name, checkpoint)
+            plans.append((name, policy_name, dataclasses.replace(config, sim=sim).validate(), policy, checkpoint))
+    return plans
+
+
+def _run(args: argparse.Namespace, name: str, policy_name: str, config, policy, checkpoint, networks: dict):
+    """The episodes of one layout and policy, its conflict map drawn; its row of compare.csv and its
+    per-approach table. `networks` caches the layouts read."""
+    from ..runs.compare import conflict_map, layout_report
+    from ..runs.evaluate import evaluate
+    from ..sim.network import Network, resolve_net
+    from ..sim.traffic import AV_TYPE
+
+    folder = args.out / name / policy_name
+    summary = evaluate(
+        config,
+        policy,
+        args.episodes,
+        args.seed,
+        folder,
+        progress=not args.quiet,
+        mode=mode(args),
+        policy_file=policy_file(checkpoint),
+        workers=args.workers,
+    )
+    if name not in networks:
+        networks[name] = Network(resolve_net(config.sim.net))
+    network = networks[name]
+    measures, approaches, events = layout_report(
+        folder, Path(config.sim.sumo_output), network, AV_TYPE, config.sim.vehicle.max_speed, config.sim.step_length
+    )
+    kpis = dict(zip(summary["kpi"], summary["avg"], strict=True))
+    row = {"network": name, "policy": policy_name, **kpis, **measures}
+    conflict_map(events, network, args.out / f"conflicts-{name}-{policy_name}.png", f"{policy_name} on {name}: "
+                 f"where AVs collided and SUMO's SSM device saw conflicts ({args.episodes} episodes)")  # fmt: skip
+    return row, approaches.assign(network=name, policy=policy_name)

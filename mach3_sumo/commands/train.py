@@ -1,0 +1,127 @@
+"""`mach3-sumo train`: learn a cooperative HLL (MACH3, HRL-ITD3, ablations)."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+from pathlib import Path
+
+from .common import add_scenario_options, build_config, integer, positive_int, scenario_overrides
+
+
+def register(commands) -> None:
+    """Add `train` to the sub-parsers `commands`."""
+    from ..config import METHODS
+
+    parser = commands.add_parser("train", help="learn a cooperative HLL (MACH3, HRL-ITD3, ablations)")
+    parser.set_defaults(func=cmd_train)
+    add_scenario_options(parser)
+    parser.add_argument("--method", choices=METHODS, help="learning method [default: mach3, or [learner] method]")
+    parser.add_argument(
+        "--steps",
+        type=positive_int,
+        default=200_000,
+        help="primitive simulation steps to train for in all, counting a resumed run's "
+        "(whole episodes: it stops at the first episode end past it) [default: 200000]",
+    )
+    parser.add_argument("--seed", type=integer, default=0, help="seed of the networks and exploration [default: 0]")
+    parser.add_argument(
+        "--out", type=Path, help="folder for checkpoint.pt, replay.npz, train.csv [default: training/runs/METHOD-NET]"
+    )
+    parser.add_argument(
+        "--eval-every",
+        type=integer,
+        default=20_000,
+        dest="eval_every",
+        help="steps between evaluations on seeds 0.. (0: none) [default: 20000]",
+    )
+    parser.add_argument(
+        "--eval-episodes",
+        type=positive_int,
+        default=2,
+        dest="eval_episodes",
+        help="episodes per evaluation [default: 2]",
+    )
+    _add_worker_options(parser)
+
+
+def _add_worker_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--workers",
+        type=integer,
+        default=0,
+        help="rollout processes collecting whole episodes (one SUMO each) while the learner learns; 0: "
+        "collection and learning take turns in this process [default: 0]",
+    )
+    parser.add_argument(
+        "--ray",
+        metavar="auto|ADDRESS",
+        help="run the rollout workers as --workers Ray actors (at least 1), one SUMO each "
+        "(pip install 'mach3-sumo[ray]')",
+    )
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+    again = parser.add_mutually_exclusive_group()
+    again.add_argument("--overwrite", action="store_true", help="start again in an --out that holds a run")
+    again.add_argument("--resume", action="store_true", help="continue the run in --out from its checkpoint")
+    parser.add_argument(
+        "--refill",
+        action="store_true",
+        help="with --resume: a checkpoint without its replay.npz "
+        "goes on with an empty buffer, refilled by the restored actor before learning resumes",
+    )
+
+
+def cmd_train(args: argparse.Namespace) -> int:
+    """Train for --steps, checkpointing into --out; print where the run ended."""
+    from ..learning.train import train
+
+    config = _config(args)
+    workers = _workers(args)
+    net = config.sim.net[: -len(".net.xml")] if config.sim.net.endswith(".net.xml") else config.sim.net
+    out = args.out or Path("training") / "runs" / f"{config.learner.method}-{Path(net).name}"
+    log = train(
+        config,
+        out,
+        args.steps,
+        seed=args.seed,
+        resume=args.resume,
+        refill=args.refill,
+        overwrite=args.overwrite,
+        eval_every=args.eval_every,
+        eval_episodes=args.eval_episodes,
+        progress=not args.quiet,
+        workers=workers,
+        ray_address=args.ray,
+    )
+    last = log.iloc[-1]
+    print(
+        f"{config.learner.method} on {net}: {int(last['steps'])} steps, {int(last['intervals'])} planning "
+        f"intervals, {int(last['transitions'])} agent transitions, {int(last['updates'])} updates in "
+        f"{last['wall_s']:.0f} s; recent SR {last['recent_SR']:.1f} %, CR {last['recent_CR']:.1f} %"
+    )
+    print(f"wrote {out / 'checkpoint.pt'}, {out / 'train.csv'}, {out / 'replay.npz'}")
+    return 0
+
+
+def _config(args: argparse.Namespace):
+    """The run's Config, --method in its [learner] table."""
+    config = build_config(args.config, **scenario_overrides(args))
+    if args.method is not None:
+        config = dataclasses.replace(config, learner=dataclasses.replace(config.learner, method=args.method))
+    return config
+
+
+def _workers(args: argparse.Namespace) -> int:
+    """Rollout workers (at least one with --ray), the options checked; ConfigError otherwise."""
+    from ..config import ConfigError
+
+    if args.refill and not args.resume:
+        raise ConfigError("--refill: only with --resume")
+    if args.eval_every < 0:
+        raise ConfigError(f"--eval-every: must be >= 0 steps, not {args.eval_every}")
+    if args.workers < 0:
+        raise ConfigError(f"--workers: must be >= 0, not {args.workers}")
+    workers = max(1, args.workers) if args.ray else args.workers
+    if args.gui and workers:
+        raise ConfigError("--gui: not with --workers or --ray (the episodes run in other processes)")
+    return workers
