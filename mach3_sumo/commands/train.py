@@ -6,7 +6,7 @@ import argparse
 import dataclasses
 from pathlib import Path
 
-from .common import add_scenario_options, build_config, integer, positive_int, scenario_overrides
+from .common import add_scenario_options, build_config, integer, mode, positive_int, scenario_overrides
 
 
 def register(commands) -> None:
@@ -73,26 +73,15 @@ def _add_worker_options(parser: argparse.ArgumentParser) -> None:
 
 def cmd_train(args: argparse.Namespace) -> int:
     """Train for --steps, checkpointing into --out; print where the run ended."""
-    from ..learning.train import train
+    from ..learning.train import Schedule, Trainer
 
     config = _config(args)
     workers = _workers(args)
     net = config.sim.net[: -len(".net.xml")] if config.sim.net.endswith(".net.xml") else config.sim.net
     out = args.out or Path("training") / "runs" / f"{config.learner.method}-{Path(net).name}"
-    log = train(
-        config,
-        out,
-        args.steps,
-        seed=args.seed,
-        resume=args.resume,
-        refill=args.refill,
-        overwrite=args.overwrite,
-        eval_every=args.eval_every,
-        eval_episodes=args.eval_episodes,
-        progress=not args.quiet,
-        workers=workers,
-        ray_address=args.ray,
-    )
+    schedule = Schedule(eval_every=args.eval_every, eval_episodes=args.eval_episodes)
+    trainer = Trainer(config, out, args.seed, schedule, workers, args.ray, progress=not args.quiet)
+    log = trainer.run(args.steps, mode(args), refill=args.refill)
     last = log.iloc[-1]
     print(
         f"{config.learner.method} on {net}: {int(last['steps'])} steps, {int(last['intervals'])} planning "
