@@ -120,7 +120,7 @@ def test_run_json_says_where_a_result_comes_from(tmp_path):
     assert manifest["network_sha256"] == hashlib.sha256(network.read_bytes()).hexdigest()
     assert manifest["checkpoint_sha256"] is None and manifest["seeds"] == [5, 5]
     assert re.fullmatch(r"\d+\.\d+\.\d+", manifest["sumo_version"])
-    if (Path(__file__).resolve().parents[1] / ".git").exists():
+    if (Path(__file__).resolve().parents[2] / ".git").exists():
         assert re.fullmatch(r"[0-9a-f]{40}(-dirty)?", manifest["git_commit"])
     assert manifest["config"]["sim"]["net"] == "intersection"
 

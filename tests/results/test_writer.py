@@ -61,7 +61,7 @@ def test_resume_gives_the_tables_of_an_uninterrupted_run(tmp_path):
 
 def test_a_run_resumes_from_another_copy_of_its_files_but_not_from_another_network(tmp_path):
     """The network's and checkpoint's contents make a run, not their paths (a checkout moved or cloned)."""
-    bundled = (Path(__file__).parents[1] / "networks" / "intersection.net.xml").read_text()
+    bundled = (Path(__file__).parents[2] / "networks" / "intersection.net.xml").read_text()
     here, there = tmp_path / "here" / "junction.net.xml", tmp_path / "there" / "junction.net.xml"
     for path in (here, there):
         path.parent.mkdir()
