@@ -53,6 +53,23 @@ class Controls(NamedTuple):
     """Re-linearisation passes used."""
 
 
+class Params(NamedTuple):
+    """The model's step and the vehicle's limits, as the kernels read them."""
+
+    step: float
+    """[s]"""
+    wheelbase: float
+    """L [m]."""
+    max_steer: float
+    """[rad]"""
+    max_accel: float
+    """[m/s^2]"""
+    max_decel: float
+    """[m/s^2], positive."""
+    max_speed: float
+    """[m/s]"""
+
+
 class LqrTracker:
     """Batched output-tracking LQR; see the module docstring for the cost."""
 
@@ -67,8 +84,18 @@ class LqrTracker:
         self.step_length = step_length
         self.Q = np.diag([config.position_weight] * 2 + [config.heading_weight] + [config.other_weight] * 6)
         self.R = np.diag([config.steer_weight, config.input_weight])
-        self._params = np.array(
-            [step_length, vehicle.wheelbase, vehicle.max_steer, vehicle.max_accel, vehicle.max_decel, vehicle.max_speed]
+        self._params = Params(
+            *(
+                float(value)
+                for value in (
+                    step_length,
+                    vehicle.wheelbase,
+                    vehicle.max_steer,
+                    vehicle.max_accel,
+                    vehicle.max_decel,
+                    vehicle.max_speed,
+                )
+            )
         )
 
     def track(self, state: np.ndarray, reference: np.ndarray) -> Controls:
@@ -117,7 +144,7 @@ def reference_outputs(reference: np.ndarray, wheelbase: float) -> tuple[np.ndarr
     return np.ascontiguousarray(outputs), np.ascontiguousarray(inputs)
 
 
-def linearise(z: np.ndarray, u: np.ndarray, params: np.ndarray) -> tuple[np.ndarray, ...]:
+def linearise(z: np.ndarray, u: np.ndarray, params: Params) -> tuple[np.ndarray, ...]:
     """A, B, C, D of the model and outputs at (z, u) (for tests: one state, one input)."""
     return _linearise(np.asarray(z, dtype=np.float64), np.asarray(u, dtype=np.float64), params)
 
@@ -141,12 +168,14 @@ def riccati_gains(A, B, C, D, Q, R, horizon: int) -> np.ndarray:
 @numba.njit(cache=True, error_model="numpy")
 def _step_into(z, u, params, out):
     """The kinematic bicycle of vehicle.py for one state (inputs within limits), into `out`."""
-    out[0], out[1], out[2], out[3] = advance(z[0], z[1], z[2], z[3], u[0], u[1], params[0], params[1], params[5])
+    out[0], out[1], out[2], out[3] = advance(
+        z[0], z[1], z[2], z[3], u[0], u[1], params.step, params.wheelbase, params.max_speed
+    )
 
 
 @numba.njit(cache=True, error_model="numpy")
 def _outputs_into(z, u, params, out):
-    L = params[1]
+    L = params.wheelbase
     theta, v = z[2], z[3]
     tan = np.tan(u[0])
     omega = v * tan / L
@@ -163,7 +192,7 @@ def _linearise_into(z, u, params, A, B, C, D):
     """Analytic Jacobians of _step and _outputs into A (4x4), B (4x2), C (9x4), D (9x2); entries that are
     structurally zero must be zero on entry (speed saturation is ignored: the tracker then asks for
     accelerations that get clipped, rather than thinking it has no authority)."""
-    dt, L = params[0], params[1]
+    dt, L = params.step, params.wheelbase
     theta, v = z[2], z[3]
     delta, a = u[0], u[1]
     tan = np.tan(delta)
@@ -202,7 +231,7 @@ def _linearise_into(z, u, params, A, B, C, D):
 @numba.njit(cache=True, error_model="numpy")
 def _output_jacobian_into(z, u, params, C, D):
     """C = dg/dz and D = dg/du alone (the terminal stage has no dynamics)."""
-    L = params[1]
+    L = params.wheelbase
     theta, v = z[2], z[3]
     a = u[1]
     tan = np.tan(u[0])
@@ -244,114 +273,112 @@ def _backward(A, B, C, D, e, du, q, r):
 
 @numba.njit(cache=True, error_model="numpy")
 def _backward_into(A, B, C, D, e, du, q, r, K, k):
-    """_backward writing K and k in place, with fixed-size scratch (no allocation per stage)."""
+    """_backward writing K and k in place, with fixed-size scratch (no allocation per stage). Vectors are
+    (size, 1) columns so that one product helper serves every term."""
     N = A.shape[0]
     Vzz = np.zeros((4, 4))
-    Vz = np.zeros(4)
-    for i in range(4):
-        for j in range(4):
-            acc = 0.0
-            for m in range(9):
-                acc += C[N, m, i] * q[m] * C[N, m, j]
-            Vzz[i, j] = acc
-        acc = 0.0
-        for m in range(9):
-            acc += C[N, m, i] * q[m] * e[N, m]
-        Vz[i] = acc
+    Vz = np.zeros((4, 1))
+    _add_products(Vzz, C[N], C[N], q)  # terminal cost: Vzz = C' Q C, Vz = C' Q e
+    _add_products(Vz, C[N], e[N : N + 1].T, q)
     VA = np.empty((4, 4))
     VB = np.empty((4, 2))
-    Qz = np.empty(4)
-    Qu = np.empty(2)
+    Qz = np.empty((4, 1))
+    Qu = np.empty((2, 1))
     Qzz = np.empty((4, 4))
     Quu = np.empty((2, 2))
     Quz = np.empty((2, 4))
-    Vzz_new = np.empty((4, 4))
     for n in range(N - 1, -1, -1):
-        An, Bn, Cn, Dn = A[n], B[n], C[n], D[n]
-        for i in range(4):  # VA = Vzz A, VB = Vzz B
-            for j in range(4):
-                acc = 0.0
-                for m in range(4):
-                    acc += Vzz[i, m] * An[m, j]
-                VA[i, j] = acc
+        An, Bn, Cn, Dn, en = A[n], B[n], C[n], D[n], e[n : n + 1].T
+        VA[:] = 0.0  # VA = Vzz A, VB = Vzz B
+        _add_products(VA, Vzz.T, An)
+        VB[:] = 0.0
+        _add_products(VB, Vzz.T, Bn)
+        Qz[:] = 0.0  # Qz = C' Q e + A' Vz, Qzz = C' Q C + A' Vzz A
+        _add_products(Qz, Cn, en, q)
+        _add_products(Qz, An, Vz)
+        Qzz[:] = 0.0
+        _add_products(Qzz, Cn, Cn, q)
+        _add_products(Qzz, An, VA)
+        for i in range(2):  # Qu = R du + D' Q e + B' Vz, Quu = R + D' Q D + B' Vzz B, Quz = D' Q C + B' Vzz A
+            Qu[i, 0] = r[i] * du[n, i]
             for j in range(2):
-                acc = 0.0
-                for m in range(4):
-                    acc += Vzz[i, m] * Bn[m, j]
-                VB[i, j] = acc
-        for i in range(4):
-            acc = 0.0
-            for m in range(9):
-                acc += Cn[m, i] * q[m] * e[n, m]
-            for m in range(4):
-                acc += An[m, i] * Vz[m]
-            Qz[i] = acc
-            for j in range(4):
-                acc = 0.0
-                for m in range(9):
-                    acc += Cn[m, i] * q[m] * Cn[m, j]
-                for m in range(4):
-                    acc += An[m, i] * VA[m, j]
-                Qzz[i, j] = acc
-        for i in range(2):
-            acc = r[i] * du[n, i]
-            for m in range(9):
-                acc += Dn[m, i] * q[m] * e[n, m]
-            for m in range(4):
-                acc += Bn[m, i] * Vz[m]
-            Qu[i] = acc
-            for j in range(2):
-                acc = r[i] if i == j else 0.0
-                for m in range(9):
-                    acc += Dn[m, i] * q[m] * Dn[m, j]
-                for m in range(4):
-                    acc += Bn[m, i] * VB[m, j]
-                Quu[i, j] = acc
-            for j in range(4):
-                acc = 0.0
-                for m in range(9):
-                    acc += Dn[m, i] * q[m] * Cn[m, j]
-                for m in range(4):
-                    acc += Bn[m, i] * VA[m, j]
-                Quz[i, j] = acc
-        det = Quu[0, 0] * Quu[1, 1] - Quu[0, 1] * Quu[1, 0]
-        i00, i11, i01, i10 = Quu[1, 1] / det, Quu[0, 0] / det, -Quu[0, 1] / det, -Quu[1, 0] / det
+                Quu[i, j] = r[i] if i == j else 0.0
+        _add_products(Qu, Dn, en, q)
+        _add_products(Qu, Bn, Vz)
+        _add_products(Quu, Dn, Dn, q)
+        _add_products(Quu, Bn, VB)
+        Quz[:] = 0.0
+        _add_products(Quz, Dn, Cn, q)
+        _add_products(Quz, Bn, VA)
+        _gains_into(Quu, Quz, Qu, K[n], k[n])
+        _value_into(Qz, Qzz, Qu, Quu, Quz, K[n], k[n], Vz, Vzz)
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _add_products(out, X, Y, q=None):
+    """out += X' diag(q) Y, summed over the N_OUTPUT outputs (X, Y: C, D or e); with q None, out += X' Y over
+    the N_STATE states (X: A, B or Vzz'). Each entry adds its terms one by one onto its value, m in order.
+    Inlined, with the sums' lengths fixed, so that the compiler unrolls them as it did the loops written out."""
+    for i in range(out.shape[0]):
+        for j in range(out.shape[1]):
+            acc = out[i, j]
+            if q is None:
+                for m in range(N_STATE):
+                    acc += X[m, i] * Y[m, j]
+            else:
+                for m in range(N_OUTPUT):
+                    acc += X[m, i] * q[m] * Y[m, j]
+            out[i, j] = acc
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _gains_into(Quu, Quz, Qu, Kn, kn):
+    """Kn = -Quu^-1 Quz (2, 4) and kn = -Quu^-1 Qu (2,), Quu inverted in closed form."""
+    det = Quu[0, 0] * Quu[1, 1] - Quu[0, 1] * Quu[1, 0]
+    i00, i11, i01, i10 = Quu[1, 1] / det, Quu[0, 0] / det, -Quu[0, 1] / det, -Quu[1, 0] / det
+    for j in range(4):
+        Kn[0, j] = -(i00 * Quz[0, j] + i01 * Quz[1, j])
+        Kn[1, j] = -(i10 * Quz[0, j] + i11 * Quz[1, j])
+    kn[0] = -(i00 * Qu[0, 0] + i01 * Qu[1, 0])
+    kn[1] = -(i10 * Qu[0, 0] + i11 * Qu[1, 0])
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _value_into(Qz, Qzz, Qu, Quu, Quz, Kn, kn, Vz, Vzz):
+    """The value of the stage before, into Vz (a (4, 1) column) and Vzz: Vz = Qz + K' Quu k + K' Qu + Quz' k,
+    Vzz = Qzz + K' Quu K + K' Quz + Quz' K, symmetrised (the old Vz and Vzz are not read: Qz and Qzz hold
+    them)."""
+    quu_k0 = Quu[0, 0] * kn[0] + Quu[0, 1] * kn[1]
+    quu_k1 = Quu[1, 0] * kn[0] + Quu[1, 1] * kn[1]
+    for i in range(4):
+        Vz[i, 0] = (
+            Qz[i, 0]
+            + Kn[0, i] * (quu_k0 + Qu[0, 0])
+            + Kn[1, i] * (quu_k1 + Qu[1, 0])
+            + Quz[0, i] * kn[0]
+            + Quz[1, i] * kn[1]
+        )
+        quu_K0 = Quu[0, 0] * Kn[0, i] + Quu[0, 1] * Kn[1, i]
+        quu_K1 = Quu[1, 0] * Kn[0, i] + Quu[1, 1] * Kn[1, i]
         for j in range(4):
-            K[n, 0, j] = -(i00 * Quz[0, j] + i01 * Quz[1, j])
-            K[n, 1, j] = -(i10 * Quz[0, j] + i11 * Quz[1, j])
-        k[n, 0] = -(i00 * Qu[0] + i01 * Qu[1])
-        k[n, 1] = -(i10 * Qu[0] + i11 * Qu[1])
-        # V = Q_z + K' Quu k + K' Qu + Quz' k ;  Vzz = Qzz + K' Quu K + K' Quz + Quz' K
-        Kn, kn = K[n], k[n]
-        quu_k0 = Quu[0, 0] * kn[0] + Quu[0, 1] * kn[1]
-        quu_k1 = Quu[1, 0] * kn[0] + Quu[1, 1] * kn[1]
-        for i in range(4):
-            Vz[i] = (
-                Qz[i]
-                + Kn[0, i] * (quu_k0 + Qu[0])
-                + Kn[1, i] * (quu_k1 + Qu[1])
-                + Quz[0, i] * kn[0]
-                + Quz[1, i] * kn[1]
+            Vzz[j, i] = (
+                Qzz[j, i]
+                + Kn[0, j] * (quu_K0 + Quz[0, i])
+                + Kn[1, j] * (quu_K1 + Quz[1, i])
+                + Quz[0, j] * Kn[0, i]
+                + Quz[1, j] * Kn[1, i]
             )
-            quu_K0 = Quu[0, 0] * Kn[0, i] + Quu[0, 1] * Kn[1, i]
-            quu_K1 = Quu[1, 0] * Kn[0, i] + Quu[1, 1] * Kn[1, i]
-            for j in range(4):
-                Vzz_new[j, i] = (
-                    Qzz[j, i]
-                    + Kn[0, j] * (quu_K0 + Quz[0, i])
-                    + Kn[1, j] * (quu_K1 + Quz[1, i])
-                    + Quz[0, j] * Kn[0, i]
-                    + Quz[1, j] * Kn[1, i]
-                )
-        for i in range(4):
-            for j in range(4):
-                Vzz[i, j] = 0.5 * (Vzz_new[i, j] + Vzz_new[j, i])
+    for i in range(4):
+        for j in range(i, 4):  # (a + b) / 2 is the same both ways round, so one sum serves both entries
+            mean = 0.5 * (Vzz[i, j] + Vzz[j, i])
+            Vzz[i, j] = mean
+            Vzz[j, i] = mean
 
 
 @numba.njit(cache=True, error_model="numpy")
 def _clip_input(u, params):
-    u[0] = min(max(u[0], -params[2]), params[2])
-    u[1] = min(max(u[1], -params[4]), params[3])
+    u[0] = min(max(u[0], -params.max_steer), params.max_steer)
+    u[1] = min(max(u[1], -params.max_decel), params.max_accel)
 
 
 @numba.njit(cache=True, error_model="numpy")
