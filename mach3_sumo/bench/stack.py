@@ -49,7 +49,7 @@ class _LayerTimer:
         return np.array([1e6 * t / n for n, t in self.calls if n])
 
 
-def _straight_reference(tracker) -> tuple[np.ndarray, np.ndarray]:
+def straight_reference(tracker) -> tuple[np.ndarray, np.ndarray]:
     """A state 0.2 m beside and slightly askew of a straight plan at 8 m/s, and that plan's N^P + 1 samples."""
     from ..planning.lattice import HEADING, SPEED, TRAJECTORY_FIELDS, X, Y
 
@@ -60,7 +60,7 @@ def _straight_reference(tracker) -> tuple[np.ndarray, np.ndarray]:
     return np.array([0.0, 0.0, 0.05, 7.5]), reference
 
 
-def _numpy_track(tracker, state: np.ndarray, reference: np.ndarray) -> np.ndarray:
+def numpy_track(tracker, state: np.ndarray, reference: np.ndarray) -> np.ndarray:
     """The tracker's finite-horizon problem (LqrTracker.track: same cost, horizon and iLQR passes) for one
     AV, written the textbook way: numpy matrices, np.linalg.solve at every stage. Returns (steer, accel)."""
     from ..control.lqr import linearise, reference_outputs
@@ -135,13 +135,13 @@ def _time_lll_baselines(repeats: int = 200) -> dict:
     from ..control.lqr import LqrTracker, linearise
 
     tracker = LqrTracker()
-    state, reference = _straight_reference(tracker)
+    state, reference = straight_reference(tracker)
     ours = tracker.track(state[None], reference[None])
-    difference = float(np.abs(_numpy_track(tracker, state, reference) - [ours.steer[0], ours.accel[0]]).max())
+    difference = float(np.abs(numpy_track(tracker, state, reference) - [ours.steer[0], ours.accel[0]]).max())
     numpy_times = []
     for _ in range(repeats):
         t0 = time.perf_counter()
-        _numpy_track(tracker, state, reference)
+        numpy_track(tracker, state, reference)
         numpy_times.append(time.perf_counter() - t0)
     A, B, C, D = linearise(np.array([0.0, 0.0, 0.3, 8.0]), np.array([0.05, 0.5]), tracker._params)
     Q, R = tracker.Q, tracker.R

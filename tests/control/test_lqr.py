@@ -101,14 +101,14 @@ def test_tracking_error_during_a_lane_change_stays_under_30_cm():
 def test_tracker_equals_a_textbook_numpy_solve_of_the_same_problem():
     """The benchmark's baseline (one AV, numpy matrices, np.linalg.solve per stage) and the batched
     compiled tracker solve the same finite-horizon problem: same controls."""
-    from mach3_sumo.bench import _numpy_track, _straight_reference
+    from mach3_sumo.bench.stack import numpy_track, straight_reference
 
     tracker = LqrTracker()
-    state, reference = _straight_reference(tracker)
+    state, reference = straight_reference(tracker)
     for offset in (0.0, 0.2, -0.5):
         start = state + np.array([0.0, offset, 0.0, 0.0])
         ours = tracker.track(start[None], reference[None])
-        np.testing.assert_allclose(_numpy_track(tracker, start, reference), [ours.steer[0], ours.accel[0]], atol=1e-10)
+        np.testing.assert_allclose(numpy_track(tracker, start, reference), [ours.steer[0], ours.accel[0]], atol=1e-10)
 
 
 @pytest.mark.parametrize("lateral_t_min,bound", [(1.0, 0.5), (0.4, None)])
