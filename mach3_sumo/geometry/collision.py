@@ -104,7 +104,7 @@ def overlapping_pairs(
     candidates).
     """
     centre = np.asarray(centre, dtype=np.float64)
-    return _sweep(
+    return sweep(
         np.ascontiguousarray(centre[:, 0]),
         np.ascontiguousarray(centre[:, 1]),
         np.ascontiguousarray(heading, dtype=np.float64),
@@ -136,7 +136,9 @@ def _overlap_many(ax, ay, ha, la, wa, bx, by, hb, lb, wb):
 
 
 @numba.njit(cache=True)
-def _sweep(x, y, heading, half_length, half_width):
+def sweep(x, y, heading, half_length, half_width):
+    """(K, 2) index pairs of overlapping boxes among the boxes with centres (x, y) [m], headings [rad] and
+    half sizes [m] (contiguous float64 arrays; `overlapping_pairs`' sort and sweep), for compiled callers."""
     n = len(x)
     pairs = np.empty((0, 2), dtype=np.int64)
     if n < 2:

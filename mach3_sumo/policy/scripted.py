@@ -14,7 +14,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..sim.cosim import CoSimulation, WorldView
+from ..sim.cosim import CoSimulation
+from ..sim.view import WorldView
 
 
 class SumoPolicy:

@@ -1,6 +1,8 @@
-"""The simulation: SUMO through the one bridge (`bridge`), networks and their routes, traffic, the
-co-simulation of our AVs among SUMO's vehicles (`cosim`), the take-over of a user's scenario (`takeover`),
-the vehicle model, and `simulation()`, the one factory the layers above call."""
+"""The simulation: SUMO through the one bridge (`bridge`), networks and their routes (`network`, read by
+`netfile`, with the road grid of `road`), traffic, the co-simulation of our AVs among SUMO's vehicles
+(`cosim`: its slot table `slots`, entry queue `entry`, traffic lights `signals`, priority rule `priority`,
+checks `checks` and compiled passes `kernels`, an HLL's read-only `view`), the take-over of a user's
+scenario (`takeover`), the vehicle model, and `simulation()`, the one factory the layers above call."""
 
 from __future__ import annotations
 

@@ -29,6 +29,7 @@ from ..config import ConfigError, SimConfig
 from .bridge import SumoBridge
 from .cosim import CoSimulation
 from .network import Network, resolve_net
+from .outputs import output_options
 from .scenario import Scenario, substeps
 
 PASSENGER = "passenger"
@@ -121,7 +122,7 @@ class TakeOver(CoSimulation):
         the choice of AVs with it."""
         self._rng = np.random.default_rng(seed)
         if not self.attached:
-            self.bridge.start_scenario(self.scenario.path, seed, self._outputs(seed))
+            self.bridge.start_scenario(self.scenario.path, seed, output_options(self.config, seed))
         self.substeps = substeps(self.bridge.step_length, self.config.step_length)
         self._end = self.bridge.end_time()
         self.sumo_step_length = self.substeps * self.config.step_length
@@ -144,9 +145,7 @@ class TakeOver(CoSimulation):
     def step(self, steer: np.ndarray | None = None, accel: np.ndarray | None = None):
         """One of our steps (a SUMO step every `substeps`-th); returns the records of the AVs that ended."""
         moved = self.active.copy()
-        if self._unparked:
-            self._park(np.array(self._unparked))
-            self._unparked = []
+        self.park_ended()
         sumo_steps = self._phase == self.substeps - 1
         self._tell_sumo = sumo_steps
         if not self.sumo_driven and moved.any():
@@ -156,10 +155,7 @@ class TakeOver(CoSimulation):
             self._phase = 0
             self.bridge.step()
             self._sync_with_sumo(moved)
-            if self.signalised:
-                self._read_signals()
-            if self.keep_priority:
-                self._read_priority()
+            self._read_rules()
             # SUMO's simulation is over: no vehicle left or to come, or its end time reached (it would
             # close the connection on the next step)
             self._sumo_done = self.bridge.remaining_vehicles() == 0 or (
@@ -171,9 +167,7 @@ class TakeOver(CoSimulation):
         self._check()
         if self.done and self.active.any():
             self._end_all("timeout")
-        finished, self._finished = self._finished, []
-        self.finished_slots, self._finished_slots = self._finished_slots, {}
-        return finished
+        return self._hand_over_finished()
 
     # -- internals ----------------------------------------------------------------------------------------
     def _carry_background(self) -> None:
@@ -219,14 +213,13 @@ class TakeOver(CoSimulation):
         del self._chosen[vid]
         self._departed_at.pop(vid, None)  # ours now: not one of SUMO's drivers' trips
         route = self.network.route_of_edges.get(self.bridge.route_of(vid))
-        free = np.flatnonzero(self.vehicle_id == "")
+        free = self.free_slots()
         if route is None or not len(free):
             self.left_to_sumo["unknown_route" if route is None else "no_slot"] += 1
             return
         k = int(free[0])
-        self.vehicle_id[k] = vid
-        self._slot_of[vid] = k
-        self._pending_route[vid] = route
+        self.claim(k, vid)
+        self.entry.pending_route[vid] = route
         if not self.sumo_driven:
             self.bridge.take_over(vid)
         if not just_departed:  # SUMO drove it since its departure: no longer background
@@ -238,14 +231,10 @@ class TakeOver(CoSimulation):
     ) -> None:
         """Close slot k; at its route's end an AV we drive is let go to arrive as SUMO's vehicles do, any
         other outcome takes it out of SUMO. No replacement: the scenario's demand is the user's."""
-        self._finished.append(self._record(k, outcome, hit, rear_ended))
-        self._finished_slots[str(self.vehicle_id[k])] = k
-        self._unparked.append(k)
-        self.active[k] = False
+        self._close_record(k, self._record(k, outcome, hit, rear_ended))
         vid = self.vehicle_id[k]
         if in_sumo and outcome == "success" and not self.sumo_driven:
             self.bridge.release(vid, float(self.speed[k]))
         elif in_sumo and not (outcome == "success" and self.sumo_driven):
             self.bridge.remove_vehicle(vid)
-        del self._slot_of[vid]
-        self.vehicle_id[k] = ""
+        self.release(k)
