@@ -5,7 +5,7 @@ Two kinds of policy (`policy.registry` names them):
 * a primitive policy, `act(sim) -> (steer [rad], accel [m/s^2])` per slot every primitive step (`sumo`,
   `track`);
 * an HLL, `macro_actions(observation, previous, world)` at every decision step: `observation` (M, 93) and
-  `previous` (M, 2) macro-actions of the M deciding AVs, `world` a read-only `cosim.WorldView` (its
+  `previous` (M, 2) macro-actions of the M deciding AVs, `world` a read-only `sim.view.WorldView` (its
   `slots` are those M AVs' slots). It returns (M, 2) macro-actions in [0, 1]^2, or (M, K, 2) alternatives
   in order of preference; the planner and tracker below it are the same for every HLL.
 """

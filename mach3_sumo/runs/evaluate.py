@@ -33,7 +33,7 @@ def evaluate(
 ) -> pd.DataFrame:
     """Run `episodes` episodes (episode k with seed + k) of `policy` (an object from `policy.registry`),
     in `workers` processes (or, with `ray` a Ray cluster's address, `workers` Ray actors); the tables in
-    `out_dir` are rewritten after every episode (`results`), and are the same for any number of workers.
+    `out_dir` are rewritten after every episode (`results.writer`), and are the same for any number of workers.
     `mode` is `new`, `overwrite` or `resume` (go on after the last finished episode of the same run).
     Returns the summary table, whose `attrs["title"]` says what made it."""
     config = dataclasses.replace(config, sim=dataclasses.replace(config.sim, drain=True))
