@@ -16,7 +16,7 @@ and SR + OR + WR + TR + CR = 100 %. Definitions (DESIGN.md):
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import fields
 
 import numpy as np
 import pandas as pd

@@ -27,9 +27,9 @@ import pandas as pd
 
 from ..config import Config, ConfigError, with_defaults
 from ..io import atomic_write_text
-from .kpi import VEHICLE_COLUMNS, episode_kpis, summarise
-from ..sim.records import VehicleRecord
 from ..sim.network import network_name
+from ..sim.records import VehicleRecord
+from .kpi import VEHICLE_COLUMNS, episode_kpis, summarise
 
 TABLES = ("vehicles.csv", "episodes.csv", "summary.csv")
 MANIFEST = "run.json"
