@@ -80,6 +80,7 @@ def evaluate(
     else:
         traffic = f"{sim.n_agents} AVs"
     title = f"{policy.name} on {sim.network.name}, {traffic}: {episodes} episodes, seeds {seed}-{seed + episodes - 1}"
+    _warn_out_of_reach(config, sim.network)
     if progress and not kernels_compiled():
         print("compiling kernels (once, about a minute)", file=sys.stderr, flush=True)
     if writer.finished > episodes:
@@ -117,3 +118,19 @@ def evaluate(
     summary = writer.summary()
     summary.attrs["title"] = title
     return summary
+
+
+def _warn_out_of_reach(config: Config, network) -> None:
+    """Say (stderr, one line) how many routes are longer than an AV can drive within its step limit at its
+    speed limit: their AVs can only time out."""
+    sim = config.sim
+    reach = sim.vehicle.max_speed * sim.av_max_steps * sim.step_length
+    beyond = network.routes_beyond(reach)
+    if beyond:
+        print(
+            f"mach3-sumo: {beyond} of the {len(network.routes)} routes of {network.name} are longer than an AV "
+            f"covers within --av-max-steps {sim.av_max_steps} at {sim.vehicle.max_speed:g} m/s ({reach:.0f} m): "
+            "their AVs time out",
+            file=sys.stderr,
+            flush=True,
+        )

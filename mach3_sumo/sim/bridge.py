@@ -435,10 +435,11 @@ class SumoBridge:
         except _SUMO_ERRORS as error:
             raise self._refused(f"to limit vehicle {vehicle_id}", error) from None
 
-    def type_of(self, vehicle_id: str) -> tuple[str, str]:
-        """(vType id, vehicle class) of a vehicle."""
+    def type_of(self, vehicle_id: str) -> tuple[str, str, float]:
+        """(vType id, vehicle class, length [m]) of a vehicle."""
+        vehicle = self.api.vehicle
         try:
-            return self.api.vehicle.getTypeID(vehicle_id), self.api.vehicle.getVehicleClass(vehicle_id)
+            return vehicle.getTypeID(vehicle_id), vehicle.getVehicleClass(vehicle_id), vehicle.getLength(vehicle_id)
         except _SUMO_ERRORS as error:
             raise self._refused(f"to report vehicle {vehicle_id}", error) from None
 

@@ -67,6 +67,7 @@ class CoSimulation(SlotTable):
     ):
         self.config = config.validate()
         self.network = network or Network(resolve_net(config.net))
+        self.network.check_fits(config.vehicle)
         self.sumo_driven = sumo_driven
         self.demand = Demand(self.network, config.spawn_start, config.spawn_gap, config.vehicle.length)
         self.av_rates: dict[str, float] = {}

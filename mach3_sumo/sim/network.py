@@ -16,7 +16,7 @@ import shapely
 import sumolib
 from scipy.ndimage import maximum_filter1d, uniform_filter1d
 
-from ..config import VehicleConfig
+from ..config import ConfigError, VehicleConfig
 from ..geometry.collision import box_corners
 from ..geometry.frenet import PathSet, smooth_polyline
 from .netfile import NetworkError, Route, entry_exit_pairs, poly_length, read_net, route_lanes
@@ -27,6 +27,8 @@ DEFAULT_AGENTS = {"roundabout": 40, "intersection": 30}
 """Paper defaults for the AVs kept active on each bundled network."""
 FALLBACK_AGENTS = 30
 """AVs kept active on a user's network when --agents is not given."""
+LANE_MARGIN = 0.3
+"""How much wider than the AV's body a lane must be for an AV to drive it [m] (15 cm on either side)."""
 PATH_MAX_CURVATURE = 0.85 * np.tan(VehicleConfig().max_steer) / VehicleConfig().wheelbase
 """Tightest bend of a reference path [1/m]: 85 % of the car's own limit tan(40 deg) / 2.5 m (a 3.5 m
 radius), so a car on the path keeps some steering to correct with. Junction lanes that bend tighter are
@@ -207,6 +209,28 @@ class Network:
                 max_curvature=PATH_MAX_CURVATURE,
             )
         return points, curvature
+
+    def check_fits(self, vehicle: VehicleConfig) -> None:
+        """Refuse, in one line, an AV that no lane of the routes holds though the default car would (naming
+        the key), or a route lane too narrow for it (naming the lane): every lane an AV drives must be
+        LANE_MARGIN wider than its body."""
+        widths = {lane: self.net.getLane(lane).getWidth() for route in self.routes for lane in route.lanes}
+        needed, widest = vehicle.width + LANE_MARGIN, max(widths.values())
+        if widest < needed and VehicleConfig().width + LANE_MARGIN <= widest:
+            raise ConfigError(
+                f"[sim.vehicle] width = {vehicle.width:g} m: no lane of {self.path} holds it (the widest is "
+                f"{widest:g} m, and a lane must be {LANE_MARGIN:g} m wider than the car)"
+            )
+        lane, width = min(widths.items(), key=lambda item: item[1])
+        if width < needed:
+            raise NetworkError(
+                f"{self.path}: lane {lane} is {width:g} m wide, too narrow for the AV ({vehicle.width:g} m wide, "
+                f"and a lane must be {LANE_MARGIN:g} m wider than the car)"
+            )
+
+    def routes_beyond(self, reach: float) -> int:
+        """How many routes are longer than `reach` [m] (an AV's step limit times its speed limit)."""
+        return int(np.sum(self.paths.length > reach))
 
     @property
     def default_agents(self) -> int:

@@ -20,6 +20,8 @@ from ..config import ConfigError
 
 SUMO_DEFAULT_STEP = 1.0
 """SUMO's step length when a configuration gives none [s]."""
+SUMO_DEFAULT_TYPES = ("DEFAULT_VEHTYPE", "DEFAULT_PEDTYPE", "DEFAULT_BIKETYPE", "DEFAULT_TAXITYPE")
+"""The vTypes SUMO defines without being told (a vehicle that names no type is DEFAULT_VEHTYPE)."""
 
 
 @dataclass(frozen=True)
@@ -35,6 +37,8 @@ class Scenario:
     """The configuration's end time [s], None when it runs until the demand is done."""
     routes: tuple[tuple[str, ...], ...]
     """Edge-id sequences the vehicles of the route files drive (shortest paths for trips and flows)."""
+    vtypes: tuple[str, ...] = ()
+    """The vType ids its route and additional files define, and SUMO's own default types."""
 
 
 def _option(root: ElementTree.Element, name: str) -> str | None:
@@ -73,7 +77,20 @@ def read_scenario(path: str | Path) -> Scenario:
         raise ConfigError(f"--sumocfg {path}: {error}") from None
     if not (math.isfinite(step_length) and step_length > 0):
         raise ConfigError(f"--sumocfg {path}: step-length must be > 0 s, not {step_length}")
-    return Scenario(path, net_file, route_files, step_length, end_time, _routes(net_file, route_files, path))
+    additional = tuple(base / f.strip() for f in (_option(root, "additional-files") or "").split(",") if f.strip())
+    routes = _routes(net_file, route_files, path)
+    return Scenario(path, net_file, route_files, step_length, end_time, routes, _vtypes((*route_files, *additional)))
+
+
+def _vtypes(files: tuple[Path, ...]) -> tuple[str, ...]:
+    """The vType ids defined in `files` (those that cannot be read are SUMO's to refuse), and SUMO's own."""
+    ids = list(SUMO_DEFAULT_TYPES)
+    for file in files:
+        try:
+            ids += [e.get("id") for e in ElementTree.parse(file).getroot().iter("vType") if e.get("id")]
+        except (OSError, ElementTree.ParseError):
+            continue
+    return tuple(dict.fromkeys(ids))
 
 
 def _routes(net_file: Path, route_files: tuple[Path, ...], where: Path) -> tuple[tuple[str, ...], ...]:

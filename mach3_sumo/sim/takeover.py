@@ -33,7 +33,10 @@ from .outputs import output_options
 from .scenario import Scenario, substeps
 
 PASSENGER = "passenger"
-"""The vehicle class `av_share` draws from."""
+"""The vehicle class `av_share` draws from (SUMO's class of a vType that names none)."""
+MAX_CAR_LENGTH = 6.0
+"""Longest vehicle `av_share` takes for a car [m]: a bus or truck type that names no vClass is `passenger`
+to SUMO, and its length tells it from a car (SUMO's default bus is 12 m, truck 7.1 m)."""
 HUMAN_MEASURES = ("travel_time", "time_loss", "waiting_time")
 """SUMO's trip measures of its own drivers that `takeover` reports [s]."""
 SPEED_SLACK = 0.05
@@ -71,6 +74,9 @@ class TakeOver(CoSimulation):
             raise ConfigError("give one of --av-type TYPE and --av-share FRACTION")
         if av_share is not None and not 0.0 <= av_share <= 1.0:
             raise ConfigError(f"--av-share: must be in [0, 1], not {av_share}")
+        if av_type is not None and scenario is not None and av_type not in scenario.vtypes:
+            defined = ", ".join(t for t in scenario.vtypes if not t.startswith("DEFAULT_")) or "none"
+            raise ConfigError(f"--av-type {av_type}: {scenario.path} defines no such vType (it has: {defined})")
         if network is None:
             if scenario is not None:
                 network = Network(scenario.net_file, extra_routes=scenario.routes)
@@ -90,8 +96,9 @@ class TakeOver(CoSimulation):
         """SUMO's end time [s] (None: it runs until its demand is done)."""
         self._chosen: dict[str, None] = {}
         """Vehicles chosen to become AVs that SUMO still drives (waiting for a shared decision step)."""
-        self.left_to_sumo = {"no_slot": 0, "unknown_route": 0}
-        """Chosen vehicles that stayed SUMO's: every slot was taken, or their route is not the scenario's."""
+        self.left_to_sumo = {"no_slot": 0, "unknown_route": 0, "not_a_car": 0}
+        """Vehicles that stayed SUMO's: chosen ones because every slot was taken or their route is not the
+        scenario's; with `av_share`, passenger-class vehicles longer than MAX_CAR_LENGTH (never drawn)."""
         self.chosen_count = 0
         self.trip_stats = True
         self.human_trips: list[dict[str, object]] = []
@@ -110,6 +117,7 @@ class TakeOver(CoSimulation):
             "left_to_sumo_unknown_route": self.left_to_sumo["unknown_route"],
             "human_trips": len(trips),
             **{f"human_{key}_mean": value for key, value in mean.items()},
+            "left_to_sumo_not_a_car": self.left_to_sumo["not_a_car"],  # a later column: appended
         }
 
     def _size_slots(self, config: SimConfig) -> float:
@@ -180,11 +188,16 @@ class TakeOver(CoSimulation):
         """Choose AVs among the departed vehicles; at a shared decision step take the chosen ones over;
         then SUMO's poses as for our own scenarios."""
         for vid in self.bridge.departed:
-            type_id, vehicle_class = self.bridge.type_of(vid)
+            type_id, vehicle_class, length = self.bridge.type_of(vid)
             if self.av_type is not None:
                 chosen = type_id == self.av_type
+            elif vehicle_class != PASSENGER:
+                chosen = False
+            elif length > MAX_CAR_LENGTH:
+                chosen = False
+                self.left_to_sumo["not_a_car"] += 1
             else:
-                chosen = vehicle_class == PASSENGER and bool(self._rng.random() < self.av_share)
+                chosen = bool(self._rng.random() < self.av_share)
             if chosen:  # SUMO keeps it within our AV's speed limit until we take it (our model's range)
                 self._chosen[vid] = None
                 self.chosen_count += 1

@@ -40,7 +40,7 @@ def test_the_vehicles_of_the_av_type_obey_the_lights_among_buses_and_trucks(user
     # 100 s of two av flows (300 + 200 veh/h): SUMO spaces a flow's departures evenly, 9 + 6 vehicles
     assert len(records) == env.sim.chosen_count == 15
     assert records["vehicle_id"].str.startswith("avs_").all()
-    assert env.sim.left_to_sumo == {"no_slot": 0, "unknown_route": 0}
+    assert env.sim.left_to_sumo == {"no_slot": 0, "unknown_route": 0, "not_a_car": 0}
     assert set(records["route"]) == {"r_N_in_S_out", "r_E_in_W_out"}
     assert (records["red_light_runs"] == 0).all()
     assert not (records["collided_with_kind"] == "background").any()
