@@ -88,6 +88,7 @@ def run_episodes(
         finished = False
         try:
             while queue or running:
+                broken = False
                 while queue and len(running) < workers:
                     k = queue.pop(0)
                     attempts[k] += 1
@@ -95,9 +96,13 @@ def run_episodes(
                         raise EvaluationError(
                             f"episode with seed {seeds[k]}: its worker process died {MAX_ATTEMPTS} times; giving up"
                         )
-                    running[pool.submit(_worker_episode, seeds[k])] = k
-                complete, _ = wait(running, return_when=FIRST_COMPLETED)
-                broken = False
+                    try:
+                        running[pool.submit(_worker_episode, seeds[k])] = k
+                    except BrokenProcessPool:  # a worker died since the last wait: this episode never left
+                        attempts[k] -= 1
+                        broken = True
+                        break
+                complete = wait(running, return_when=FIRST_COMPLETED)[0] if running else set()
                 for future in complete:
                     k = running.pop(future)
                     try:
