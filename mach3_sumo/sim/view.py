@@ -2,12 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import numpy as np
-
-if TYPE_CHECKING:
-    from .cosim import CoSimulation
 
 
 class WorldView:
@@ -21,7 +16,8 @@ class WorldView:
         "signal_ahead", "signal_priority",
     )  # fmt: skip
 
-    def __init__(self, sim: CoSimulation, slots: np.ndarray):
+    def __init__(self, sim, slots: np.ndarray):
+        """`sim`: the co-simulation (`sim.cosim.CoSimulation`, which imports this module)."""
         self._sim = sim
         self.slots = read_only(np.asarray(slots, dtype=np.int64))
         self.network = sim.network
