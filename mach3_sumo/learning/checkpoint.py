@@ -1,5 +1,6 @@
 """Checkpoints that describe themselves: method, configuration, observation layout, the network trained on,
-package version and commit, counters, and the learner's weights and optimisers. Written atomically."""
+package version and commit, counters, and the learner's weights and optimisers; or, to ship, the actor's
+weights alone with the same description (`save_actor`, what `evaluate` needs). Written atomically."""
 
 from __future__ import annotations
 
@@ -40,3 +41,20 @@ def save(path: str | Path, description: dict, learner_state: dict, training_stat
     buffer = io.BytesIO()
     torch.save({**description, "learner": learner_state, "training": training_state}, buffer)
     atomic_write_bytes(path, buffer.getvalue())
+
+
+ACTOR_ONLY = "actor"
+"""`kind` of a checkpoint that holds the actor alone (no critics, optimisers, random states or episodes in
+flight): what ships, under 1 MB with hidden 256; it drives `evaluate` but cannot be resumed."""
+
+
+def save_actor(path: str | Path, description: dict, actor_state: dict, training_state: dict) -> None:
+    """Write the actor's weights with the run's description, seed and counters atomically (`ACTOR_ONLY`)."""
+    training = {"seed": training_state["seed"], "counters": training_state["counters"]}
+    save(path, {**description, "kind": ACTOR_ONLY}, {"actor": actor_state}, training)
+
+
+def ship(data: dict, path: str | Path) -> None:
+    """Write the actor-only checkpoint of a loaded training checkpoint `data` (its own description kept)."""
+    description = {k: v for k, v in data.items() if k not in ("learner", "training", "kind")}
+    save_actor(path, description, data["learner"]["actor"], data["training"])

@@ -11,7 +11,7 @@ Files in the output folder: `checkpoint.pt` (self-describing: method, configurat
 network, version, commit, weights, optimisers, counters, random states), `replay.npz` (the replay buffer,
 for an exact resume; not meant for git), `train.csv` (one row per log period) and the same rows as
 TensorBoard scalars in `tensorboard/` (`tensorboard --logdir OUT/tensorboard`). A checkpoint without its
-buffer (a committed one) continues with `refill`: the buffer starts empty and learning waits for
+buffer (copied without it) continues with `refill`: the buffer starts empty and learning waits for
 `warmup_intervals` new intervals collected by the restored actor, so such a resume is not exact.
 """
 
@@ -237,6 +237,11 @@ class Trainer:
         (ConfigError where it belongs to another run), and the log rows up to it."""
         data, ckpt = load_checkpoint(self.ckpt), self.ckpt
         training = data["training"]
+        if data.get("kind") == checkpoint.ACTOR_ONLY:
+            raise ConfigError(
+                f"--resume: {ckpt} holds the actor alone (a shipped or best.pt checkpoint); resume from the "
+                "checkpoint.pt of a training run"
+            )
         if with_defaults(data["config"]) != dataclasses.asdict(self.config) or training["seed"] != self.seed:
             raise ConfigError(f"--resume: {ckpt} was trained with another configuration or seed")
         self.learner.load_state_dict(data["learner"])
@@ -388,10 +393,12 @@ class Trainer:
             self.state.next_eval += schedule.eval_every
             row.update(_evaluate(self.env, self.learner, schedule.eval_episodes))
             if row["eval_SR"] > self.state.best_eval_SR:
-                # the best actor so far by the periodic evaluation (a few seeds: a noisy pick), kept
-                # without its replay buffer
+                # the best actor so far by the periodic evaluation (a few seeds: a noisy pick), kept alone
+                # (what ships: `evaluate` reads it)
                 self.state.best_eval_SR, self.state.best_steps = row["eval_SR"], counters.steps
-                checkpoint.save(self.out / "best.pt", self.description, self.learner.state_dict(), self._training())
+                checkpoint.save_actor(
+                    self.out / "best.pt", self.description, self.learner.actor.state_dict(), self._training()
+                )
         if counters.steps >= self.next_log or counters.steps >= self.steps or "eval_SR" in row:
             self.next_log = _next_multiple(counters.steps, schedule.log_every)
             self._write_row(row)
