@@ -31,19 +31,28 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 class Terminated(KeyboardInterrupt):
-    """SIGTERM (`kill`, `timeout`, a batch scheduler ending a job): handled as Ctrl-C is, so that worker
-    processes are stopped and tables stay whole (a training run goes on from its last checkpoint with
-    `--resume`, as after Ctrl-C)."""
+    """SIGTERM (`kill`, `timeout`, a batch scheduler ending a job) or SIGHUP (the terminal closed): handled as
+    Ctrl-C is, so that worker processes are stopped and tables stay whole (a training run goes on from its
+    last checkpoint with `--resume`, as after Ctrl-C). `signal_number` is the signal's."""
+
+    def __init__(self, signal_number: int = signal.SIGTERM):
+        super().__init__(signal_number)
+        self.signal_number = int(signal_number)
+
+
+TERMINATING = (signal.SIGTERM, signal.SIGHUP)
+"""The signals handled as Ctrl-C; the exit code is 128 + the signal's number (143, 129), as a shell's."""
 
 
 def _terminate(number: int, frame) -> None:
-    raise Terminated
+    raise Terminated(number)
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command of `argv` (default: sys.argv); its exit code (130 after Ctrl-C, 143 after SIGTERM)."""
+    """Run the command of `argv` (default: sys.argv); its exit code (130 after Ctrl-C, 143 after SIGTERM, 129
+    after SIGHUP)."""
     main_thread = threading.current_thread() is threading.main_thread()  # signals are the main thread's
-    previous = signal.signal(signal.SIGTERM, _terminate) if main_thread else None
+    previous = {number: signal.signal(number, _terminate) for number in TERMINATING} if main_thread else {}
     try:
         return _run(argv)
     except BaseException as error:
@@ -52,10 +61,10 @@ def main(argv: list[str] | None = None) -> int:
             raise
         word = "terminated" if isinstance(interrupt, Terminated) else "interrupted"
         print(f"mach3-sumo: {word} (finished episodes are kept)", file=sys.stderr)
-        return 143 if isinstance(interrupt, Terminated) else 130
+        return 128 + interrupt.signal_number if isinstance(interrupt, Terminated) else 130
     finally:
-        if main_thread:
-            signal.signal(signal.SIGTERM, previous)
+        for number, handler in previous.items():
+            signal.signal(number, handler)
 
 
 def _interrupted(error: BaseException | None) -> KeyboardInterrupt | None:

@@ -337,3 +337,24 @@ def test_attach_benchmark_times_the_same_scenario_embedded_and_over_traci():
     assert result.returncode == 0, result.stderr
     assert "embedded (libsumo" in result.stdout and "attached (TraCI" in result.stdout
     assert "attached / embedded time" in result.stdout
+
+
+def test_an_empty_out_a_port_out_of_range_and_a_checkpoint_folder_are_one_line(tmp_path):
+    """`--out ''` is the working folder to pathlib: refused; a TCP port lies in 1-65535; a folder given as
+    the checkpoint is named as a folder."""
+    cases = [
+        (("evaluate", "--out", ""), "--out: must name a folder or file, not an empty string"),
+        (("train", "--out", " "), "--out: must name a folder or file, not an empty string"),
+        (("evaluate", "--sumo-output", ""), "--sumo-output: must name a folder or file"),
+        (("attach", "--port", "70000", "--av-type", "av", "--net", "intersection", "--out", str(tmp_path / "a")),
+         "--port: must be a TCP port, 1-65535, not 70000"),
+        (("attach", "--port", "0", "--av-type", "av", "--net", "intersection", "--out", str(tmp_path / "a")),
+         "--port: must be a TCP port, 1-65535, not 0"),
+        (("evaluate", "--policy", "mach3", "--checkpoint", str(tmp_path), "--out", str(tmp_path / "e")),
+         f"--checkpoint: {tmp_path}: is a folder, not a checkpoint file"),
+    ]  # fmt: skip
+    for args, message in cases:
+        result = cli(*args, cwd=tmp_path)
+        assert result.returncode == 2 and message in result.stderr, (args, result.stderr)
+        assert len(result.stderr.strip().splitlines()) == 1, result.stderr
+    assert not (tmp_path / "a").exists() and sorted(p.name for p in tmp_path.iterdir()) == []

@@ -7,7 +7,17 @@ import argparse
 import dataclasses
 from pathlib import Path
 
-from .common import DEFAULT_POLICY, SCENARIO_AV_MAX_STEPS, build_config, integer, positive_int, share, shipped
+from .common import (
+    DEFAULT_POLICY,
+    SCENARIO_AV_MAX_STEPS,
+    build_config,
+    folder,
+    integer,
+    port,
+    positive_int,
+    share,
+    shipped,
+)
 
 
 def register(commands) -> None:
@@ -18,7 +28,7 @@ def register(commands) -> None:
         "vehicles as AVs",
     )
     parser.set_defaults(func=cmd_attach)
-    parser.add_argument("--port", type=positive_int, required=True, help="SUMO's --remote-port")
+    parser.add_argument("--port", type=port, required=True, help="SUMO's --remote-port (1-65535)")
     parser.add_argument("--host", default="127.0.0.1", help="where SUMO runs [default: 127.0.0.1]")
     parser.add_argument(
         "--order", type=positive_int, default=1, help="our TraCI client order among SUMO's clients [default: 1]"
@@ -39,7 +49,7 @@ def register(commands) -> None:
     parser.add_argument("--seed", type=integer, default=0, help="seed of --av-share's draw [default: 0]")
     parser.add_argument("--agents", type=positive_int, help="AVs that can drive at once [default: 64]")
     parser.add_argument("--config", type=Path, help="TOML file with [sim], [planner], [tracker] tables")
-    parser.add_argument("--out", type=Path, required=True, help="folder for vehicles.csv, episodes.csv, summary.csv")
+    parser.add_argument("--out", type=folder, required=True, help="folder for vehicles.csv, episodes.csv, summary.csv")
     parser.add_argument("--overwrite", action="store_true", help="replace the results already in --out")
 
 

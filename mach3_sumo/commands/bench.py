@@ -6,7 +6,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from .common import integer, positive_int, shipped
+from .common import folder, integer, positive_int, shipped
 
 
 def register(commands) -> None:
@@ -26,7 +26,7 @@ def register(commands) -> None:
     )
     parser.add_argument("--checkpoint", type=Path, help="weights of a learned --hll (default: the shipped one)")
     parser.add_argument(
-        "--out", type=Path, help="--part stack: also write the per-layer latency table (Markdown) beside the paper's"
+        "--out", type=folder, help="--part stack: also write the per-layer latency table (Markdown) beside the paper's"
     )
     parser.add_argument("--net", default="roundabout", help="network [default: roundabout]")
     parser.add_argument("--agents", type=positive_int, default=40, help="AVs [default: 40]")

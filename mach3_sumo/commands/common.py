@@ -96,6 +96,21 @@ def share(text: str) -> float:
     return value
 
 
+def folder(text: str) -> Path:
+    """An --out path: refused when empty (`Path("")` is the working folder, and results would land there)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("must name a folder or file, not an empty string")
+    return Path(text)
+
+
+def port(text: str) -> int:
+    """A TCP port, 1-65535."""
+    value = integer(text)
+    if not 1 <= value <= 65535:
+        raise argparse.ArgumentTypeError(f"must be a TCP port, 1-65535, not {value}")
+    return value
+
+
 def add_scenario_options(parser: argparse.ArgumentParser, several_nets: bool = False) -> None:
     """The options of SCENARIO_OPTIONS and --config; `several_nets`: --net takes one or more networks."""
     if several_nets:

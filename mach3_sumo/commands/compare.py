@@ -14,6 +14,7 @@ from .common import (
     check_seeds,
     checkpoint_owner,
     demand,
+    folder,
     integer,
     mode,
     output_folder,
@@ -57,7 +58,7 @@ def register(commands) -> None:
     parser.add_argument("--seed", type=integer, default=0, help="seed of the first episode [default: 0]")
     parser.add_argument("--workers", type=positive_int, default=1, help="processes, one SUMO each [default: 1]")
     parser.add_argument("--config", type=Path, help="TOML file with [sim], [planner], [tracker], [reward] tables")
-    parser.add_argument("--out", type=Path, default=Path("results/compare"), help="folder for everything")
+    parser.add_argument("--out", type=folder, default=Path("results/compare"), help="folder for everything")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     add_again_options(parser, "continue an interrupted comparison in --out")
 

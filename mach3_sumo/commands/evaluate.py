@@ -17,6 +17,7 @@ from .common import (
     build_config,
     check_seeds,
     checkpoint_owner,
+    folder,
     integer,
     mode,
     output_folder,
@@ -72,7 +73,7 @@ def _add_run_options(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--sumo-output",
-        type=Path,
+        type=folder,
         metavar="DIR",
         help="write SUMO's FCD and tripinfo files of every episode into DIR (DIR/NETWORK/POLICY/ for several)",
     )
@@ -90,7 +91,7 @@ def _add_run_options(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--out",
-        type=Path,
+        type=folder,
         default=Path("results"),
         help="folder for vehicles.csv, episodes.csv, summary.csv; with several networks or policies one "
         "folder per network and policy inside it, and summary.csv, table.md, table.tex comparing them "

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from .common import Parser
+from .common import Parser, folder
 
 
 def register(commands) -> None:
@@ -16,7 +15,7 @@ def register(commands) -> None:
     build = net_commands.add_parser("build", help="rebuild the bundled networks and AV routes with netconvert")
     build.add_argument(
         "--out",
-        type=Path,
+        type=folder,
         help="write NAME.net.xml and NAME.rou.xml here instead of the bundled networks/ and routes/ folders",
     )
     info = net_commands.add_parser("info", help="list a network's entry->exit routes")

@@ -9,6 +9,7 @@ from .common import (
     DEFAULT_POLICY,
     add_scenario_options,
     build_config,
+    folder,
     integer,
     positive_float,
     positive_int,
@@ -36,7 +37,7 @@ def register(commands) -> None:
         "--fps", type=positive_float, default=10.0, help="frames per second of a GIF or MP4 [default: 10]"
     )
     parser.add_argument(
-        "--out", type=Path, default=Path("results/episode.gif"), help="NAME.gif, NAME.mp4, or a folder for PNG frames"
+        "--out", type=folder, default=Path("results/episode.gif"), help="NAME.gif, NAME.mp4, or a folder for PNG frames"
     )
 
 

@@ -13,6 +13,7 @@ from .common import (
     build_config,
     check_seeds,
     checkpoint_owner,
+    folder,
     integer,
     mode,
     policy_file,
@@ -41,7 +42,7 @@ def register(commands) -> None:
     parser.add_argument("--horizon", type=positive_int, help="insertion horizon in 0.1 s steps [default: 1000]")
     parser.add_argument("--config", type=Path, help="TOML file with [sim], [planner], [tracker], [reward] tables")
     parser.add_argument(
-        "--out", type=Path, default=Path("results/sweep"), help="folder of the runs, sweep.csv and sweep.png"
+        "--out", type=folder, default=Path("results/sweep"), help="folder of the runs, sweep.csv and sweep.png"
     )
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     add_again_options(parser, "continue an interrupted sweep in --out (each run after its last episode)")

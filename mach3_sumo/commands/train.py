@@ -6,7 +6,7 @@ import argparse
 import dataclasses
 from pathlib import Path
 
-from .common import add_scenario_options, build_config, integer, mode, positive_int, scenario_overrides
+from .common import add_scenario_options, build_config, folder, integer, mode, positive_int, scenario_overrides
 
 
 def register(commands) -> None:
@@ -26,7 +26,7 @@ def register(commands) -> None:
     )
     parser.add_argument("--seed", type=integer, default=0, help="seed of the networks and exploration [default: 0]")
     parser.add_argument(
-        "--out", type=Path, help="folder for checkpoint.pt, replay.npz, train.csv [default: training/runs/METHOD-NET]"
+        "--out", type=folder, help="folder for checkpoint.pt, replay.npz, train.csv [default: training/runs/METHOD-NET]"
     )
     parser.add_argument(
         "--eval-every",

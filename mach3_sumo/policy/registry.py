@@ -51,6 +51,8 @@ def make_policy(name: str, checkpoint: str | Path | None = None):
         raise ConfigError(f"--policy: unknown policy {name!r} (choose from {', '.join(REGISTRY)})")
     if checkpoint is not None and not entry.needs_checkpoint:
         raise ConfigError(f"--checkpoint: policy {name!r} takes no checkpoint (it is not learned)")
+    if checkpoint is not None and Path(checkpoint).is_dir():
+        raise ConfigError(f"--checkpoint: {checkpoint}: is a folder, not a checkpoint file")
     if checkpoint is not None and not Path(checkpoint).is_file():
         raise ConfigError(f"--checkpoint: {checkpoint}: no such file")
     return entry.build(Path(checkpoint) if checkpoint is not None else None)

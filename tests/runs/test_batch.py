@@ -156,10 +156,11 @@ def test_bad_batch_input_is_one_line(tmp_path):
     one_line_error(cli("evaluate", "--policy", "yield", "cruise", "--checkpoint", str(checkpoint)), "--checkpoint")
 
 
-@pytest.mark.parametrize("kill", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
+@pytest.mark.parametrize("kill", [signal.SIGTERM, signal.SIGHUP, signal.SIGKILL], ids=["SIGTERM", "SIGHUP", "SIGKILL"])
 def test_a_killed_run_takes_its_workers_with_it(tmp_path, kill):
-    """SIGTERM is handled as Ctrl-C (one line, exit 143, workers stopped, tables whole); after a SIGKILL,
-    which nothing can handle, the workers see their parent gone and end themselves."""
+    """SIGTERM, and SIGHUP (a closed terminal), are handled as Ctrl-C (one line, exit 143 / 129, workers
+    stopped, tables whole); after a SIGKILL, which nothing can handle, the workers see their parent gone and
+    end themselves."""
     args = ("evaluate", "--net", "intersection", "--policy", "track", "--episodes", "20", *SMALL)
     process = subprocess.Popen(
         [sys.executable, "-m", "mach3_sumo.cli", *args, "--workers", "2", "--out", str(tmp_path)],
@@ -175,8 +176,8 @@ def test_a_killed_run_takes_its_workers_with_it(tmp_path, kill):
     assert len(workers) == 2, "the run ended before its workers were seen"
     process.send_signal(kill)
     _, stderr = process.communicate(timeout=300)
-    if kill == signal.SIGTERM:
-        assert process.returncode == 143 and stderr.strip().splitlines() == [
+    if kill != signal.SIGKILL:
+        assert process.returncode == 128 + kill and stderr.strip().splitlines() == [
             "mach3-sumo: terminated (finished episodes are kept)"
         ], stderr
     deadline = time.monotonic() + 120
