@@ -13,8 +13,13 @@ import sys
 from mach3_sumo.learning.checkpoint import ship
 from mach3_sumo.policy.actor import load
 
-if __name__ == "__main__":
+
+def main() -> None:
     if len(sys.argv) != 3:
         sys.exit("usage: ship.py TRAINING_CHECKPOINT OUT")
     ship(load(sys.argv[1]), sys.argv[2])
     print(f"wrote {sys.argv[2]}")
+
+
+if __name__ == "__main__":
+    main()
