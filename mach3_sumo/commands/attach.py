@@ -42,7 +42,9 @@ def register(commands) -> None:
     where.add_argument(
         "--sumocfg", type=Path, help="the scenario SUMO runs: its network and the routes of its vehicles"
     )
-    where.add_argument("--net", help="the network SUMO runs (then only fringe-to-fringe routes are known)")
+    where.add_argument(
+        "--net", help="the network SUMO runs, bundled or a .net.xml path (then only fringe-to-fringe routes are known)"
+    )
     parser.add_argument("--policy", default=DEFAULT_POLICY, help=f"HLL or sumo [default: {DEFAULT_POLICY}]")
     parser.add_argument("--checkpoint", type=Path, help="weights of a learned --policy (default: the shipped one)")
     parser.add_argument("--steps", type=positive_int, help="SUMO steps to drive for [default: until SUMO's end]")
@@ -58,9 +60,10 @@ def cmd_attach(args: argparse.Namespace) -> int:
     from ..policy.registry import make_policy
     from ..results.kpi import format_summary
     from ..runs.attach import attach
+    from ..sim.network import resolve_net
     from ..sim.scenario import read_scenario
 
-    net = str(read_scenario(args.sumocfg).net_file) if args.sumocfg is not None else args.net
+    net = str(read_scenario(args.sumocfg).net_file) if args.sumocfg is not None else str(resolve_net(args.net))
     # no av_type, av_share: the AVs are chosen by the attachment (a .sumocfg is not needed)
     config = build_config(
         args.config, net=net, agents=args.agents, sumocfg=str(args.sumocfg) if args.sumocfg is not None else None

@@ -19,6 +19,7 @@ each of their `simulationStep()` calls.
 from __future__ import annotations
 
 import dataclasses
+import shutil
 import threading
 from pathlib import Path
 
@@ -202,6 +203,7 @@ def attach(
     """Join SUMO at host:port as client `order`, drive for `sumo_steps` of its steps (None: until its
     simulation ends), and keep the tables in `out` up to date; return the writer (its summary)."""
     bridge = SumoBridge("traci")
+    made = not out.exists()
     writer = ResultWriter(
         out,
         meta={"network": Path(config.sim.net).stem.removesuffix(".net"), "policy": policy_name, "agents": 0},
@@ -209,7 +211,12 @@ def attach(
         mode="overwrite" if overwrite else "new",
         provenance={**provenance(Path(config.sim.net), checkpoint), "port": port, "host": host, "seed": seed},
     )
-    bridge.attach(port, host, order)
+    try:
+        bridge.attach(port, host, order)
+    except BridgeError:
+        if made:  # nothing ran: leave no folder behind
+            shutil.rmtree(out, ignore_errors=True)
+        raise
     try:
         step_length = bridge.step_length
         n = substeps(step_length, config.sim.step_length)

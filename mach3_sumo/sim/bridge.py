@@ -16,6 +16,7 @@ import functools
 import os
 import re
 import shutil
+import struct
 import subprocess
 from pathlib import Path
 from typing import Sequence
@@ -209,6 +210,8 @@ class SumoBridge:
             self.api.setOrder(int(order))
         except (traci.exceptions.TraCIException, traci.exceptions.FatalTraCIError, OSError) as error:
             raise BridgeError(f"--port {port}: no SUMO to attach to at {host}:{port} ({error})") from None
+        except (struct.error, ValueError, IndexError) as error:  # a peer that is not SUMO answered in other bytes
+            raise BridgeError(f"--port {port}: {host}:{port} answers, but not as SUMO does ({error})") from None
         self._running = True
         self._step_length = float(self.api.simulation.getDeltaT())
         self.departed, self.arrived = (), ()
@@ -217,7 +220,7 @@ class SumoBridge:
 
     def end_time(self) -> float | None:
         """SUMO's end time [s], None when it runs until its demand is done."""
-        end = float(self.api.simulation.getEndTime())
+        end = float(self._ask("its end time", self.api.simulation.getEndTime))
         return end if end >= 0 else None
 
     @classmethod
@@ -445,28 +448,38 @@ class SumoBridge:
 
     def set_lane_changing(self, vehicle_id: str, allowed: bool) -> None:
         """Allow SUMO's lane-change model for a SUMO-driven vehicle, or forbid every lane change."""
-        self.api.vehicle.setLaneChangeMode(vehicle_id, 0b011001010101 if allowed else 0)
+        mode = 0b011001010101 if allowed else 0
+        self._ask(
+            f"to set the lane changing of vehicle {vehicle_id}", self.api.vehicle.setLaneChangeMode, vehicle_id, mode
+        )
 
     def vehicle_ids(self) -> tuple[str, ...]:
         """Vehicles in the network now."""
-        return tuple(self.api.vehicle.getIDList())
+        return tuple(self._ask("the list of vehicles", self.api.vehicle.getIDList))
 
     def pending_ids(self) -> tuple[str, ...]:
         """Vehicles waiting for insertion."""
-        return tuple(self.api.simulation.getPendingVehicles())
+        return tuple(self._ask("the list of pending vehicles", self.api.simulation.getPendingVehicles))
 
     def lane_of(self, vehicle_id: str) -> str:
         """Lane SUMO has the vehicle on ('' when it is off the network)."""
-        return self.api.vehicle.getLaneID(vehicle_id)
+        return self._ask(f"the lane of vehicle {vehicle_id}", self.api.vehicle.getLaneID, vehicle_id)
 
     def route_of(self, vehicle_id: str) -> tuple[str, ...]:
         """Edges of the vehicle's current SUMO route."""
-        return tuple(self.api.vehicle.getRoute(vehicle_id))
+        return tuple(self._ask(f"the route of vehicle {vehicle_id}", self.api.vehicle.getRoute, vehicle_id))
 
     def collisions(self) -> list[tuple[str, str]]:
         """(collider, victim) pairs SUMO reported in the last step (a second opinion only)."""
-        return [(c.collider, c.victim) for c in self.api.simulation.getCollisions()]
+        return [(c.collider, c.victim) for c in self._ask("its collisions", self.api.simulation.getCollisions)]
 
     def remaining_vehicles(self) -> int:
         """Vehicles running or still to be inserted (SUMO's getMinExpectedNumber)."""
-        return self.api.simulation.getMinExpectedNumber()
+        return self._ask("the count of vehicles to come", self.api.simulation.getMinExpectedNumber)
+
+    def _ask(self, what: str, call, *args):
+        """`call(*args)` of SUMO's API; a refusal, or SUMO gone, as one BridgeError naming `what`."""
+        try:
+            return call(*args)
+        except _SUMO_ERRORS as error:
+            raise self._refused(what, error) from None

@@ -153,3 +153,16 @@ def test_a_users_script_that_steps_sumo_itself_gets_the_same_avs(user_scenario, 
     assert steps > 100 and len(ended) == 15 and {r.outcome for r in ended} == {"success"}
     assert sorted(r.vehicle_id for r in ended) == sorted(r.vehicle_id for r in follower.records)
     assert all(r.red_light_runs == 0 for r in ended)
+
+
+def test_attach_takes_a_bundled_network_by_name_and_nothing_listening_is_one_line(tmp_path):
+    """`--net intersection` as `evaluate` takes it (it read the name as a file and failed on opening it); with
+    no SUMO at the port, one line naming the port, exit 2, and no --out folder left behind."""
+    port = _free_port()
+    result = subprocess.run(
+        [sys.executable, "-m", "mach3_sumo.cli", "attach", "--port", str(port), "--av-type", "av", "--net",
+         "intersection", "--out", str(tmp_path / "out")],
+        capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert result.returncode == 2 and result.stderr.startswith(f"mach3-sumo: error: --port {port}: no SUMO"), result
+    assert len(result.stderr.strip().splitlines()) == 1 and not (tmp_path / "out").exists()

@@ -184,22 +184,34 @@ def test_attaching_where_no_sumo_listens_is_one_line_naming_the_port():
     )
 
 
-def test_attaching_to_a_port_that_is_not_sumo_is_one_line():
+@pytest.mark.parametrize(
+    "answer, expected",
+    [
+        (None, "no SUMO to attach to at 127.0.0.1:{port} ("),  # it hangs up
+        (b"\x00\x00\x00\x08garbage!", "127.0.0.1:{port} answers, but not as SUMO does ("),  # traci: struct.error
+        (b"\x00\x00\x00\x05\x01", "127.0.0.1:{port} answers, but not as SUMO does ("),
+    ],
+    ids=["hangs up", "other bytes", "a short message"],
+)
+def test_attaching_to_a_port_that_is_not_sumo_is_one_line(answer, expected):
     with socket.socket() as server:
         server.bind(("127.0.0.1", 0))
         server.listen(1)
         port = server.getsockname()[1]
 
-        def hang_up():
+        def serve():
             connection, _ = server.accept()
             connection.recv(64)
+            if answer is not None:
+                connection.sendall(answer)
+                connection.recv(64)  # until the client gives up
             connection.close()
 
-        thread = threading.Thread(target=hang_up, daemon=True)
+        thread = threading.Thread(target=serve, daemon=True)
         thread.start()
         message = refusal(SumoBridge("traci").attach, port)
         thread.join(timeout=10)
-    assert message.startswith(f"--port {port}: no SUMO to attach to at 127.0.0.1:{port} (")
+    assert message.startswith(f"--port {port}: " + expected.format(port=port)), message
 
 
 def run_alone(script: str, cwd: Path) -> subprocess.CompletedProcess:
