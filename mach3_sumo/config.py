@@ -377,6 +377,11 @@ class SimConfig:
         """The hard cap on an episode's length [primitive steps]."""
         return self.max_episode_steps if self.max_episode_steps is not None else 5 * self.horizon
 
+    @property
+    def av_reach(self) -> float:
+        """The farthest an AV can drive within its step limit at its speed limit [m]."""
+        return self.vehicle.max_speed * self.av_max_steps * self.step_length
+
 
 @dataclass(frozen=True)
 class RewardConfig:

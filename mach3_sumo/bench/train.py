@@ -89,7 +89,7 @@ def _bench_train_workers(config: Config, episodes: int) -> dict:
     import dataclasses
     import tempfile
 
-    from ..learning.train import train
+    from ..learning.train import Schedule, Trainer
 
     intervals = config.sim.horizon // config.sim.decision_interval
     learner = dataclasses.replace(config.learner, warmup_intervals=intervals, guide="none")
@@ -98,7 +98,8 @@ def _bench_train_workers(config: Config, episodes: int) -> dict:
     rates = {}
     for workers in (0, 1):
         with tempfile.TemporaryDirectory(prefix="mach3-sumo-bench-") as out:
-            log = train(config, out, steps, eval_every=0, checkpoint_every=10 * steps, progress=False, workers=workers)
+            schedule = Schedule(eval_every=0, checkpoint_every=10 * steps)
+            log = Trainer(config, out, schedule=schedule, workers=workers, progress=False).run(steps)
         last = log.iloc[-1]
         rates[workers] = (last["steps"] / last["wall_s"], last["updates"] / last["wall_s"], int(last["updates"]))
     print(

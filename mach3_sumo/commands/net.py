@@ -37,11 +37,11 @@ def cmd_net(args: argparse.Namespace) -> int:
     print(f"{network.path}: {len(network.routes)} routes, default {network.default_agents} AVs")
     for i, route in enumerate(network.routes):
         print(f"  {route.id:<24} turn {route.turn:<6} entry lane {route.entry_lane}  {network.paths.length[i]:7.1f} m")
-    widths = [network.net.getLane(lane).getWidth() for route in network.routes for lane in route.lanes]
+    widths = network.route_lane_widths.values()
     print(f"traffic lights: {len(network.net.getTrafficLights())}, roundabouts: {len(network.net.getRoundabouts())}")
     print(f"lane widths on the routes: {min(widths):g}-{max(widths):g} m")
     sim = SimConfig()
-    reach = sim.vehicle.max_speed * sim.av_max_steps * sim.step_length
+    reach = sim.av_reach
     beyond = network.routes_beyond(reach)
     print(
         f"longest route {network.paths.length.max():.1f} m; an AV covers {reach:.0f} m within --av-max-steps "

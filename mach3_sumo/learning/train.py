@@ -138,31 +138,6 @@ class _ActorHLL:
         return with_fallbacks(self.learner.act(observation), world.speed[world.slots], world.vehicle.max_speed)
 
 
-def train(
-    config: Config,
-    out_dir: str | Path,
-    steps: int,
-    seed: int = 0,
-    resume: bool = False,
-    overwrite: bool = False,
-    refill: bool = False,
-    eval_every: int = 20_000,
-    eval_episodes: int = 2,
-    log_every: int = 2_000,
-    checkpoint_every: int = 20_000,
-    progress: bool = True,
-    workers: int = 0,
-    ray_address: str | None = None,
-) -> pd.DataFrame:
-    """Train for `steps` primitive simulation steps in all (counting those of a resumed run) and return the
-    log: `Trainer` with the `Schedule` of `eval_every`, `eval_episodes`, `log_every` and `checkpoint_every`.
-    `resume` goes on from the checkpoint in `out_dir` (`refill`: also without its replay buffer);
-    `overwrite` starts again over one."""
-    schedule = Schedule(eval_every, eval_episodes, log_every, checkpoint_every)
-    trainer = Trainer(config, out_dir, seed, schedule, workers, ray_address, progress)
-    return trainer.run(steps, "resume" if resume else "overwrite" if overwrite else "new", refill)
-
-
 class Trainer:
     """One training run in `out_dir`. The replay buffer, the log and then the checkpoint are written, so the
     checkpoint is the commit point: a resume checks that the buffer belongs to it and drops the log rows

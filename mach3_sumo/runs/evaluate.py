@@ -124,7 +124,7 @@ def _warn_out_of_reach(config: Config, network) -> None:
     """Say (stderr, one line) how many routes are longer than an AV can drive within its step limit at its
     speed limit: their AVs can only time out."""
     sim = config.sim
-    reach = sim.vehicle.max_speed * sim.av_max_steps * sim.step_length
+    reach = sim.av_reach
     beyond = network.routes_beyond(reach)
     if beyond:
         print(

@@ -214,7 +214,7 @@ class Network:
         """Refuse, in one line, an AV that no lane of the routes holds though the default car would (naming
         the key), or a route lane too narrow for it (naming the lane): every lane an AV drives must be
         LANE_MARGIN wider than its body."""
-        widths = {lane: self.net.getLane(lane).getWidth() for route in self.routes for lane in route.lanes}
+        widths = self.route_lane_widths
         needed, widest = vehicle.width + LANE_MARGIN, max(widths.values())
         if widest < needed and VehicleConfig().width + LANE_MARGIN <= widest:
             raise ConfigError(
@@ -227,6 +227,11 @@ class Network:
                 f"{self.path}: lane {lane} is {width:g} m wide, too narrow for the AV ({vehicle.width:g} m wide, "
                 f"and a lane must be {LANE_MARGIN:g} m wider than the car)"
             )
+
+    @cached_property
+    def route_lane_widths(self) -> dict[str, float]:
+        """Width [m] of every lane an AV route drives, by lane id."""
+        return {lane: self.net.getLane(lane).getWidth() for route in self.routes for lane in route.lanes}
 
     def routes_beyond(self, reach: float) -> int:
         """How many routes are longer than `reach` [m] (an AV's step limit times its speed limit)."""
