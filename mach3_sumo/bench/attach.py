@@ -43,7 +43,7 @@ def bench_attach(net: str = "intersection", steps: int = 1000) -> dict:
     from ..episodes import hll_step
     from ..policy.scripted import YieldHLL
     from ..runs.attach import Attachment
-    from ..sim.bridge import sumo_binary
+    from ..sim.tools import sumo_binary
 
     with tempfile.TemporaryDirectory(prefix="mach3-sumo-bench-") as folder:
         cfg = _bench_scenario(Path(folder), net)

@@ -8,7 +8,7 @@ import subprocess
 from pathlib import Path
 
 from .. import __version__
-from ..sim.bridge import sumo_version
+from ..sim.tools import sumo_version
 
 
 def file_sha256(path: str | Path) -> str:

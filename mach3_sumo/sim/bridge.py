@@ -12,12 +12,10 @@ and checked inside junctions too. SUMO's collision reports are only a second opi
 
 from __future__ import annotations
 
-import functools
+import contextlib
+import itertools
 import os
-import re
-import shutil
 import struct
-import subprocess
 from pathlib import Path
 from typing import Sequence
 
@@ -25,6 +23,8 @@ import libsumo
 import numpy as np
 import traci
 import traci.constants as tc
+
+from .tools import BridgeError, sumo_binary
 
 MOVE_KEEP_ROUTE = 1
 """moveToXY keepRoute mode 1: map the AV onto the lanes of its own route only. Mode 2 keeps the exact x, y
@@ -59,39 +59,16 @@ CO_SIMULATION_OPTIONS = (
 _libsumo_owner = None
 """The bridge holding this process's one libsumo simulation, if any."""
 
+_LABELS = itertools.count()
+"""traci may still hold a connection under a label whose handshake failed, so no label is used twice."""
 
-class BridgeError(RuntimeError):
-    """SUMO could not be started or refused a command; the message says why."""
 
+_TRACI_REFUSAL = traci.connection.TraCIException
+"""What a traci connection raises when SUMO refuses: importing libsumo rebinds `traci.exceptions.TraCIException`
+to libsumo's own class, so that name no longer catches traci's."""
 
-_SUMO_ERRORS = (libsumo.TraCIException, traci.exceptions.TraCIException, traci.exceptions.FatalTraCIError)
+_SUMO_ERRORS = (libsumo.TraCIException, _TRACI_REFUSAL, traci.exceptions.FatalTraCIError)
 """What libsumo and traci raise when SUMO refuses a command or goes away."""
-
-
-@functools.cache
-def sumo_version() -> str:
-    """The version of the `sumo` this package runs (e.g. "1.28.0"), from `sumo --version`."""
-    try:
-        out = subprocess.run([sumo_binary("sumo"), "--version"], capture_output=True, text=True, timeout=30).stdout
-    except (OSError, subprocess.SubprocessError) as error:
-        raise BridgeError(f"sumo --version failed: {error}") from None
-    match = re.search(r"SUMO sumo (?:Version )?v?(\S+)", out)
-    return match.group(1) if match else (out.splitlines() or ["unknown"])[0]
-
-
-def sumo_binary(name: str) -> str:
-    """Path of a SUMO tool (`sumo`, `sumo-gui`, `netconvert`, ...), from PATH or the eclipse-sumo wheel."""
-    found = shutil.which(name)
-    if found:
-        return found
-    try:
-        import sumo  # the eclipse-sumo wheel
-    except ImportError:
-        raise BridgeError(f"{name}: not found (install the eclipse-sumo package)") from None
-    path = Path(sumo.SUMO_HOME) / "bin" / name
-    if not path.exists():
-        raise BridgeError(f"{name}: not found in {path.parent}")
-    return str(path)
 
 
 class SumoBridge:
@@ -112,7 +89,8 @@ class SumoBridge:
         self.backend = backend
         self.gui = gui
         self.api = libsumo  # a traci connection once started with the traci backend
-        self._label = f"mach3-{id(self)}"  # each traci bridge has its own SUMO process and connection
+        self._label = ""
+        """traci's name for this bridge's connection: a new one for each connection it opens."""
         self._running = False
         self._unloaded = False
         """libsumo refused a reload and holds no simulation: a step would crash the process (close or start)."""
@@ -175,7 +153,7 @@ class SumoBridge:
                 self._running = True
             else:
                 binary = sumo_binary("sumo-gui" if self.gui else "sumo")
-                traci.start([binary, *options], label=self._label)
+                traci.start([binary, *options], label=self._new_label())
                 self.api = traci.getConnection(self._label)
                 self._running = True
         except _SUMO_ERRORS as error:
@@ -205,18 +183,32 @@ class SumoBridge:
         if self.backend != "traci":
             raise BridgeError("attach: needs the traci backend (libsumo runs its own SUMO)")
         try:
-            traci.init(port=int(port), host=host, label=self._label, numRetries=5)
+            traci.init(port=int(port), host=host, label=self._new_label(), numRetries=5)
             self.api = traci.getConnection(self._label)
             self.api.setOrder(int(order))
-        except (traci.exceptions.TraCIException, traci.exceptions.FatalTraCIError, OSError) as error:
+        except (_TRACI_REFUSAL, traci.exceptions.FatalTraCIError, OSError) as error:
+            self._drop_connection()
             raise BridgeError(f"--port {port}: no SUMO to attach to at {host}:{port} ({error})") from None
         except (struct.error, ValueError, IndexError) as error:  # a peer that is not SUMO answered in other bytes
+            self._drop_connection()
             raise BridgeError(f"--port {port}: {host}:{port} answers, but not as SUMO does ({error})") from None
         self._running = True
         self._step_length = float(self.api.simulation.getDeltaT())
         self.departed, self.arrived = (), ()
         self._speeds = ((), (), ())
         self._subscribed.clear()
+
+    def _new_label(self) -> str:
+        """A traci label no connection in this process has had."""
+        self._label = f"mach3-{os.getpid()}-{next(_LABELS)}"
+        return self._label
+
+    def _drop_connection(self) -> None:
+        """Close what a failed handshake left registered under this bridge's label, if anything."""
+        with contextlib.suppress(_TRACI_REFUSAL):
+            connection = traci.getConnection(self._label)
+            with contextlib.suppress(Exception):
+                connection.close(wait=False)
 
     def end_time(self) -> float | None:
         """SUMO's end time [s], None when it runs until its demand is done."""

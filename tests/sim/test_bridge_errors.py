@@ -19,8 +19,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from mach3_sumo.sim.bridge import BridgeError, SumoBridge, sumo_binary
+from mach3_sumo.sim.bridge import BridgeError, SumoBridge
 from mach3_sumo.sim.network import data_dir, resolve_net
+from mach3_sumo.sim.tools import sumo_binary
 
 NET = resolve_net("intersection")
 ROUTES = data_dir("routes") / "intersection.rou.xml"
@@ -102,9 +103,11 @@ def test_libsumo_runs_one_simulation_per_process():
         second.step()
 
 
-def test_commands_sumo_refuses_mid_run_name_the_command_the_vehicle_and_the_step():
-    """Three steps of 0.1 s: the refusals come at step 3 (0.3 s), and the simulation goes on after them."""
-    with SumoBridge("libsumo") as bridge:
+@pytest.mark.parametrize("backend", ["libsumo", "traci"])
+def test_commands_sumo_refuses_mid_run_name_the_command_the_vehicle_and_the_step(backend):
+    """Three steps of 0.1 s: the refusals come at step 3 (0.3 s), and the simulation goes on after them.
+    traci raises its own TraCIException, not the one libsumo puts under `traci.exceptions`."""
+    with SumoBridge(backend) as bridge:
         bridge.start(NET, [ROUTES], seed=1)
         bridge.add_vehicle("car", "r_W_in_E_out", "av", 0, "base", "0")
         for _ in range(3):
@@ -122,7 +125,7 @@ def test_commands_sumo_refuses_mid_run_name_the_command_the_vehicle_and_the_step
             f"to move vehicle ghost {at}Vehicle 'ghost' is not known": lambda: bridge.move_to_xy(
                 ["ghost"], ["W_in"], np.zeros(1, int), np.zeros((1, 2)), one, one, one
             ),
-            f"to report vehicle ghost {at}Vehicle 'ghost' is not known": lambda: bridge.subscribe_pose("ghost"),
+            f"to report vehicle ghost {at}": lambda: bridge.subscribe_pose("ghost"),
             f"to hand over vehicle ghost {at}": lambda: bridge.take_over("ghost"),
             f"to release vehicle ghost {at}": lambda: bridge.release("ghost", 3.0),
             f"to limit vehicle ghost {at}": lambda: bridge.limit_speed("ghost", 3.0),
@@ -184,16 +187,9 @@ def test_attaching_where_no_sumo_listens_is_one_line_naming_the_port():
     )
 
 
-@pytest.mark.parametrize(
-    "answer, expected",
-    [
-        (None, "no SUMO to attach to at 127.0.0.1:{port} ("),  # it hangs up
-        (b"\x00\x00\x00\x08garbage!", "127.0.0.1:{port} answers, but not as SUMO does ("),  # traci: struct.error
-        (b"\x00\x00\x00\x05\x01", "127.0.0.1:{port} answers, but not as SUMO does ("),
-    ],
-    ids=["hangs up", "other bytes", "a short message"],
-)
-def test_attaching_to_a_port_that_is_not_sumo_is_one_line(answer, expected):
+def attach_to_a_peer(answer: bytes | None, bridge: SumoBridge | None = None) -> tuple[int, str]:
+    """(port, message) of attaching `bridge` (a fresh traci one by default) to a peer that reads the
+    handshake and then sends `answer` (None: hangs up)."""
     with socket.socket() as server:
         server.bind(("127.0.0.1", 0))
         server.listen(1)
@@ -209,9 +205,32 @@ def test_attaching_to_a_port_that_is_not_sumo_is_one_line(answer, expected):
 
         thread = threading.Thread(target=serve, daemon=True)
         thread.start()
-        message = refusal(SumoBridge("traci").attach, port)
+        message = refusal((bridge or SumoBridge("traci")).attach, port)
         thread.join(timeout=10)
+    return port, message
+
+
+@pytest.mark.parametrize(
+    "answer, expected",
+    [
+        (None, "no SUMO to attach to at 127.0.0.1:{port} ("),  # it hangs up
+        (b"\x00\x00\x00\x08garbage!", "127.0.0.1:{port} answers, but not as SUMO does ("),  # traci: struct.error
+        (b"\x00\x00\x00\x05\x01", "127.0.0.1:{port} answers, but not as SUMO does ("),
+    ],
+    ids=["hangs up", "other bytes", "a short message"],
+)
+def test_attaching_to_a_port_that_is_not_sumo_is_one_line(answer, expected):
+    port, message = attach_to_a_peer(answer)
     assert message.startswith(f"--port {port}: " + expected.format(port=port)), message
+
+
+def test_attaching_again_after_a_peer_that_is_not_sumo_is_the_same_line():
+    """traci keeps a connection registered when the handshake fails; trying again must not meet it
+    ("Connection ... is already active", once a traceback)."""
+    bridge = SumoBridge("traci")
+    for _ in range(3):
+        port, message = attach_to_a_peer(b"\x00\x00\x00\x08garbage!", bridge)
+        assert message.startswith(f"--port {port}: 127.0.0.1:{port} answers, but not as SUMO does ("), message
 
 
 def run_alone(script: str, cwd: Path) -> subprocess.CompletedProcess:

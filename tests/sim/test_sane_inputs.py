@@ -13,8 +13,8 @@ import pandas as pd
 import pytest
 from conftest import DEMAND
 
-from mach3_sumo.sim.bridge import sumo_binary
 from mach3_sumo.sim.network import LANE_MARGIN
+from mach3_sumo.sim.tools import sumo_binary
 
 
 def cli(*args: str) -> subprocess.CompletedProcess:
