@@ -6,6 +6,7 @@ import functools
 import shutil
 import signal
 import subprocess
+import time
 from pathlib import Path
 
 import pytest
@@ -200,3 +201,39 @@ actor_pairs = 8
 buffer_intervals = 500
 """
 """A training run of a few seconds: 4 AVs, 80-step episodes, tiny networks (tests of `train`)."""
+
+
+def workers_of(pid: int) -> list[int]:
+    """Live child processes of `pid` that multiprocessing spawned (worker processes)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+            cmdline = (stat.parent / "cmdline").read_bytes()
+        except OSError:
+            continue
+        if int(fields[1]) == pid and b"spawn_main" in cmdline and fields[0] != "Z":
+            found.append(int(stat.parent.name))
+    return found
+
+
+def alive(pid: int) -> bool:
+    """The process runs (a zombie waiting to be reaped has ended)."""
+    try:
+        state = (Path("/proc") / str(pid) / "stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+def seconds_until_gone(pids: list[int], since: float, give_up: float = 120.0) -> float:
+    """Seconds from `since` (a `time.monotonic()`) until none of `pids` runs any more; at most `give_up`."""
+    while any(alive(pid) for pid in pids) and time.monotonic() - since < give_up:
+        time.sleep(0.02)
+    return time.monotonic() - since
+
+
+ORPHAN_LIFETIME = 2.0
+"""Seconds a worker process may outlive a parent killed outright (SIGKILL): the README's promise is within
+a second (it looks every PARENT_POLL = 1 s), this allows one more for a loaded machine. A worker that
+imported torch or numba before it looked lived 3-9 s."""

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import dataclasses
 import multiprocessing
-import signal
 import sys
 from collections.abc import Callable
 from concurrent.futures import Future, ProcessPoolExecutor
@@ -28,7 +27,7 @@ from ..episodes import MAX_ATTEMPTS, hll_choice, scatter
 from ..policy.actor import Actor
 from ..policy.learned import with_fallbacks
 from ..policy.scripted import CruiseHLL, YieldHLL
-from ..workers.processes import exit_with_parent
+from ..workers.processes import watched
 
 GUIDE_HLLS = {"yield": YieldHLL, "cruise": CruiseHLL}
 """The scripted HLLs that `LearnerConfig.guide` names."""
@@ -136,11 +135,9 @@ _worker_error: BaseException | None = None
 
 
 def _start(config: Config) -> None:
-    """Initializer of a rollout process (Ctrl-C is the learner's; a start-up error comes back with the
-    first task, as itself)."""
+    """Initializer of a rollout process, through `workers.processes.watched` (it watches its parent and
+    leaves Ctrl-C to the learner first); a start-up error comes back with the first task, as itself."""
     global _worker, _worker_error
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    exit_with_parent()
     try:
         _worker = RolloutWorker(config)
     except Exception as error:  # noqa: BLE001 - handed to the learner with the first task
@@ -167,7 +164,7 @@ class ProcessRollouts:
 
     def _new_pool(self) -> ProcessPoolExecutor:
         return ProcessPoolExecutor(
-            self.workers, mp_context=multiprocessing.get_context("spawn"), initializer=_start, initargs=(self.config,)
+            self.workers, mp_context=multiprocessing.get_context("spawn"), **watched(_start, self.config)
         )
 
     def submit(self, task: EpisodeTask) -> None:

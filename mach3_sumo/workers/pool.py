@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import atexit
 import multiprocessing
-import signal
 import sys
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -13,19 +12,18 @@ from typing import Iterator
 
 from ..config import Config
 from ..episodes import MAX_ATTEMPTS, EpisodeResult, EpisodeRunner, EvaluationError, Progress
-from .processes import exit_with_parent
+from .processes import watched
 
 _worker: EpisodeRunner | None = None
 _worker_error: BaseException | None = None
 
 
 def _start_worker(config: Config, policy_name: str, checkpoint: str | None) -> None:
-    """Initializer of a worker process: one SUMO and the policy, kept for every episode it is given. Ctrl-C
-    is the main process's to handle; an error here (SUMO would not start, ...) is raised again with the
-    first episode, so that it reaches the user as it is rather than as a dead worker."""
+    """Initializer of a worker process (through `processes.watched`: it watches its parent and leaves Ctrl-C
+    to the main process first): one SUMO and the policy, kept for every episode it is given. An error here
+    (SUMO would not start, ...) is raised again with the first episode, so that it reaches the user as it
+    is rather than as a dead worker."""
     global _worker, _worker_error
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    exit_with_parent()
     try:
         from ..policy.registry import make_policy
 
@@ -81,8 +79,7 @@ def run_episodes(
         pool = ProcessPoolExecutor(
             max_workers=min(workers, len(queue)),
             mp_context=context,
-            initializer=_start_worker,
-            initargs=(config, policy_name, checkpoint),
+            **watched(_start_worker, config, policy_name, checkpoint),
         )
         running: dict[Future, int] = {}
         finished = False

@@ -4,13 +4,15 @@ uninterrupted one does, the checkpoint drives `evaluate`, and a checkpoint of an
 from __future__ import annotations
 
 import json
+import signal
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pandas as pd
 import torch
-from conftest import TINY_TRAINING
+from conftest import ORPHAN_LIFETIME, TINY_TRAINING, alive, seconds_until_gone, workers_of
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 TINY = TINY_TRAINING
@@ -109,6 +111,31 @@ def test_rollout_workers_give_the_learner_their_episodes_and_a_resume_goes_on_ex
     assert len(data.steps) == 20 and sum(step.steps for step in data.steps) == 80
     np.testing.assert_array_equal(np.array([step.interval.acted for step in data.steps]), stored_mask)
     np.testing.assert_allclose(np.array([step.interval.macro_action for step in data.steps]), stored_action, atol=1e-6)
+
+
+def test_rollout_workers_of_a_run_killed_while_they_start_end_with_it(tmp_path):
+    """A training run killed outright (SIGKILL) while its rollout workers still start up (they import torch
+    and the simulation: seconds): they see their parent gone and end within a second."""
+    config = tmp_path / "tiny.toml"
+    config.write_text(TINY)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "mach3_sumo.cli", "train", "--config", str(config), "--quiet", "--eval-every", "0",
+         "--steps", "2000", "--workers", "2", "--out", str(tmp_path / "run")],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )  # fmt: skip
+    deadline = time.monotonic() + 300
+    workers: list[int] = []
+    while len(workers) < 2 and time.monotonic() < deadline and process.poll() is None:
+        workers = workers_of(process.pid)
+        time.sleep(0.02)
+    assert len(workers) == 2, "the run ended before its workers were seen"
+    process.send_signal(signal.SIGKILL)
+    killed = time.monotonic()
+    process.wait(timeout=60)
+    lived = seconds_until_gone(workers, since=killed)
+    assert not any(alive(pid) for pid in workers)
+    assert lived < ORPHAN_LIFETIME, f"the rollout workers outlived their killed parent by {lived:.1f} s"
 
 
 def test_a_checkpoint_of_another_observation_layout_is_refused(tmp_path):

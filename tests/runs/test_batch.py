@@ -15,6 +15,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from conftest import ORPHAN_LIFETIME, alive, seconds_until_gone, workers_of
 
 from mach3_sumo.results.kpi import KPIS
 from mach3_sumo.sim.network import resolve_net
@@ -65,20 +66,6 @@ def test_workers_give_the_tables_of_a_serial_run(tmp_path):
         assert (tmp_path / "serial" / name).read_bytes() == (tmp_path / "parallel" / name).read_bytes(), name
 
 
-def _workers_of(pid: int) -> list[int]:
-    """Live child processes of `pid` that run episodes (multiprocessing's spawned workers)."""
-    found = []
-    for stat in Path("/proc").glob("[0-9]*/stat"):
-        try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
-            cmdline = (stat.parent / "cmdline").read_bytes()
-        except OSError:
-            continue
-        if int(fields[1]) == pid and b"spawn_main" in cmdline and fields[0] != "Z":
-            found.append(int(stat.parent.name))
-    return found
-
-
 def test_a_killed_worker_is_replaced_and_its_episode_counted_once(tmp_path):
     args = ("evaluate", "--net", "intersection", "--policy", "track", "--episodes", "6", *SMALL)
     serial = cli(*args, "--out", str(tmp_path / "serial"))
@@ -93,7 +80,7 @@ def test_a_killed_worker_is_replaced_and_its_episode_counted_once(tmp_path):
     deadline = time.monotonic() + 300
     killed = None
     while killed is None and time.monotonic() < deadline and process.poll() is None:
-        workers = _workers_of(process.pid)
+        workers = workers_of(process.pid)
         if manifest.exists() and json.loads(manifest.read_text())["episodes_finished"] >= 1 and workers:
             killed = workers[0]  # it is running one of the later episodes
             try:
@@ -156,11 +143,20 @@ def test_bad_batch_input_is_one_line(tmp_path):
     one_line_error(cli("evaluate", "--policy", "yield", "cruise", "--checkpoint", str(checkpoint)), "--checkpoint")
 
 
-@pytest.mark.parametrize("kill", [signal.SIGTERM, signal.SIGHUP, signal.SIGKILL], ids=["SIGTERM", "SIGHUP", "SIGKILL"])
-def test_a_killed_run_takes_its_workers_with_it(tmp_path, kill):
+def _finished(out: Path) -> int:
+    manifest = out / "run.json"
+    return json.loads(manifest.read_text())["episodes_finished"] if manifest.exists() else 0
+
+
+@pytest.mark.parametrize(
+    "kill, when",
+    [(signal.SIGTERM, "start-up"), (signal.SIGHUP, "start-up"), (signal.SIGKILL, "start-up"), (signal.SIGKILL, "run")],
+    ids=["SIGTERM", "SIGHUP", "SIGKILL-at-start-up", "SIGKILL-mid-run"],
+)
+def test_a_killed_run_takes_its_workers_with_it(tmp_path, kill, when):
     """SIGTERM, and SIGHUP (a closed terminal), are handled as Ctrl-C (one line, exit 143 / 129, workers
     stopped, tables whole); after a SIGKILL, which nothing can handle, the workers see their parent gone and
-    end themselves."""
+    end themselves within a second, also when it came while they were still starting up (importing)."""
     args = ("evaluate", "--net", "intersection", "--policy", "track", "--episodes", "20", *SMALL)
     process = subprocess.Popen(
         [sys.executable, "-m", "mach3_sumo.cli", *args, "--workers", "2", "--out", str(tmp_path)],
@@ -170,26 +166,22 @@ def test_a_killed_run_takes_its_workers_with_it(tmp_path, kill):
     )
     deadline = time.monotonic() + 300
     workers: list[int] = []
-    while len(workers) < 2 and time.monotonic() < deadline and process.poll() is None:
-        workers = _workers_of(process.pid)
-        time.sleep(0.05)
+    while time.monotonic() < deadline and process.poll() is None:
+        workers = workers_of(process.pid)
+        if len(workers) == 2 and (when == "start-up" or _finished(tmp_path) >= 1):
+            break
+        time.sleep(0.02)
     assert len(workers) == 2, "the run ended before its workers were seen"
+    if when == "start-up":
+        assert _finished(tmp_path) == 0  # they had not run an episode yet
     process.send_signal(kill)
+    killed = time.monotonic()
     _, stderr = process.communicate(timeout=300)
     if kill != signal.SIGKILL:
         assert process.returncode == 128 + kill and stderr.strip().splitlines() == [
             "mach3-sumo: terminated (finished episodes are kept)"
         ], stderr
-    deadline = time.monotonic() + 120
-    while any(_alive(pid) for pid in workers) and time.monotonic() < deadline:
-        time.sleep(0.2)
-    assert not any(_alive(pid) for pid in workers)
-
-
-def _alive(pid: int) -> bool:
-    """The process runs (a zombie waiting to be reaped has ended)."""
-    try:
-        state = (Path("/proc") / str(pid) / "stat").read_text().rsplit(")", 1)[1].split()[0]
-    except OSError:
-        return False
-    return state != "Z"
+    lived = seconds_until_gone(workers, since=killed)
+    assert not any(alive(pid) for pid in workers)
+    if kill == signal.SIGKILL:
+        assert lived < ORPHAN_LIFETIME, f"the workers outlived their killed parent by {lived:.1f} s"
