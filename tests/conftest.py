@@ -235,5 +235,5 @@ def seconds_until_gone(pids: list[int], since: float, give_up: float = 120.0) ->
 
 ORPHAN_LIFETIME = 2.0
 """Seconds a worker process may outlive a parent killed outright (SIGKILL): the README's promise is within
-a second (it looks every PARENT_POLL = 1 s), this allows one more for a loaded machine. A worker that
-imported torch or numba before it looked lived 3-9 s."""
+a second (it looks every PARENT_POLL), this allows one more for a loaded machine. A worker that imported
+torch or numba before it looked lived 3-9 s."""

@@ -17,8 +17,9 @@ import time
 from collections.abc import Callable
 from typing import Any
 
-PARENT_POLL = 1.0
-"""How often a worker looks whether its parent is still there [s]."""
+PARENT_POLL = 0.25
+"""How often a worker looks whether its parent is still there [s]: well under the second the README
+promises, as the look can wait for the interpreter's lock while the worker imports compiled modules."""
 
 
 def exit_with_parent(poll: float = PARENT_POLL) -> None:
