@@ -7,12 +7,15 @@ from pathlib import Path
 
 
 def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
-    """Write `data` to `path` through a temporary file in the same folder and a rename."""
+    """Write `data` to `path` through a temporary file in the same folder and a rename; an OSError (a full
+    disk, ...) names `path`."""
     path = Path(path)
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:
         tmp.write_bytes(data)
         os.replace(tmp, path)
+    except OSError as error:  # a failed write() names no file
+        raise OSError(error.errno, error.strerror, str(path)) from None
     finally:
         if tmp.exists():
             tmp.unlink()

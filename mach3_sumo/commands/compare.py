@@ -100,7 +100,7 @@ def _plans(args: argparse.Namespace) -> list:
     """[(layout name, policy name, config, policy, checkpoint)], everything checked before a run starts."""
     from ..config import ConfigError
     from ..policy.registry import make_policy
-    from ..results.writer import holds_results
+    from ..results.folder import check_out_dir, holds_results
     from ..sim.network import network_name, resolve_net
 
     check_seeds(args.seed, args.episodes)
@@ -109,6 +109,7 @@ def _plans(args: argparse.Namespace) -> list:
     net_names = [network_name(resolve_net(net)) for net in args.net]
     if len(set(net_names)) != len(net_names):
         raise ConfigError("--net: two layouts of the same file name; give each its own name")
+    check_out_dir(args.out)
     if mode(args) == "new" and holds_results(args.out):
         raise ConfigError(f"--out {args.out}: holds results already (give --overwrite or --resume)")
     plans = []

@@ -222,8 +222,10 @@ def _plans(args: argparse.Namespace, suite, base) -> tuple[list, list]:
 def _check_out(args: argparse.Namespace, several: bool) -> None:
     """A batch starts only in an --out without results, unless told to overwrite or resume them."""
     from ..config import ConfigError
-    from ..results.writer import holds_results
+    from ..results.folder import check_out_dir, holds_results
 
+    if several:
+        check_out_dir(args.out)
     if several and mode(args) == "new" and holds_results(args.out):
         raise ConfigError(
             f"--out {args.out}: holds results already (give --overwrite to replace them or --resume to "

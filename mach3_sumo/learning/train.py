@@ -35,8 +35,8 @@ from ..episodes import run_hll_episode
 from ..io import atomic_write_text
 from ..policy.actor import load as load_checkpoint
 from ..policy.learned import with_fallbacks
+from ..results.folder import check_out_dir
 from ..results.kpi import episode_kpis
-from ..results.writer import check_out_dir
 from . import checkpoint
 from .buffer import IntervalBuffer
 from .curves import plot_training

@@ -1,24 +1,26 @@
 """Result tables on disk: vehicles.csv, episodes.csv, summary.csv and the manifest run.json.
 
-After every episode the three tables are rewritten, each atomically (a temporary file, then a rename), in
-that order, and then `run.json`, which names the run (policy, network, seed, resolved configuration,
-hashes of the network file and the checkpoint) and where it comes from (package version, git commit,
-SUMO version, seeds), counts the finished episodes and holds the SHA-256 of each table. SIGINT and
-SIGTERM wait until the four renames are done, so an interrupted run always leaves tables that agree with
-each other. A SIGKILL can fall between two renames: then the hashes in run.json let a reader tell (they
-no longer match), and `--resume` cuts the tables back to the episodes the manifest counts before it goes on.
+`run.json` names the run (policy, network, seed, resolved configuration, hashes of the network file and the
+checkpoint) and where it comes from (package version, git commit, SUMO version, seeds), counts the finished
+episodes and holds the SHA-256 of each table. It is written first, before any episode runs (a folder is
+then resumable or empty, whatever happens next: a full disk at the first table too); after every episode
+the three tables are rewritten, each atomically (a temporary file, then a rename), in that order, and then
+`run.json`. SIGINT, SIGTERM and SIGHUP wait until the four renames are done, so an interrupted run always
+leaves tables that agree with each other. A SIGKILL can fall between two renames: then the hashes in run.json
+let a reader tell (they no longer match), and `--resume` keeps the episodes that check out (`resume`) and
+runs the others again.
 
-An output folder that holds results is refused unless the run overwrites it (`overwrite`) or continues it
-(`resume`: the same run, from the episode after the last finished one, giving the same tables as an
-uninterrupted run).
+An output folder is held by one run at a time (`folder`); one that holds results is refused unless the run
+overwrites it (`overwrite`) or continues it (`resume`: the same run, from the episode after the last finished
+one, giving the same tables as an uninterrupted run).
 """
 
 from __future__ import annotations
 
 import contextlib
-import hashlib
 import json
 import signal
+import sys
 import threading
 from dataclasses import asdict
 from pathlib import Path
@@ -29,27 +31,9 @@ from ..config import Config, ConfigError, with_defaults
 from ..io import atomic_write_text
 from ..sim.network import network_name
 from ..sim.records import VehicleRecord
+from .folder import MANIFEST, TABLES, check_out_dir, holds_results
 from .kpi import VEHICLE_COLUMNS, episode_kpis, summarise
-
-TABLES = ("vehicles.csv", "episodes.csv", "summary.csv")
-MANIFEST = "run.json"
-
-
-def check_out_dir(out_dir: Path) -> None:
-    """Make the output folder, or raise ConfigError naming --out when it cannot hold results."""
-    if out_dir.exists() and not out_dir.is_dir():
-        raise ConfigError(f"--out {out_dir}: exists and is not a folder")
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-        probe = out_dir / ".mach3-sumo-write-test"
-        probe.write_text("")
-        probe.unlink()
-    except OSError as error:
-        raise ConfigError(f"--out {out_dir}: cannot write there ({error.strerror or error})") from None
-
-
-def holds_results(out_dir: Path) -> bool:
-    return any((out_dir / name).exists() for name in (*TABLES, MANIFEST))
+from .resume import finished_tables, text_sha256
 
 
 class ResultWriter:
@@ -90,6 +74,7 @@ class ResultWriter:
                 )
             if mode == "resume":
                 self._load()
+        self.write()  # before any episode: the folder is this run's and agrees with itself from here
 
     @property
     def finished(self) -> int:
@@ -132,22 +117,26 @@ class ResultWriter:
         return self.add_episode(episode, *args, **kwargs)
 
     def write(self) -> None:
-        """Rewrite the three tables and then the manifest; SIGINT / SIGTERM wait until all four are done."""
+        """Rewrite the three tables and then the manifest (without episodes: the manifest alone, the tables
+        removed); SIGINT, SIGTERM and SIGHUP wait until all four are done."""
+        if not self.episodes:
+            self._write_manifest({})
+            for name in TABLES:  # an overwritten run's
+                (self.out_dir / name).unlink(missing_ok=True)
+            return
         texts = {
             "vehicles.csv": pd.DataFrame(self.vehicles, columns=list(VEHICLE_COLUMNS)).to_csv(index=False),
             "episodes.csv": pd.DataFrame(self.episodes).to_csv(index=False),
             "summary.csv": self.summary().to_csv(index=False),
         }
-        manifest = {
-            **self.provenance,
-            **self.identity,
-            "episodes_finished": len(self.episodes),
-            "sha256": {name: _sha256(text) for name, text in texts.items()},
-        }
         with _signals_deferred():
             for name, text in texts.items():
                 atomic_write_text(self.out_dir / name, text)
-            atomic_write_text(self.out_dir / MANIFEST, json.dumps(manifest, indent=2, sort_keys=True) + "\n")
+            self._write_manifest({name: text_sha256(text) for name, text in texts.items()})
+
+    def _write_manifest(self, hashes: dict[str, str]) -> None:
+        manifest = {**self.provenance, **self.identity, "episodes_finished": len(self.episodes), "sha256": hashes}
+        atomic_write_text(self.out_dir / MANIFEST, json.dumps(manifest, indent=2, sort_keys=True) + "\n")
 
     def summary(self) -> pd.DataFrame:
         return summarise(pd.DataFrame(self.episodes))
@@ -156,8 +145,8 @@ class ResultWriter:
         """Take over the finished episodes of the run in `out_dir` (--resume)."""
         try:
             manifest = json.loads((self.out_dir / MANIFEST).read_text())
-            vehicles = pd.read_csv(self.out_dir / "vehicles.csv", keep_default_na=False, na_values=[""])
-            episodes = pd.read_csv(self.out_dir / "episodes.csv")
+            if not isinstance(manifest, dict):
+                raise ValueError(f"{MANIFEST} holds no run")
         except (OSError, ValueError) as error:
             raise ConfigError(f"--resume: {self.out_dir} holds no readable run ({error})") from None
         for key, value in self.identity.items():
@@ -173,11 +162,15 @@ class ResultWriter:
                     f"--resume: {self.out_dir} holds another run ({where} was {was!r}, now {now!r}); "
                     "use another --out or --overwrite"
                 )
+        vehicles, episodes = finished_tables(self.out_dir, manifest)
         done = int(manifest.get("episodes_finished", 0))
-        episodes = episodes[episodes["episode"] < done]
-        vehicles = vehicles[vehicles["episode"] < done]
-        if len(episodes) != done:
-            raise ConfigError(f"--resume: {self.out_dir}/episodes.csv lacks episodes its {MANIFEST} counts")
+        if len(episodes) < done:
+            print(
+                f"mach3-sumo: --resume: the tables in {self.out_dir} do not agree with its {MANIFEST} from episode "
+                f"{len(episodes)} on (damaged?): keeping {_first(len(episodes))}, running the others again",
+                file=sys.stderr,
+                flush=True,
+            )
         self.episodes = episodes.to_dict("records")
         self.vehicles = [
             {k: ("" if k.startswith("collided_with") and pd.isna(v) else v) for k, v in row.items()}
@@ -185,13 +178,9 @@ class ResultWriter:
         ]
 
 
-def _sha256(text: str) -> str:
-    return hashlib.sha256(text.encode()).hexdigest()
-
-
 @contextlib.contextmanager
 def _signals_deferred():
-    """Hold SIGINT and SIGTERM back until the block ends, then act on them as before; a no-op outside the
+    """Hold SIGINT, SIGTERM and SIGHUP back until the block ends, then act on them as before; a no-op outside the
     main thread. A Python-level handler, not a signal mask: the process has other threads (BLAS, SUMO)
     and the kernel may hand the signal to any of them."""
     if threading.current_thread() is not threading.main_thread():
@@ -200,7 +189,7 @@ def _signals_deferred():
     received: list[int] = []
     previous = {
         number: signal.signal(number, lambda n, _frame: received.append(n))
-        for number in (signal.SIGINT, signal.SIGTERM)
+        for number in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
     }
     try:
         yield
@@ -222,3 +211,8 @@ def _first_difference(path: str, was, now) -> tuple[str, object, object]:
             if was.get(key) != now.get(key):
                 return _first_difference(f"{path}.{key}", was.get(key), now.get(key))
     return path, was, now
+
+
+def _first(count: int) -> str:
+    """The first `count` episodes, in words."""
+    return "no episode" if count == 0 else "episode 0" if count == 1 else f"episodes 0-{count - 1}"

@@ -15,6 +15,7 @@ import pandas as pd
 
 from ..config import Config, ConfigError
 from ..io import atomic_write_bytes, atomic_write_text, figure_png
+from ..results.folder import check_out_dir
 from ..results.tables import comparison
 from ..sim.network import network_name
 from .evaluate import evaluate
@@ -50,6 +51,7 @@ def sweep(
 ) -> pd.DataFrame:
     """Evaluate each (name, policy object, checkpoint file) at each agent count; write and return the
     sweep table (columns network, policy, agents, then the KPIs' avg and std)."""
+    check_out_dir(out_dir)  # the sweep's own folder is this run's too
     runs, counts = [], []
     for name, policy, checkpoint in policies:
         for n in agents:

@@ -107,7 +107,7 @@ def test_tables_agree_after_a_kill_at_any_moment(tmp_path, kill, default_sigint)
             stderr=subprocess.PIPE,
             preexec_fn=default_sigint,
         )
-        while not (out / "run.json").exists() and process.poll() is None:
+        while not (out / "episodes.csv").exists() and process.poll() is None:
             time.sleep(0.02)
         time.sleep(float(rng.uniform(0.0, 1.5)))
         process.send_signal(kill)
