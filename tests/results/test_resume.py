@@ -66,9 +66,7 @@ def first_vehicle_of_episode_1_times_out(out: Path) -> None:
     ],
     ids=["vehicles cut", "an outcome edited", "episodes gone", "episodes cut"],
 )
-def test_a_damaged_folder_keeps_what_agrees_and_resumes_to_the_uninterrupted_tables(
-    tmp_path, whole, two, damage, kept
-):
+def test_a_damaged_folder_keeps_what_agrees_and_resumes_to_the_uninterrupted_tables(tmp_path, whole, two, damage, kept):
     out = copy_of(two, tmp_path / "run")
     damage(out)
     vehicles, episodes = finished_tables(out, json.loads((out / "run.json").read_text()))
