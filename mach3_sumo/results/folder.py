@@ -31,10 +31,10 @@ def check_out_dir(out_dir: Path, option: str = "--out") -> None:
     if out_dir.exists() and not out_dir.is_dir():
         raise ConfigError(f"{option} {out_dir}: exists and is not a folder")
     key = out_dir.resolve()
-    if key in _held:
-        return
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
+        if key in _held and (out_dir / LOCK_FILE).exists():
+            return
         lock = open(out_dir / LOCK_FILE, "a+")  # held open until the process ends
     except OSError as error:
         raise ConfigError(f"{option} {out_dir}: cannot write there ({error.strerror or error})") from None
@@ -51,6 +51,8 @@ def check_out_dir(out_dir: Path, option: str = "--out") -> None:
     lock.truncate(0)
     lock.write(f"{os.getpid()}\n")
     lock.flush()
+    if key in _held:  # the folder was removed and made again since: the old lock holds nothing
+        _held[key].close()
     _held[key] = lock
 
 
