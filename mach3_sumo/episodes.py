@@ -9,7 +9,9 @@ episode drains until every AV has ended (or the hard cap).
 
 from __future__ import annotations
 
+import math
 import sys
+import time
 from pathlib import Path
 from typing import NamedTuple
 
@@ -25,28 +27,31 @@ from .sim.records import VehicleRecord
 
 
 class Progress:
-    """Steps of the insertion phase on a bar; while an episode drains, the bar says so and counts the AVs
-    still driving instead of pretending to know how long it takes."""
+    """A run's bar, counted in episodes: an episode's length is known only once it has ended (an evaluation
+    drains past the horizon until its AVs are done, a user's scenario runs to its own end), so the bar
+    promises no total of steps; beside the label, the running episode's step and, while it drains, the AVs
+    still driving (refreshed at most every `bar.mininterval` seconds)."""
 
-    def __init__(self, bar: tqdm | None, horizon: int, label: str):
-        self.bar, self.horizon, self.label = bar, horizon, label
-        self.shown = 0
+    def __init__(self, bar: tqdm | None, label: str):
+        self.bar, self.label = bar, label
+        self._shown_at = -math.inf
 
     def update(self, sim: CoSimulation) -> None:
         if self.bar is None:
             return
-        done = min(sim.step_count, self.horizon)
-        if done > self.shown:
-            self.bar.update(done - self.shown)
-            self.shown = done
-        if sim.draining and sim.step_count % 50 == 0:
-            self.bar.set_description(f"{self.label}: draining, {int(sim.active.sum())} AVs still driving")
+        now = time.monotonic()
+        if now - self._shown_at < self.bar.mininterval:
+            return
+        self._shown_at = now
+        state = f"step {sim.step_count}"
+        if sim.draining:
+            state += f", draining, {int(sim.active.sum())} AVs still driving"
+        self.bar.set_description(f"{self.label}: {state}")
 
     def episode_done(self) -> None:
         if self.bar is not None:
-            self.bar.update(self.horizon - self.shown)
+            self.bar.update(1)
             self.bar.set_description(self.label)
-        self.shown = 0
 
 
 def run_episode(sim: CoSimulation, policy, seed: int, progress: Progress | None = None) -> list[VehicleRecord]:

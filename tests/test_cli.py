@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -282,6 +283,24 @@ def test_version():
 def test_printed_table_says_what_made_it(tmp_path):
     result = evaluate(tmp_path, "--net", "intersection", "--policy", "track", "--agents", "4", "--seed", "7")
     assert "track on intersection, 4 AVs: 2 episodes, seeds 7-8" in result.stdout
+
+
+def test_the_progress_bar_counts_episodes_and_shows_real_steps(tmp_path):
+    """An evaluation's episode drains past the horizon (its length is known at its end): the bar (tqdm, on
+    stderr, also when that is no terminal) counts finished episodes, never to its total before the last one
+    ended, and the steps it shows beside the label are those of the running episode."""
+    result = cli("evaluate", "--net", "intersection", "--policy", "track", "--agents", "4", "--horizon", "200",
+                 "--episodes", "2", "--out", str(tmp_path))  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    episodes = pd.read_csv(tmp_path / "episodes.csv")
+    assert (episodes["steps"] > 200).all()  # both drained past the horizon
+    frames = [re.search(r"\| (\d+)/(\d+) \[.*?(?:episode=(\d+))?\]", f) for f in result.stderr.splitlines()]
+    counts = [(int(m[1]), int(m[2]), m[3]) for m in frames if m]
+    assert counts and {total for _, total, _ in counts} == {2}, counts
+    assert [n for n, _, _ in counts] == sorted(n for n, _, _ in counts) and counts[-1][0] == 2
+    assert all(n > int(last) for n, _, last in counts if last is not None)  # KPIs of a counted episode
+    shown = [int(step) for step in re.findall(r": step (\d+)", result.stderr)]
+    assert shown and max(shown) <= episodes["steps"].max()
 
 
 @pytest.mark.parametrize("delay", [0.3, 1.0, 1.5, 2.5])

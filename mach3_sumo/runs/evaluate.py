@@ -89,17 +89,8 @@ def evaluate(
             f"--resume: {out_dir} holds {writer.finished} finished episodes, more than --episodes {episodes}"
         )
     start = writer.finished
-    serial = workers <= 1 and ray is None
-    steps_per_episode = config.sim.horizon if serial else 1
-    bar = tqdm(
-        total=episodes * steps_per_episode,
-        initial=start * steps_per_episode,
-        unit="step" if serial else "episode",
-        desc=label,
-        disable=not progress,
-        leave=False,
-    )
-    tracker = Progress(bar if progress else None, steps_per_episode, label)
+    bar = tqdm(total=episodes, initial=start, unit="episode", desc=label, disable=not progress, leave=False)
+    tracker = Progress(bar if progress else None, label)  # a serial run shows its running episode's step too
     seeds = [seed + episode for episode in range(start, episodes)]
     try:
         if ray is not None:

@@ -55,9 +55,10 @@ def run_episodes(
     MAX_ATTEMPTS times ends the run with EvaluationError. Closing the generator stops the workers."""
     if workers <= 1:
         for seed in seeds:
-            yield runner.run(seed, progress)
-            if progress is not None:
+            result = runner.run(seed, progress)
+            if progress is not None:  # counted once run, as from the workers
                 progress.episode_done()
+            yield result
         return
     done: dict[int, EpisodeResult | None] = {}  # None: handed back already
     attempts = dict.fromkeys(range(len(seeds)), 0)
