@@ -96,7 +96,7 @@ def evaluate(
         if ray is not None:
             from ..workers.ray_runner import run_episodes_ray
 
-            results = run_episodes_ray(ray, config, policy.name, policy_file, seeds, workers)
+            results = run_episodes_ray(ray, config, policy.name, policy_file, seeds, workers, tracker)
         else:
             results = run_episodes(runner, config, policy.name, policy_file, seeds, workers, tracker)
         with contextlib.closing(results):  # an error or Ctrl-C here stops the workers too

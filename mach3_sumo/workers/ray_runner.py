@@ -14,7 +14,7 @@ import sys
 from collections.abc import Iterator
 
 from ..config import Config, ConfigError
-from ..episodes import MAX_ATTEMPTS, EpisodeResult, EpisodeRunner, EvaluationError
+from ..episodes import MAX_ATTEMPTS, EpisodeResult, EpisodeRunner, EvaluationError, Progress
 
 
 class _EpisodeActor:
@@ -45,10 +45,16 @@ def connect(address: str):
 
 
 def run_episodes_ray(
-    address: str, config: Config, policy_name: str, checkpoint: str | None, seeds: list[int], workers: int
+    address: str,
+    config: Config,
+    policy_name: str,
+    checkpoint: str | None,
+    seeds: list[int],
+    workers: int,
+    progress: Progress | None = None,
 ) -> Iterator[EpisodeResult]:
     """The episodes of `seeds`, in that order, run by `workers` Ray actors (at most one episode each at a
-    time)."""
+    time); each is counted on `progress` as it is handed back."""
     ray = connect(address)
     from ray.exceptions import RayActorError
 
@@ -80,6 +86,8 @@ def run_episodes_ray(
                     made.append(actor_class.remote(config, policy_name, checkpoint))
                     idle.append(made[-1])
             while next_out in done:
+                if progress is not None:
+                    progress.episode_done()
                 yield done.pop(next_out)
                 next_out += 1
     finally:

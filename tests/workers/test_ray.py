@@ -45,12 +45,13 @@ def test_ray_runs_give_the_tables_of_a_serial_run(tmp_path, ray_cluster):
     address, env = ray_cluster
     cli = [sys.executable, "-m", "mach3_sumo.cli", "evaluate", *SCENARIO]
     distributed = subprocess.run(
-        cli + ["--ray", address, "--workers", "2", "--out", str(tmp_path / "ray")],
+        [*(arg for arg in cli if arg != "--quiet"), "--ray", address, "--workers", "2", "--out", str(tmp_path / "ray")],
         env=env,
         capture_output=True,
         text=True,
     )
     assert distributed.returncode == 0, distributed.stderr
+    assert "| 3/3 [" in distributed.stderr  # the progress bar counted the actors' episodes
     serial = subprocess.run(cli + ["--out", str(tmp_path / "serial")], capture_output=True, text=True)
     assert serial.returncode == 0, serial.stderr
     for table in ("vehicles.csv", "episodes.csv", "summary.csv"):
