@@ -74,12 +74,6 @@ def evaluate(
         runner.close()
         raise
     label = f"{policy.name} on {sim.network.name}"
-    if config.sim.demand:
-        rates = "/".join(f"{rate:g}" for rate in config.sim.demand)
-        traffic = f"demand {rates} veh/h per approach, {100 * config.sim.av_share:g} % AVs"
-    else:
-        traffic = f"{sim.n_agents} AVs"
-    title = f"{policy.name} on {sim.network.name}, {traffic}: {episodes} episodes, seeds {seed}-{seed + episodes - 1}"
     _warn_out_of_reach(config, sim.network)
     if progress and not kernels_compiled():
         print("compiling kernels (once, about a minute)", file=sys.stderr, flush=True)
@@ -107,8 +101,24 @@ def evaluate(
         bar.close()
         runner.close()
     summary = writer.summary()
-    summary.attrs["title"] = title
+    traffic = _traffic(config, sim.n_agents, [int(row["vehicles"]) for row in writer.episodes])
+    summary.attrs["title"] = f"{label}, {traffic}: {episodes} episodes, seeds {seed}-{seed + episodes - 1}"
     return summary
+
+
+def _traffic(config: Config, slots: int, avs: list[int]) -> str:
+    """What drove, for the title: the demand and its share of AVs; the `slots` AVs (driving at once, as in
+    the paper's tables); or, in a user's scenario, where `slots` is only a cap, how many vehicles became AVs
+    per episode (`avs`, the AVs of each episode)."""
+    if config.sim.demand:
+        rates = "/".join(f"{rate:g}" for rate in config.sim.demand)
+        return f"demand {rates} veh/h per approach, {100 * config.sim.av_share:g} % AVs"
+    if config.sim.sumocfg is None:
+        return f"{slots} AVs"
+    if not avs:
+        return f"at most {slots} AVs at a time"
+    taken = f"{min(avs)}" if min(avs) == max(avs) else f"{min(avs)}-{max(avs)}"
+    return f"{taken} AVs taken over{' per episode' if len(avs) > 1 else ''} (at most {slots} at a time)"
 
 
 def _warn_out_of_reach(config: Config, network) -> None:

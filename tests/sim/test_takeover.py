@@ -96,6 +96,7 @@ def test_evaluate_runs_a_users_scenario_and_refuses_what_it_cannot_run_with_one_
     episodes = pd.read_csv(tmp_path / "out" / "episodes.csv")
     assert episodes.loc[0, "avs_chosen"] == 15 and episodes.loc[0, "SR"] == 100.0 and episodes.loc[0, "RLV"] == 0
     assert len(pd.read_csv(tmp_path / "out" / "vehicles.csv")) == 15
+    assert ", 15 AVs taken over (at most 64 at a time): 1 episodes" in result.stdout  # not "64 AVs", the cap
     odd = user_scenario(tmp_path / "odd", 0.25)
     refusals = [
         (("--sumocfg", str(odd), "--av-type", "av"), "0.25 s is not a whole multiple"),
