@@ -13,5 +13,6 @@ print("|---|---|" + "---|" * len(KPIS))
 for folder in map(Path, sys.argv[1:]):
     summary = pd.read_csv(folder / "summary.csv").set_index("kpi")
     episode = pd.read_csv(folder / "episodes.csv").iloc[0]
-    cells = [f"{summary.loc[k, 'avg']:.2f} ({summary.loc[k, 'std']:.2f})" for k in KPIS]
+    # a KPI added after the folder was made (UR) is not in its summary
+    cells = [f"{summary.loc[k, 'avg']:.2f} ({summary.loc[k, 'std']:.2f})" if k in summary.index else "-" for k in KPIS]
     print(f"| {episode['network']} | {episode['policy']} | " + " | ".join(cells) + " |")

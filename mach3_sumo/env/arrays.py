@@ -37,7 +37,7 @@ SEED_LIMIT = 2**31
 TRAIN_SEED_START = 1_000_000
 """SUMO seed of the first training episode; evaluation seeds are 0, 1, ... below it (never the same)."""
 _TERMINAL_CODES = np.array([OUTCOME_CODES[name] for name in TERMINAL_OUTCOMES])
-_TRUNCATION_CODES = np.array([OUTCOME_CODES["timeout"], OUTCOME_CODES["cut"]])
+_TRUNCATION_CODES = np.array([OUTCOME_CODES[name] for name in ("timeout", "cut", "unfinished")])
 
 
 class Decision(NamedTuple):

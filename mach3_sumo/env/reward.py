@@ -23,11 +23,19 @@ import numpy as np
 
 from ..config import RewardConfig
 
-OUTCOME_CODES = {"success": 1, "offroad": 2, "no_trajectory": 3, "timeout": 4, "collision": 5, "cut": 6}
+OUTCOME_CODES = {
+    "success": 1,
+    "offroad": 2,
+    "no_trajectory": 3,
+    "timeout": 4,
+    "collision": 5,
+    "cut": 6,
+    "unfinished": 7,
+}
 """Outcome name -> integer code of the array interface (0: still driving)."""
 OUTCOME_NAMES = {code: name for name, code in OUTCOME_CODES.items()}
 TERMINAL_OUTCOMES = ("success", "offroad", "no_trajectory", "collision")
-"""Outcomes that terminate an AV (no bootstrap); a timeout or an episode cut truncates it."""
+"""Outcomes that terminate an AV (no bootstrap); a timeout, an episode cut or a scenario's end truncates it."""
 
 
 def terminal_rewards(config: RewardConfig) -> np.ndarray:

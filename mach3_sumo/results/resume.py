@@ -102,6 +102,7 @@ def _agrees(episode: int, vehicle_rows, episode_rows) -> bool:
         if not frame["outcome"].isin(OUTCOMES).all():
             return False
         kpis = episode_kpis(frame, int(row["steps"]))
-        return all(np.isclose(float(row[k]), v, rtol=1e-9, atol=0, equal_nan=True) for k, v in kpis.items())
+        # a KPI added since the row was written is not in it
+        return all(np.isclose(float(row[k]), v, rtol=1e-9, atol=0, equal_nan=True) for k, v in kpis.items() if k in row)
     except (ValueError, TypeError, KeyError):
         return False

@@ -8,7 +8,8 @@ driving when we join stay SUMO's.
 
 The tables of `evaluate` (vehicles.csv, episodes.csv with one row for the run, summary.csv, run.json) and
 humans.csv (the trips of SUMO's own drivers: travel time, time loss, waiting time) are rewritten
-atomically whenever AVs end, so nothing is lost whenever the run stops: after `steps` SUMO steps,
+atomically whenever AVs end, and once more when the run stops, with every AV taken over (those still
+driving as unfinished), so nothing is lost whenever the run stops: after `steps` SUMO steps,
 when SUMO's simulation ends (no vehicles left or its end time reached: we do not step past it), on Ctrl-C,
 or when SUMO goes away (one line, exit 2, and the tables of what ran).
 
@@ -224,12 +225,14 @@ def attach(
         config = dataclasses.replace(config, sim=dataclasses.replace(config.sim, max_episode_steps=cap, horizon=1))
         attachment = Attachment(config, policy, bridge, seed, av_type, av_share)
         sim = attachment.sim
+        writer.meta["agents"] = sim.n_agents  # the AV slots, as in evaluate's tables (known once attached)
         extra = {"sumo_step_length": step_length}
 
-        def save() -> None:
+        def save() -> None:  # every AV taken over: those still driving as unfinished
             humans = pd.DataFrame(sim.human_trips, columns=list(HUMAN_COLUMNS))
             atomic_write_text(out / "humans.csv", humans.to_csv(index=False))
-            writer.set_episode(0, seed, attachment.records, sim.step_count, {**extra, **sim.takeover_counts()})
+            records = attachment.records + sim.driving_records()
+            writer.set_episode(0, seed, records, sim.step_count, {**extra, **sim.takeover_counts()})
 
         try:
             while not attachment.done:

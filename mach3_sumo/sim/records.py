@@ -4,8 +4,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-OUTCOMES = ("success", "offroad", "no_trajectory", "timeout", "collision")
-"""The five ways an AV's run ends, in the order of the rate KPIs."""
+OUTCOMES = ("success", "offroad", "no_trajectory", "timeout", "collision", "unfinished")
+"""The ways an AV's run ends, in the order of the rate KPIs. `unfinished`: still driving when a run of the
+user's own scenario (`evaluate --sumocfg`, `attach`) ended, by its step limit, SUMO's end or a stop; our own
+episodes drain, so none of their AVs is unfinished."""
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,8 @@ tracks and checks at our step, SUMO's own vehicles stay where SUMO's last step p
 in jumps), and SUMO hears where each AV is once per SUMO step (moveToXY at the last sub-step).
 
 The run ends after `max_steps` of our steps, when SUMO's demand is done or its end time is reached; AVs
-still driving then count as timeouts. Only `sim.bridge` talks to SUMO.
+still driving then are unfinished (UR), not timeouts: the run stopped, they did not fail. Only `sim.bridge`
+talks to SUMO.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from .bridge import SumoBridge
 from .cosim import CoSimulation
 from .network import Network, resolve_net
 from .outputs import output_options
+from .records import VehicleRecord
 from .scenario import Scenario, substeps
 
 PASSENGER = "passenger"
@@ -100,6 +102,8 @@ class TakeOver(CoSimulation):
         """Vehicles that stayed SUMO's: chosen ones because every slot was taken or their route is not the
         scenario's; with `av_share`, passenger-class vehicles longer than MAX_CAR_LENGTH (never drawn)."""
         self.chosen_count = 0
+        self.taken_count = 0
+        """Chosen vehicles taken over (each is in the tables, as unfinished while it drives)."""
         self.trip_stats = True
         self.human_trips: list[dict[str, object]] = []
         """SUMO-driven vehicles that arrived this run: id, depart and arrival time, travel time,
@@ -117,8 +121,14 @@ class TakeOver(CoSimulation):
             "left_to_sumo_unknown_route": self.left_to_sumo["unknown_route"],
             "human_trips": len(trips),
             **{f"human_{key}_mean": value for key, value in mean.items()},
-            "left_to_sumo_not_a_car": self.left_to_sumo["not_a_car"],  # a later column: appended
+            "left_to_sumo_not_a_car": self.left_to_sumo["not_a_car"],  # later columns: appended
+            "avs_taken_over": self.taken_count,
         }
+
+    def driving_records(self) -> list[VehicleRecord]:
+        """Records of the AVs driving now, as `unfinished`, without ending them: what the tables say of
+        them when the run stops here (SUMO gone, Ctrl-C) or is written while it goes on."""
+        return [self._record(k, "unfinished") for k in np.flatnonzero(self.active).tolist()]
 
     def _size_slots(self, config: SimConfig) -> float:
         self.n_agents = config.agents or 64
@@ -138,7 +148,7 @@ class TakeOver(CoSimulation):
         self._phase, self._sumo_done = 0, False
         self._chosen.clear()
         self.left_to_sumo = dict.fromkeys(self.left_to_sumo, 0)
-        self.chosen_count = 0
+        self.chosen_count = self.taken_count = 0
         self.human_trips, self._departed_at = [], {}
         self._tell_sumo = self.substeps == 1
 
@@ -174,7 +184,7 @@ class TakeOver(CoSimulation):
             self._carry_background()
         self._check()
         if self.done and self.active.any():
-            self._end_all("timeout")
+            self._end_all("unfinished")
         return self._hand_over_finished()
 
     # -- internals ----------------------------------------------------------------------------------------
@@ -232,6 +242,7 @@ class TakeOver(CoSimulation):
             return
         k = int(free[0])
         self.claim(k, vid)
+        self.taken_count += 1
         self.entry.pending_route[vid] = route
         if not self.sumo_driven:
             self.bridge.take_over(vid)

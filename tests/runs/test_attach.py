@@ -76,7 +76,9 @@ def test_attach_beside_the_users_own_client_drives_the_av_type_and_keeps_the_tab
     assert episodes.loc[0, "steps"] == 1500 and episodes.loc[0, "sumo_step_length"] == 1.0  # 150 SUMO steps
     assert len(vehicles) == episodes.loc[0, "avs_chosen"] == 15  # every av of the scenario departs by 100 s
     assert (vehicles["red_light_runs"] == 0).all() and (vehicles["outcome"] == "success").sum() >= 5
-    assert set(vehicles["outcome"]) <= {"success", "timeout"}  # those still driving at the end: timeouts
+    assert set(vehicles["outcome"]) <= {"success", "unfinished"}  # those still driving at the end: unfinished
+    assert episodes.loc[0, "UR"] == 100 * (vehicles["outcome"] == "unfinished").mean()
+    assert episodes.loc[0, "agents"] == 64 and episodes.loc[0, "avs_taken_over"] == 15
     humans = pd.read_csv(tmp_path / "out" / "humans.csv")  # SUMO's own drivers that arrived within 150 s
     assert len(humans) == episodes.loc[0, "human_trips"] > 15 and not humans["vehicle_id"].str.startswith("avs_").any()
     assert (humans["travel_time"] > 0).all() and episodes.loc[0, "human_time_loss_mean"] >= 0
@@ -84,7 +86,10 @@ def test_attach_beside_the_users_own_client_drives_the_av_type_and_keeps_the_tab
     assert manifest["command"] == "attach" and manifest["episodes_finished"] == 1
 
 
-def test_a_sumo_that_goes_away_gives_one_line_and_the_tables_of_what_ran(user_scenario, tmp_path):
+@pytest.mark.parametrize("stop", ["SUMO killed", "attach terminated"])
+def test_a_run_that_stops_keeps_every_av_taken_over(user_scenario, tmp_path, stop):
+    """SUMO killed (kill -9: one line, exit 2) or attach sent SIGTERM (exit 143), once an AV has ended: the
+    tables hold every AV taken over, those still driving as unfinished (they held only the ended ones)."""
     cfg = user_scenario(tmp_path / "s", 0.1)
     sumo, port = serve(cfg, clients=1)
     ours = attach(port, tmp_path / "out", "--net", str(cfg.parent / "cross.net.xml"))
@@ -92,14 +97,22 @@ def test_a_sumo_that_goes_away_gives_one_line_and_the_tables_of_what_ran(user_sc
         deadline = time.monotonic() + 120
         while not (tmp_path / "out" / "vehicles.csv").exists() and time.monotonic() < deadline:
             time.sleep(0.2)  # an AV has ended: the tables are on disk
-        sumo.kill()
+        if stop == "SUMO killed":
+            sumo.kill()
+        else:
+            ours.terminate()
         _, err = ours.communicate(timeout=120)
     finally:
         ours.kill()
         sumo.kill()
-    assert ours.returncode == 2 and "SUMO went away" in err and len(err.strip().splitlines()) == 1, err
+    if stop == "SUMO killed":
+        assert ours.returncode == 2 and "SUMO went away" in err and len(err.strip().splitlines()) == 1, err
+    else:
+        assert ours.returncode == 143, err
     vehicles = pd.read_csv(tmp_path / "out" / "vehicles.csv")
-    assert len(vehicles) >= 1 and len(pd.read_csv(tmp_path / "out" / "episodes.csv")) == 1
+    episodes = pd.read_csv(tmp_path / "out" / "episodes.csv")
+    assert len(episodes) == 1 and len(vehicles) == episodes.loc[0, "avs_taken_over"] >= 2
+    assert (vehicles["outcome"] == "unfinished").any() and (vehicles["outcome"] != "unfinished").any()
 
 
 def test_a_step_length_that_is_not_a_multiple_of_ours_is_refused(user_scenario, tmp_path):
