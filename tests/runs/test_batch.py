@@ -66,8 +66,12 @@ def test_workers_give_the_tables_of_a_serial_run(tmp_path):
         assert (tmp_path / "serial" / name).read_bytes() == (tmp_path / "parallel" / name).read_bytes(), name
 
 
-def test_a_killed_worker_is_replaced_and_its_episode_counted_once(tmp_path):
-    args = ("evaluate", "--net", "intersection", "--policy", "track", "--episodes", "6", *SMALL)
+@pytest.mark.parametrize("kills", [1, 2], ids=["one worker", "and one of the pool started again"])
+def test_a_killed_worker_is_replaced_and_its_episode_counted_once(tmp_path, kills):
+    """A worker SIGKILLed once an episode has finished (and, with 2, one of the new pool's workers once they
+    are seen: a pool that breaks again while episodes are handed to it once ended in a traceback)."""
+    episodes = 6 * kills
+    args = ("evaluate", "--net", "intersection", "--policy", "track", "--episodes", str(episodes), *SMALL)
     serial = cli(*args, "--out", str(tmp_path / "serial"))
     assert serial.returncode == 0, serial.stderr
     process = subprocess.Popen(
@@ -78,22 +82,24 @@ def test_a_killed_worker_is_replaced_and_its_episode_counted_once(tmp_path):
     )
     manifest = tmp_path / "parallel" / "run.json"
     deadline = time.monotonic() + 300
-    killed = None
-    while killed is None and time.monotonic() < deadline and process.poll() is None:
-        workers = workers_of(process.pid)
+    killed: list[int] = []
+    seen: set[int] = set()  # the workers of the pools killed in so far
+    while len(killed) < kills and time.monotonic() < deadline and process.poll() is None:
+        workers = [pid for pid in workers_of(process.pid) if pid not in seen]
         if manifest.exists() and json.loads(manifest.read_text())["episodes_finished"] >= 1 and workers:
-            killed = workers[0]  # it is running one of the later episodes
-            try:
-                os.kill(killed, signal.SIGKILL)
+            try:  # it is running one of the later episodes
+                os.kill(workers[0], signal.SIGKILL)
+                killed.append(workers[0])
+                seen |= set(workers)
             except ProcessLookupError:  # it had just ended: try the next one
-                killed = None
+                pass
         time.sleep(0.05)
     stdout, stderr = process.communicate(timeout=600)
-    assert killed is not None, "the run ended before a worker could be killed"
+    assert len(killed) == kills, "the run ended before the workers could be killed"
     assert process.returncode == 0, stderr
-    assert "a worker process died" in stderr
-    episodes = pd.read_csv(tmp_path / "parallel" / "episodes.csv")
-    assert list(episodes["episode"]) == list(range(6))  # each once, in order
+    assert "a worker process died" in stderr and "Traceback" not in stderr
+    table = pd.read_csv(tmp_path / "parallel" / "episodes.csv")
+    assert list(table["episode"]) == list(range(episodes))  # each once, in order
     for name in TABLES:
         assert (tmp_path / "serial" / name).read_bytes() == (tmp_path / "parallel" / name).read_bytes(), name
 
