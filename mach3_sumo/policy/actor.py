@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -39,6 +40,40 @@ class Actor(nn.Module):
 
     def forward(self, observation: torch.Tensor) -> torch.Tensor:
         return self.net(observation)
+
+
+ACTION_GRID = 1e-6
+"""What a learned HLL's macro-action is rounded to [1] (the target speed to 1e-6 v_max, 8.3e-6 m/s)."""
+
+
+class PortableActor:
+    """The actor's forward pass in float64 numpy, its macro-action rounded to ACTION_GRID: the same decisions
+    on any x86-64 CPU. Why: torch's float32 kernels differ per CPU (`ATEN_CPU_CAPABILITY` avx512 / avx2 /
+    default) in the last bits, and a decision a last bit flips sends the whole episode elsewhere (the same
+    checkpoint and seed gave SR 76.1 and 85.9 on two machines). Differences between CPUs' float64 kernels
+    (BLAS, numpy's SIMD exp) are ~1e-15, so a rounded value changes only when it lies that close to a grid
+    boundary: about one value in 1e9.
+
+    Args:
+        actor: the trained actor (its weights are copied; float32 values are exact in float64).
+    """
+
+    def __init__(self, actor: Actor):
+        linear = [layer for layer in actor.net if isinstance(layer, nn.Linear)]
+        self.layers = [
+            (layer.weight.detach().double().numpy().T.copy(), layer.bias.detach().double().numpy()) for layer in linear
+        ]
+
+    def __call__(self, observation: np.ndarray) -> np.ndarray:
+        """u (M, 2) in [0, 1]^2 for observations (M, OBSERVATION_SIZE)."""
+        h = np.asarray(observation, dtype=np.float64)
+        for k, (weight, bias) in enumerate(self.layers):
+            h = h @ weight + bias
+            if k < len(self.layers) - 1:
+                h = np.maximum(h, 0.0)
+        with np.errstate(over="ignore"):  # exp(-z) for z << 0 is inf, and u then 0 as it should be
+            u = 1.0 / (1.0 + np.exp(-h))
+        return np.round(u / ACTION_GRID) * ACTION_GRID
 
 
 def load(path: str | Path) -> dict:

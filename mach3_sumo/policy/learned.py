@@ -5,10 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import torch
 
 from ..config import ConfigError
-from .actor import Actor, load
+from .actor import Actor, PortableActor, load
 from .scripted import SPEED_STEP
 
 
@@ -45,13 +44,12 @@ class LearnedHLL:
         self.checkpoint = Path(checkpoint)
         self.description = {k: v for k, v in data.items() if k not in ("learner", "training")}
         self.name = name or data["method"]
-        self.actor = Actor(data["config"]["learner"]["hidden"])
-        self.actor.load_state_dict(data["learner"]["actor"])
-        self.actor.eval()
+        actor = Actor(data["config"]["learner"]["hidden"])
+        actor.load_state_dict(data["learner"]["actor"])
+        self.actor = PortableActor(actor)
 
-    @torch.no_grad()
     def macro_actions(self, observation: np.ndarray, previous: np.ndarray, world) -> np.ndarray:
         """(M, 4, 2) macro-actions in [0, 1]^2 for the M deciding AVs: the actor's, then its fallbacks
         (`with_fallbacks`)."""
-        u = self.actor(torch.as_tensor(np.asarray(observation, dtype=np.float32))).numpy()
+        u = self.actor(observation)
         return with_fallbacks(u, world.speed[world.slots], world.vehicle.max_speed)

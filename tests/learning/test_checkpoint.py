@@ -10,7 +10,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import torch
 from conftest import TINY_TRAINING
 
 from mach3_sumo.learning.checkpoint import ACTOR_ONLY, ship
@@ -48,11 +47,10 @@ def test_best_pt_holds_the_actor_alone_with_the_description(run):
 
 def test_a_shipped_actor_acts_as_the_training_checkpoint_it_came_from(run, tmp_path):
     ship(load(run / "checkpoint.pt"), tmp_path / "shipped.pt")
-    observation = torch.as_tensor(np.random.default_rng(0).uniform(-1, 1, (16, 93)), dtype=torch.float32)
-    with torch.no_grad():
-        shipped = LearnedHLL(tmp_path / "shipped.pt").actor(observation)
-        trained = LearnedHLL(run / "checkpoint.pt").actor(observation)
-    assert torch.equal(shipped, trained)
+    observation = np.random.default_rng(0).uniform(-1, 1, (16, 93))
+    shipped = LearnedHLL(tmp_path / "shipped.pt").actor(observation)
+    trained = LearnedHLL(run / "checkpoint.pt").actor(observation)
+    assert np.array_equal(shipped, trained)
     evaluated = cli("evaluate", "--net", "intersection", "--agents", "2", "--horizon", "40", "--episodes", "1",
                     "--policy", "mach3", "--checkpoint", str(tmp_path / "shipped.pt"), "--quiet",
                     "--out", str(tmp_path / "eval"))  # fmt: skip
