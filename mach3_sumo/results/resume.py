@@ -4,7 +4,8 @@ The two tables are taken as they are when their SHA-256 match those `run.json` r
 SIGKILL between two renames, a disk that filled, a file cut or edited by hand) every finished episode is
 checked in turn: one whole episodes.csv row, as many whole vehicles.csv rows (every field there, an outcome
 of OUTCOMES) as that row's `vehicles` says, and the KPIs worked out again from those rows equal to the
-row's. The episodes before the first that fails are kept; it and those after it are run again.
+row's. The episodes before the first that fails are kept; it and those after it are run again. A KPI
+added to the tables after a row was written (UR) is worked out from that episode's vehicles.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from ..sim.records import OUTCOMES
-from .kpi import VEHICLE_COLUMNS, episode_kpis
+from .kpi import KPIS, VEHICLE_COLUMNS, episode_kpis
 
 REQUIRED = ("vehicle_id", "route", "entry_step", "end_step", "outcome", "steps", "distance")
 """vehicles.csv columns that every whole row fills (the comfort means are NaN for AVs of one step)."""
@@ -32,14 +33,31 @@ def finished_tables(out_dir: Path, manifest: dict) -> tuple[pd.DataFrame, pd.Dat
     hashes = manifest.get("sha256", {})
     if done and all(text is not None and text_sha256(text) == hashes.get(name) for name, text in texts.items()):
         vehicles, episodes = parse_vehicles(texts["vehicles.csv"]), pd.read_csv(io.StringIO(texts["episodes.csv"]))
-        return vehicles[vehicles["episode"] < done], episodes[episodes["episode"] < done]
+        vehicles, episodes = vehicles[vehicles["episode"] < done], episodes[episodes["episode"] < done]
+        return vehicles, with_kpis_added_since(vehicles, episodes)
     vehicle_rows, episode_rows = _rows(texts["vehicles.csv"]), _rows(texts["episodes.csv"])
     kept = 0
     while kept < done and _agrees(kept, vehicle_rows, episode_rows):
         kept += 1
     vehicles = parse_vehicles(_csv(vehicle_rows, kept, header=list(VEHICLE_COLUMNS)))
     episodes = pd.read_csv(io.StringIO(_csv(episode_rows, kept))) if kept else pd.DataFrame()
-    return vehicles, episodes
+    return vehicles, with_kpis_added_since(vehicles, episodes)
+
+
+def with_kpis_added_since(vehicles: pd.DataFrame, episodes: pd.DataFrame) -> pd.DataFrame:
+    """`episodes` with the KPIs of KPIS its rows lack (added after they were written) worked out from their
+    vehicles, each in its place: after the KPI before it, as a new run writes them."""
+    missing = [kpi for kpi in KPIS if kpi not in episodes]
+    if not missing or episodes.empty:
+        return episodes
+    rows = [  # once per resumed episode, not a hot path
+        episode_kpis(vehicles[vehicles["episode"] == row.episode], int(row.steps)) for row in episodes.itertuples()
+    ]
+    episodes = episodes.copy()
+    for kpi in missing:
+        before = KPIS[KPIS.index(kpi) - 1]
+        episodes.insert(episodes.columns.get_loc(before) + 1, kpi, [kpis[kpi] for kpis in rows])
+    return episodes
 
 
 def parse_vehicles(text: str) -> pd.DataFrame:

@@ -3,6 +3,7 @@ and the tables come out as those of an uninterrupted run; what cannot be read is
 
 from __future__ import annotations
 
+import hashlib
 import json
 import subprocess
 import sys
@@ -95,3 +96,22 @@ def test_a_run_json_that_cannot_be_read_is_one_line(tmp_path, two, manifest):
     assert refused.returncode == 2 and len(refused.stderr.strip().splitlines()) == 1, refused.stderr
     assert f"--resume: {out} holds no readable run" in refused.stderr
     assert {name: (out / name).read_bytes() for name in TABLES} == before  # nothing touched
+
+
+def test_a_run_written_before_a_kpi_existed_resumes_with_it_worked_out(tmp_path, whole, two):
+    """A folder as a version without UR wrote it (no UR column, its hashes matching) resumes to the
+    uninterrupted tables: UR of the old episodes is worked out from their vehicles."""
+    out = copy_of(two, tmp_path / "run")
+    episodes = pd.read_csv(out / "episodes.csv").drop(columns=["UR"])
+    (out / "episodes.csv").write_text(episodes.to_csv(index=False))
+    summary = pd.read_csv(out / "summary.csv")
+    (out / "summary.csv").write_text(summary[summary["kpi"] != "UR"].to_csv(index=False))
+    manifest = json.loads((out / "run.json").read_text())
+    for name in TABLES:
+        manifest["sha256"][name] = hashlib.sha256((out / name).read_bytes()).hexdigest()
+    (out / "run.json").write_text(json.dumps(manifest))
+    resumed = cli(*RUN, "--episodes", "3", "--out", str(out), "--resume")
+    assert resumed.returncode == 0, resumed.stderr
+    assert "do not agree" not in resumed.stderr
+    for name in TABLES:
+        assert (out / name).read_bytes() == (whole / name).read_bytes(), name
