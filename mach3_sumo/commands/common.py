@@ -201,15 +201,16 @@ def mode(args: argparse.Namespace) -> str:
 
 
 def check_seeds(seed: int, episodes: int, where: str = "--seed") -> None:
-    """Evaluation seeds seed .. seed + episodes - 1 must lie below the training seeds; ConfigError naming
-    `where` otherwise."""
+    """Evaluation seeds seed .. seed + episodes - 1 must lie below the validation and training seeds;
+    ConfigError naming `where` otherwise."""
     from ..config import ConfigError
-    from ..env.arrays import TRAIN_SEED_START
+    from ..env.arrays import TRAIN_SEED_START, VALIDATION_SEED_START
 
-    if not 0 <= seed or seed + episodes - 1 >= TRAIN_SEED_START:
+    if not 0 <= seed or seed + episodes - 1 >= VALIDATION_SEED_START:
         raise ConfigError(
-            f"{where} {seed}: evaluation seeds seed .. seed + episodes - 1 must lie in 0 .. {TRAIN_SEED_START - 1} "
-            "(training episodes use the seeds from there on)"
+            f"{where} {seed}: evaluation seeds seed .. seed + episodes - 1 must lie in 0 .. "
+            f"{VALIDATION_SEED_START - 1} (training selects its checkpoints on {VALIDATION_SEED_START} .. "
+            f"{TRAIN_SEED_START - 1} and trains on {TRAIN_SEED_START} on)"
         )
 
 

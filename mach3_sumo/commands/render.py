@@ -9,6 +9,7 @@ from .common import (
     DEFAULT_POLICY,
     add_scenario_options,
     build_config,
+    check_seeds,
     folder,
     integer,
     positive_float,
@@ -47,6 +48,7 @@ def cmd_render(args: argparse.Namespace) -> int:
     from ..runs.render import draw, output_kind, record
 
     output_kind(args.out)  # an MP4 without ffmpeg is refused before the episode runs
+    check_seeds(args.seed, 1)
     name = args.policy or DEFAULT_POLICY
     config = build_config(args.config, **scenario_overrides(args))
     policy = make_policy(name, args.checkpoint or shipped(name, config.sim.net))

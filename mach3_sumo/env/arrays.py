@@ -34,8 +34,11 @@ from .reward import OUTCOME_CODES, TERMINAL_OUTCOMES, global_step_reward, lane_p
 
 SEED_LIMIT = 2**31
 """SUMO's seeds are 0 <= seed < 2^31."""
+VALIDATION_SEED_START = 900_000
+"""SUMO seed of the first validation episode (training's periodic evaluation, which selects the checkpoint
+that ships): 900,000 .. TRAIN_SEED_START - 1. Evaluation seeds are 0 .. 899,999: the three never meet."""
 TRAIN_SEED_START = 1_000_000
-"""SUMO seed of the first training episode; evaluation seeds are 0, 1, ... below it (never the same)."""
+"""SUMO seed of the first training episode."""
 _TERMINAL_CODES = np.array([OUTCOME_CODES[name] for name in TERMINAL_OUTCOMES])
 _TRUNCATION_CODES = np.array([OUTCOME_CODES[name] for name in ("timeout", "cut", "unfinished")])
 

@@ -2,10 +2,11 @@
 interface, learn with the cooperative TD3 update, evaluate now and then under the evaluation protocol,
 write a CSV log and atomic checkpoints, and resume a killed run exactly.
 
-Seeds: training episode e uses SUMO seed TRAIN_SEED_START + e (1,000,000 upwards); the periodic evaluation
-uses seeds 0, 1, ... (those of `evaluate`), so the two never overlap. Training episodes are cut at the
-horizon (a truncation, bootstrapped); evaluation episodes drain as `evaluate`'s do, in the same SUMO
-(libsumo runs one simulation per process).
+Seeds: training episode e uses SUMO seed TRAIN_SEED_START + e (1,000,000 upwards); the periodic evaluation,
+which selects `best.pt`, uses the validation seeds VALIDATION_SEED_START, +1, ... (900,000 upwards), and
+`evaluate` takes seeds below those only: a shipped checkpoint is never scored on a seed that chose it.
+Training episodes are cut at the horizon (a truncation, bootstrapped); evaluation episodes drain as
+`evaluate`'s do, in the same SUMO (libsumo runs one simulation per process).
 
 Files in the output folder: `checkpoint.pt` (self-describing: method, configuration, observation layout,
 network, version, commit, weights, optimisers, counters, random states), `replay.npz` (the replay buffer,
@@ -30,7 +31,7 @@ from torch.utils.tensorboard import SummaryWriter
 from tqdm import tqdm
 
 from ..config import Config, ConfigError, with_defaults
-from ..env.arrays import TRAIN_SEED_START, Mach3ArrayEnv
+from ..env.arrays import TRAIN_SEED_START, VALIDATION_SEED_START, Mach3ArrayEnv
 from ..episodes import run_hll_episode
 from ..io import atomic_write_text
 from ..policy.actor import load as load_checkpoint
@@ -114,7 +115,7 @@ class Schedule:
     eval_every: int = 20_000
     """Periodic evaluation every this many steps; 0 switches it off."""
     eval_episodes: int = 2
-    """Episodes per periodic evaluation (seeds 0, 1, ...)."""
+    """Episodes per periodic evaluation (validation seeds VALIDATION_SEED_START, +1, ...)."""
     log_every: int = 2_000
     """A row of train.csv every this many steps."""
     checkpoint_every: int = 20_000
@@ -257,8 +258,9 @@ class Trainer:
         evaluation marks."""
         schedule, counters, method = self.schedule, self.state.counters, self.config.learner.method
         network = self.env.sim.network
-        self.description = checkpoint.describe(self.config, network)
-        self.title = f"{method} on {network.name}: evaluation on seeds 0-{schedule.eval_episodes - 1}"
+        seeds = [VALIDATION_SEED_START, VALIDATION_SEED_START + schedule.eval_episodes - 1]
+        self.description = {**checkpoint.describe(self.config, network), "selection_seeds": seeds}
+        self.title = f"{method} on {network.name}: validation on seeds {seeds[0]}-{seeds[1]}"
         # TensorBoard: a resume drops the events past the checkpoint, as it drops those rows of train.csv
         self.writer = SummaryWriter(str(self.out / "tensorboard"), purge_step=counters.steps + 1 if resuming else None)
         self.bar = tqdm(
@@ -438,12 +440,13 @@ def _log_row(state: TrainingState, started: float, losses) -> dict:
 
 
 def _evaluate(env: Mach3ArrayEnv, learner: Mach3Learner, episodes: int) -> dict:
-    """The actor on evaluation seeds 0 .. episodes - 1, drained as `evaluate` does: mean SR and CR."""
+    """The actor on the validation seeds VALIDATION_SEED_START .. + episodes - 1, drained as `evaluate` does:
+    mean SR and CR."""
     kpis = [
         episode_kpis(
             pd.DataFrame([r.__dict__ for r in run_hll_episode(env, _ActorHLL(learner), seed, drain=True)]),
             env.sim.step_count,
         )
-        for seed in range(episodes)
+        for seed in range(VALIDATION_SEED_START, VALIDATION_SEED_START + episodes)
     ]
     return {"eval_SR": float(np.mean([k["SR"] for k in kpis])), "eval_CR": float(np.mean([k["CR"] for k in kpis]))}

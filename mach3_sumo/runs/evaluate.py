@@ -56,6 +56,9 @@ def evaluate(
         # checkout, or resumed from another one, is still the same run
         source = {"checkpoint": policy_file, "network": str(network_path), **provenance(network_path, policy_file)}
         source["sumo_output"] = config.sim.sumo_output
+        # the validation seeds that chose a learned checkpoint (None: a scripted policy, or a checkpoint from
+        # before they were recorded, chosen on seeds 0 .. its eval_episodes - 1)
+        source["checkpoint_selection_seeds"] = getattr(policy, "description", {}).get("selection_seeds")
         for key in ("network_sha256", "checkpoint_sha256", "sumo_version"):  # compared on --resume too
             identity[key] = source.pop(key)
         writer = ResultWriter(

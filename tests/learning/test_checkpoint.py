@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 import subprocess
 import sys
@@ -40,8 +41,9 @@ def test_best_pt_holds_the_actor_alone_with_the_description(run):
     best, full = load(run / "best.pt"), load(run / "checkpoint.pt")
     assert best["kind"] == ACTOR_ONLY and set(best["learner"]) == {"actor"}
     assert set(best["training"]) == {"seed", "counters"} and best["training"]["counters"]["best_eval_SR"] >= 0
-    for key in ("method", "config", "observation_layout", "network_sha256", "commit"):
+    for key in ("method", "config", "observation_layout", "network_sha256", "commit", "selection_seeds"):
         assert best[key] == full[key], key
+    assert best["selection_seeds"] == [900_000, 900_000]  # --eval-episodes 1: validation seeds, not evaluate's
     assert (run / "best.pt").stat().st_size < (run / "checkpoint.pt").stat().st_size / 5
 
 
@@ -55,6 +57,7 @@ def test_a_shipped_actor_acts_as_the_training_checkpoint_it_came_from(run, tmp_p
                     "--policy", "mach3", "--checkpoint", str(tmp_path / "shipped.pt"), "--quiet",
                     "--out", str(tmp_path / "eval"))  # fmt: skip
     assert evaluated.returncode == 0, evaluated.stderr
+    assert json.loads((tmp_path / "eval" / "run.json").read_text())["checkpoint_selection_seeds"] == [900_000] * 2
 
 
 def test_a_resume_from_the_actor_alone_is_refused_in_one_line(run, tmp_path):

@@ -136,6 +136,9 @@ def test_bad_batch_input_is_one_line(tmp_path):
     one_line_error(cli("evaluate", "--suite", str(suite), "--policy", "cruise"), "--suite", "--policy")
     one_line_error(cli("evaluate", "--policy", "yield", "nope", "--out", str(tmp_path / "b")), "nope")
     one_line_error(cli("evaluate", "--seed", "999999", "--episodes", "2"), "--seed", "training")
+    for seed, episodes in (("899999", "2"), ("900000", "1")):  # validation seeds: they chose the checkpoints
+        one_line_error(cli("evaluate", "--seed", seed, "--episodes", episodes), f"--seed {seed}", "0 .. 899999")
+    one_line_error(cli("render", "--seed", "950000"), "--seed 950000", "selects its checkpoints on 900000")
     one_line_error(cli("evaluate", "--workers", "0"), "--workers")
     out = tmp_path / "early"
     late_error = cli("evaluate", "--net", "intersection", str(tmp_path / "nope.net.xml"), "--out", str(out), *SMALL)
