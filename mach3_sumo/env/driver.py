@@ -22,9 +22,24 @@ from ..config import PlannerConfig, TrackerConfig
 from ..control.lqr import LqrTracker
 from ..planning.lattice import D_DDOT, D_DOT, TRAJECTORY_FIELDS, FrenetState, LatticePlanner, X, Y, frenet_state, take
 from ..sim.cosim import CoSimulation
+from ..sim.signals import COMFORT_DECEL, STOP_MARGIN
 
 REPLAN_TOLERANCE = 0.3
 """Largest distance from the current plan [m] at which a new plan continues its lateral motion."""
+CREEP_SPEED = 1.0
+"""[m/s] An AV slower than this that finds no plan behind a red line holds where it is, however close to the
+line (or just past it) it stands: only a moving AV is in the dilemma zone."""
+HOLD_TIME = 0.5
+"""[s] A holding AV stops within the distance it covers in this time at its speed (or its braking distance
+at COMFORT_DECEL if longer): room for a smooth stop, and none for an AV that stands (no creeping on)."""
+
+
+def holds_at_red(gap: np.ndarray, speed: np.ndarray) -> np.ndarray:
+    """Which AVs without a plan behind their red (or yellow) line hold rather than go on, from the gap of
+    their front to the line [m] (negative: past it) and their speed [m/s]: all but those in the dilemma
+    zone, which move at CREEP_SPEED or faster and cannot stop before the line at COMFORT_DECEL
+    (speed^2 / (2 COMFORT_DECEL) > gap)."""
+    return (speed < CREEP_SPEED) | (speed**2 / (2.0 * COMFORT_DECEL) <= gap)
 
 
 def waypoint(u: np.ndarray, d: np.ndarray, lane_width, max_speed: float) -> tuple[np.ndarray, np.ndarray]:
@@ -105,12 +120,8 @@ class HierarchicalDriver:
             stop = sim.stop_line[rows]
             plan = self.planner.plan(sim.route[rows], start, d_f, v_f, stop)
             unstoppable = ~plan.valid & np.isfinite(stop)
-            if unstoppable.any():  # too close to stop for the light: go on rather than end (WR)
-                again = np.flatnonzero(unstoppable)
-                free = self.planner.plan(
-                    sim.route[rows][again], type(start)(*(a[again] for a in start)), d_f[again], v_f[again]
-                )
-                take(plan, again, free)
+            if unstoppable.any():
+                self._hold_or_go(plan, np.flatnonzero(unstoppable), sim.route[rows], start, d_f, v_f, stop)
             chosen[pending[plan.valid]] = choice[plan.valid]
             if commit:
                 ok = rows[plan.valid]
@@ -120,6 +131,19 @@ class HierarchicalDriver:
                 self.target[ok, 0], self.target[ok, 1] = d_f[plan.valid], v_f[plan.valid]
             pending = pending[~plan.valid]
         return chosen, pending
+
+    def _hold_or_go(self, plan, again: np.ndarray, route, start: FrenetState, d_f, v_f, stop) -> None:
+        """Rows `again` found no plan behind their stop line: those in the dilemma zone (`holds_at_red` false)
+        plan without the line and go on; the others hold: the line moves to where they can stop smoothly
+        from where they are (HOLD_TIME; an AV creeping at the line stops there, where it used to drive
+        through the red)."""
+        sub = type(start)(*(a[again] for a in start))
+        gap = stop[again] - sub.s + STOP_MARGIN
+        hold = holds_at_red(gap, sub.s_dot)
+        v = np.maximum(sub.s_dot, 0.0)
+        room = np.maximum(v * HOLD_TIME, v**2 / (2.0 * COMFORT_DECEL))
+        line = np.where(hold, np.maximum(stop[again], sub.s + room), np.inf)
+        take(plan, again, self.planner.plan(route[again], sub, d_f[again], np.where(hold, 0.0, v_f[again]), line))
 
     def speed_cap(self, slots: np.ndarray) -> np.ndarray:
         """Cap on the target speed of `slots` [m/s]: the path's speed limit where each AV is (lane limits,

@@ -9,7 +9,7 @@ import pytest
 
 from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
-from mach3_sumo.env.driver import waypoint
+from mach3_sumo.env.driver import holds_at_red, waypoint
 from mach3_sumo.episodes import run_hll_episode
 from mach3_sumo.policy.registry import make_policy
 
@@ -117,3 +117,15 @@ def test_first_valid_names_the_alternative_decide_takes_and_changes_nothing():
         assert len(env.driver.decide(slots, alternatives[:, 0])) == len(slots)  # v_max alone: WR for all
     finally:
         env.close()
+
+
+def test_only_a_moving_av_that_cannot_stop_before_the_line_goes_on_at_red():
+    """COMFORT_DECEL 3 m/s^2, CREEP_SPEED 1 m/s. Braking distances v^2 / 6: 10 m/s 16.7 m, 6 m/s 6 m."""
+    gap = np.array([0.5, -0.5, 5.0, 20.0, 6.0, 0.0, 0.0])  # front bumper to the line [m]
+    speed = np.array([0.4, 0.3, 10.0, 10.0, 6.0, 0.99, 1.0])  # [m/s]
+    np.testing.assert_array_equal(
+        holds_at_red(gap, speed),
+        # creeping at the line, creeping just past it: hold; 16.7 m > 5 m: the dilemma zone, go on;
+        # 16.7 m <= 20 m and 6 m <= 6 m: stop; below the creep speed: hold; moving at it, 1/6 m > 0: go on
+        [True, True, False, True, True, True, False],
+    )

@@ -8,6 +8,7 @@ import sys
 
 import numpy as np
 import pandas as pd
+import pytest
 
 from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
@@ -33,6 +34,17 @@ def test_avs_obey_the_lights_among_sumo_cross_traffic(signalised, tmp_path):
     assert not (vehicles["collided_with_kind"] == "background").any()  # never hit SUMO's cross traffic
     assert (vehicles["outcome"] == "success").mean() > 0.5
     assert (vehicles["outcome"] != "no_trajectory").all()  # a stop for a light is never WR
+
+
+@pytest.mark.parametrize("policy", ["cruise", "mach3"])
+def test_avs_that_find_no_plan_behind_a_red_line_hold_there(signalised, tmp_path, policy):
+    """`cruise` and the shipped `mach3` creep up to the line and then find no plan that keeps behind it: they
+    went on through the red (RLV 6 and 7 per episode of 12 AVs here); now they hold unless they are in the
+    dilemma zone, and never end WR for it."""
+    result = evaluate(signalised, policy, tmp_path / policy, "--agents", "12", "--background", "0")
+    assert result.returncode == 0, result.stderr
+    vehicles = pd.read_csv(tmp_path / policy / "vehicles.csv")
+    assert (vehicles["red_light_runs"] == 0).all() and (vehicles["outcome"] != "no_trajectory").all()
 
 
 def test_a_blind_policy_runs_reds_and_they_are_counted(signalised, tmp_path):
