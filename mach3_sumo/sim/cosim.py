@@ -84,9 +84,9 @@ class CoSimulation(SlotTable):
         self.priority = Priority(self.n_agents, self.network, self.vehicle, self.bridge)
         self.signalised = self.network.signalised
         """The network has traffic lights: every step each AV's next signal is read and obeyed."""
-        self.keep_priority = self.network.has_minor_links
-        """Some route enters a junction on a minor link: every SUMO step, an AV there gives way to SUMO's
-        vehicles on the priority road (`Priority`)."""
+        self.keep_priority = self.network.has_minor_links or self.signalised
+        """Some route enters a junction on a minor link, or a light may show a minor green: every SUMO step,
+        an AV there gives way to SUMO's vehicles on the priority road (`Priority`)."""
         self.trip_stats = False
         """Background vehicles report their time loss and waiting time (`takeover`: SUMO's drivers' trips)."""
         self._drive_limits = DriveLimits.of(self.vehicle, config.step_length)
@@ -335,7 +335,8 @@ class CoSimulation(SlotTable):
             self.stop_line[:] = np.inf  # no light wrote this step's
         if self.keep_priority:
             route, pose = self.route[active], self.background_pose
-            self.priority.read(active, route, s, speed, self.background, pose, self.stop_line)
+            green = (self.signals.minor_green[active], self.signals.ahead[active])
+            self.priority.read(active, route, s, speed, self.background, pose, self.stop_line, green)
 
     def _enter(self, k: int) -> None:
         """SUMO inserted the AV of slot k: start tracking it from SUMO's pose."""

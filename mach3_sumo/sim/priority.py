@@ -22,6 +22,8 @@ PRIORITY_LOOKAHEAD = 15.0
 """An AV starts to look for priority traffic this far [m] beyond its comfortable stopping distance."""
 PRIORITY_RADIUS = 80.0
 """SUMO vehicles within this distance [m] of the junction are asked which link they approach."""
+SAME_JUNCTION = 2.0
+"""A light's stop line this close [m] to the next junction's entry is that junction's."""
 
 
 class Priority:
@@ -59,6 +61,7 @@ class Priority:
         background: dict[str, tuple[float, float]],
         background_pose: np.ndarray,
         stop_line: np.ndarray,
+        minor_green: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> None:
         """Each active AV (`slots`, with their routes, rear-axle arc lengths [m] and speeds [m/s])
         approaching a junction on a minor link gives way to SUMO's vehicles (`background`, with their
@@ -68,7 +71,9 @@ class Priority:
         stop line (the nearer of it and the one already in `stop_line`). An AV that meets the obligation
         too close to stop comfortably, or that has taken a gap and is moving into the junction, goes on. An
         AV that enters while such a vehicle is less than PRIORITY_CONFLICT from the junction counts a
-        priority violation."""
+        priority violation. `minor_green`: per slot of `slots`, whether its next light shows a minor green
+        (SUMO's g) and the distance from its front bumper to that light's line [m]: a link entered on a
+        minor green is a minor link, as at a junction without lights."""
         if not background:  # nobody to give way to (our own protocol without SUMO's drivers): no cost
             self._must_yield[:] = self._yielding[:] = False
             self._junction_distance[:] = 0.0  # no entry counts until a reading with SUMO's drivers
@@ -77,6 +82,11 @@ class Priority:
             return
         s_front = s + self.vehicle.rear_to_front
         distance, minor = self.network.next_junction(route, s_front)
+        if minor_green is not None:
+            green, light = minor_green
+            both = np.isfinite(light) & np.isfinite(distance)  # (no light or no junction ahead: inf)
+            apart = np.subtract(light, distance, out=np.full(len(light), np.inf), where=both)
+            minor = minor | (green & (np.abs(apart) < SAME_JUNCTION))
         braking = speed**2 / (2.0 * COMFORT_DECEL)
         entered = minor & (distance <= 0.0) & (self._junction_distance[slots] > 0.0)
         watch = minor & (distance > 0.0) & (distance < braking + PRIORITY_LOOKAHEAD)

@@ -29,6 +29,9 @@ class Signals:
         self.bridge = bridge
         self.priority_green = np.zeros(n, dtype=bool)
         """Per slot: the next light shows a priority green (SUMO's G) for the AV's link."""
+        self.minor_green = np.zeros(n, dtype=bool)
+        """Per slot: the next light shows a minor green (SUMO's g, a permissive left turn): the AV goes, but
+        gives way to the links SUMO's right-of-way table puts before its own (`Priority`)."""
         self.ahead = np.full(n, np.inf)
         self._red = np.zeros(n, dtype=bool)
         self._tls, self._index = np.full(n, "", dtype=object), np.full(n, -1, dtype=np.int64)
@@ -58,7 +61,7 @@ class Signals:
         this step's reach, and is red still: a light that turned green during the step lets a car waiting
         at the line go, as SUMO's drivers do at 1 s steps)."""
         stop_line[:] = np.inf
-        self.priority_green[:] = False
+        self.priority_green[:] = self.minor_green[:] = False
         if not len(slots):
             return
         distance, states, links = self.bridge.next_signals(vehicle_ids)
@@ -78,3 +81,4 @@ class Signals:
         self._tls[slots] = [tls for tls, _ in links]
         self._index[slots] = [index for _, index in links]
         self.priority_green[slots] = np.array([state == "G" for state in states], dtype=bool)
+        self.minor_green[slots] = np.array([state == "g" for state in states], dtype=bool)

@@ -80,6 +80,31 @@ def test_an_av_stands_at_red_and_goes_at_green(signalised):
         env.close()
 
 
+def test_a_left_turn_on_a_minor_green_waits_for_oncoming_cars(signalised):
+    """netconvert's program gives the left turns a minor green (g): they go with the through traffic and give
+    way to it, by the junction's right-of-way table (as at a junction without lights). With SUMO's cars at
+    600 veh/h per entry some AV must wait on a g for an oncoming car, none enters in front of one (PV) and
+    none hits one."""
+    sim_config = SimConfig(net=signalised, agents=12, horizon=2400, background=600.0, drain=False)
+    env = Mach3ArrayEnv(Config(sim=sim_config))
+    hll, sim = YieldHLL(), env.sim
+    waited = 0
+    records = []
+    try:
+        decision = env.reset(2)
+        for _ in range(500):  # 2000 of the 2400 steps
+            slots = decision.mask.nonzero()[0]
+            waited += int(np.sum(sim.signals.minor_green & np.isfinite(sim.stop_line) & sim.active))
+            u = hll.macro_actions(decision.observation[slots], decision.previous_macro_action[slots], sim.view(slots))
+            interval, decision = env.step(scatter(u, env.n_slots, slots))
+            records += interval.records
+    finally:
+        env.close()
+    assert waited > 0
+    assert not sim.priority.runs.any() and all(r.priority_violations == 0 for r in records)
+    assert not any(r.collided_with_kind == "background" for r in records)
+
+
 def test_going_on_green_within_a_long_step_is_no_red_run(user_scenario, tmp_path):
     """At SUMO's 1 s step a car waiting at the line reads red, and one step later it is past the line on
     the green that came in between: not a red run (SUMO's own drivers, `sumo`, had RLV 3 here). `track`
