@@ -33,7 +33,7 @@ def register(commands) -> None:
         type=integer,
         default=20_000,
         dest="eval_every",
-        help="steps between evaluations on seeds 0.. (0: none) [default: 20000]",
+        help="steps between evaluations on the validation seeds 900000.. (0: none) [default: 20000]",
     )
     parser.add_argument(
         "--eval-episodes",
