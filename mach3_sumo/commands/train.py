@@ -8,6 +8,10 @@ from pathlib import Path
 
 from .common import add_scenario_options, build_config, folder, integer, mode, positive_int, scenario_overrides
 
+SHIPPED_RECIPE = "guided.toml"
+"""The recipe every shipped checkpoint was trained with (in training/configs/): `train`'s default without
+--config. The paper's own recipe (the defaults of mach3_sumo.config) is training/configs/paper.toml."""
+
 
 def register(commands) -> None:
     """Add `train` to the sub-parsers `commands`."""
@@ -93,8 +97,17 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 
 def _config(args: argparse.Namespace):
-    """The run's Config, --method in its [learner] table."""
-    config = build_config(args.config, **scenario_overrides(args))
+    """The run's Config, --method in its [learner] table; without --config the shipped recipe (said)."""
+    from ..config import ConfigError
+    from ..sim.network import data_dir
+
+    recipe = args.config
+    if recipe is None:
+        recipe = data_dir("training") / "configs" / SHIPPED_RECIPE
+        if not recipe.is_file():
+            raise ConfigError(f"train: the shipped recipe {recipe} is not here (a checkout has it); give --config")
+        print(f"recipe: {recipe}, as the shipped checkpoints (the paper's: --config training/configs/paper.toml)")
+    config = build_config(recipe, **scenario_overrides(args))
     if args.method is not None:
         config = dataclasses.replace(config, learner=dataclasses.replace(config.learner, method=args.method))
     return config

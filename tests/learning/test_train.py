@@ -8,6 +8,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -16,6 +17,9 @@ from conftest import ORPHAN_LIFETIME, TINY_TRAINING, alive, seconds_until_gone, 
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
 TINY = TINY_TRAINING
+
+
+PAPER_RECIPE = Path(__file__).resolve().parents[2] / "training" / "configs" / "paper.toml"
 
 
 def cli(*args: str) -> subprocess.CompletedProcess:
@@ -284,3 +288,17 @@ def test_a_checkpoint_from_before_a_new_option_resumes_while_the_option_keeps_it
     assert with_defaults(older) == current
     older["sim"]["horizon"] = 5  # a real difference still tells
     assert with_defaults(older) != current
+
+
+def test_train_without_a_config_trains_the_shipped_recipe_and_says_so(capsys):
+    """Every shipped checkpoint was trained with training/configs/guided.toml; the paper's recipe is
+    training/configs/paper.toml (the defaults as they are)."""
+    from mach3_sumo.cli import build_parser
+    from mach3_sumo.commands.train import _config
+    from mach3_sumo.config import Config
+
+    shipped = _config(build_parser().parse_args(["train", "--net", "intersection"]))
+    assert "recipe: " in capsys.readouterr().out
+    assert (shipped.learner.guide, shipped.learner.guide_weight, shipped.learner.actor_lr) == ("yield", 2.0, 1e-4)
+    paper = _config(build_parser().parse_args(["train", "--net", "intersection", "--config", str(PAPER_RECIPE)]))
+    assert paper.learner == Config().learner
