@@ -70,10 +70,14 @@ def rss_mb(pids: list[int]) -> float:
 
 
 def start(out: Path, episodes: int, seed: int, *extra: str) -> subprocess.Popen:
+    """The soaked evaluation into `out`; its stderr goes to OUT.stderr.log beside it (a pipe nobody reads
+    while it runs could fill and stall it)."""
     command = [sys.executable, "-m", "mach3_sumo.cli", *RUN, "--episodes", str(episodes), "--seed", str(seed)]
-    return subprocess.Popen(
-        [*command, "--workers", "2", "--out", str(out), *extra], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE
-    )
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with open(out.parent / f"{out.name}.stderr.log", "a") as log:
+        return subprocess.Popen(
+            [*command, "--workers", "2", "--out", str(out), *extra], stdout=subprocess.DEVNULL, stderr=log
+        )
 
 
 def whole_run(out: Path, episodes: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -90,7 +94,7 @@ def whole_run(out: Path, episodes: int, seed: int) -> tuple[np.ndarray, np.ndarr
             seen, last = done, now
         time.sleep(0.05)
     if process.returncode != 0:
-        sys.exit(f"soak: the whole run failed: {process.stderr.read().decode()}")
+        sys.exit(f"soak: the whole run failed (exit {process.returncode}; see {out.parent}/{out.name}.stderr.log)")
     return np.array(seconds), np.array(memory)
 
 
@@ -117,7 +121,7 @@ def faulted_run(out: Path, episodes: int, seed: int) -> list[str]:
         time.sleep(0.05)
     resumed = start(out, episodes, seed, "--resume")
     if resumed.wait() != 0:
-        sys.exit(f"soak: the resumed run failed: {resumed.stderr.read().decode()}")
+        sys.exit(f"soak: the resumed run failed (exit {resumed.returncode}; see {out.parent}/{out.name}.stderr.log)")
     return log
 
 
@@ -159,7 +163,8 @@ def main(argv: list[str] | None = None) -> int:
         f"memory of the run's processes, last {WINDOW} / first {WINDOW}: {np.mean(memory[-WINDOW:]):.0f} / "
         f"{np.mean(memory[:WINDOW]):.0f} MB = {memory_ratio:.3f}"
     )
-    held = same and abs(time_ratio - 1) <= TOLERANCE and abs(memory_ratio - 1) <= TOLERANCE
+    all_kills = len(log) == 3  # a run that ended before a kill was due tested less than it says
+    held = all_kills and same and abs(time_ratio - 1) <= TOLERANCE and abs(memory_ratio - 1) <= TOLERANCE
     print("soak: " + ("held" if held else "FAILED"))
     return 0 if held else 1
 

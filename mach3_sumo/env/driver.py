@@ -35,10 +35,10 @@ at COMFORT_DECEL if longer): room for a smooth stop, and none for an AV that sta
 
 
 def holds_at_red(gap: np.ndarray, speed: np.ndarray) -> np.ndarray:
-    """Which AVs without a plan behind their red (or yellow) line hold rather than go on, from the gap of
-    their front to the line [m] (negative: past it) and their speed [m/s]: all but those in the dilemma
-    zone, which move at CREEP_SPEED or faster and cannot stop before the line at COMFORT_DECEL
-    (speed^2 / (2 COMFORT_DECEL) > gap)."""
+    """Which AVs without a plan behind their stop line (a red or yellow light's, or a give-way line) hold
+    rather than go on, from the gap of their front to the line [m] (negative: past it) and their speed
+    [m/s]: all but those in the dilemma zone, which move at CREEP_SPEED or faster and cannot stop before
+    the line at COMFORT_DECEL (speed^2 / (2 COMFORT_DECEL) > gap)."""
     return (speed < CREEP_SPEED) | (speed**2 / (2.0 * COMFORT_DECEL) <= gap)
 
 
@@ -136,7 +136,7 @@ class HierarchicalDriver:
         """Rows `again` found no plan behind their stop line: those in the dilemma zone (`holds_at_red` false)
         plan without the line and go on; the others hold: the line moves to where they can stop smoothly
         from where they are (HOLD_TIME; an AV creeping at the line stops there, where it used to drive
-        through the red)."""
+        through the red). A hold that still finds no plan goes on too: an AV never ends WR for a line."""
         sub = type(start)(*(a[again] for a in start))
         gap = stop[again] - sub.s + STOP_MARGIN
         hold = holds_at_red(gap, sub.s_dot)
@@ -144,6 +144,10 @@ class HierarchicalDriver:
         room = np.maximum(v * HOLD_TIME, v**2 / (2.0 * COMFORT_DECEL))
         line = np.where(hold, np.maximum(stop[again], sub.s + room), np.inf)
         take(plan, again, self.planner.plan(route[again], sub, d_f[again], np.where(hold, 0.0, v_f[again]), line))
+        stuck = again[~plan.valid[again]]
+        if len(stuck):
+            sub = type(start)(*(a[stuck] for a in start))
+            take(plan, stuck, self.planner.plan(route[stuck], sub, d_f[stuck], v_f[stuck]))
 
     def speed_cap(self, slots: np.ndarray) -> np.ndarray:
         """Cap on the target speed of `slots` [m/s]: the path's speed limit where each AV is (lane limits,

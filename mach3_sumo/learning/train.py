@@ -34,6 +34,7 @@ from ..config import Config, ConfigError, with_defaults
 from ..env.arrays import TRAIN_SEED_START, VALIDATION_SEED_START, Mach3ArrayEnv
 from ..episodes import run_hll_episode
 from ..io import atomic_write_text
+from ..policy.actor import PortableActor
 from ..policy.actor import load as load_checkpoint
 from ..policy.learned import with_fallbacks
 from ..results.folder import check_out_dir
@@ -128,15 +129,16 @@ class Schedule:
 
 
 class _ActorHLL:
-    """The learner's current actor as an HLL (deterministic), for the periodic evaluation."""
+    """The learner's current actor as an HLL for the periodic evaluation, acting as `evaluate` acts with
+    best.pt (`PortableActor`), so that a validation SR is the one `evaluate` gives on those seeds."""
 
     name = "actor"
 
     def __init__(self, learner: Mach3Learner):
-        self.learner = learner
+        self.actor = PortableActor(learner.actor)
 
     def macro_actions(self, observation, previous, world):
-        return with_fallbacks(self.learner.act(observation), world.speed[world.slots], world.vehicle.max_speed)
+        return with_fallbacks(self.actor(observation), world.speed[world.slots], world.vehicle.max_speed)
 
 
 class Trainer:
@@ -368,7 +370,7 @@ class Trainer:
         row = _log_row(self.state, self.started, self.losses)
         if self.state.next_eval is not None and counters.steps >= self.state.next_eval:
             self.state.next_eval += schedule.eval_every
-            row.update(_evaluate(self.env, self.learner, schedule.eval_episodes))
+            row.update(_evaluate(self.env, _ActorHLL(self.learner), schedule.eval_episodes))
             if row["eval_SR"] > self.state.best_eval_SR:
                 # the best actor so far by the periodic evaluation (a few seeds: a noisy pick), kept alone
                 # (what ships: `evaluate` reads it)
@@ -439,12 +441,12 @@ def _log_row(state: TrainingState, started: float, losses) -> dict:
     }
 
 
-def _evaluate(env: Mach3ArrayEnv, learner: Mach3Learner, episodes: int) -> dict:
+def _evaluate(env: Mach3ArrayEnv, hll: _ActorHLL, episodes: int) -> dict:
     """The actor on the validation seeds VALIDATION_SEED_START .. + episodes - 1, drained as `evaluate` does:
     mean SR and CR."""
     kpis = [
         episode_kpis(
-            pd.DataFrame([r.__dict__ for r in run_hll_episode(env, _ActorHLL(learner), seed, drain=True)]),
+            pd.DataFrame([r.__dict__ for r in run_hll_episode(env, hll, seed, drain=True)]),
             env.sim.step_count,
         )
         for seed in range(VALIDATION_SEED_START, VALIDATION_SEED_START + episodes)

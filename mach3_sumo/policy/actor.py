@@ -59,6 +59,9 @@ class PortableActor:
     """
 
     def __init__(self, actor: Actor):
+        kinds = [type(layer) for layer in actor.net]
+        if kinds != [nn.Linear, nn.ReLU] * (len(kinds) // 2 - 1) + [nn.Linear, nn.Sigmoid]:
+            raise ValueError(f"PortableActor: Linear and ReLU layers, then Linear and Sigmoid, not {kinds}")
         linear = [layer for layer in actor.net if isinstance(layer, nn.Linear)]
         self.layers = [
             (layer.weight.detach().double().numpy().T.copy(), layer.bias.detach().double().numpy()) for layer in linear

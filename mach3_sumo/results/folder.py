@@ -33,7 +33,7 @@ def check_out_dir(out_dir: Path, option: str = "--out") -> None:
     key = out_dir.resolve()
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
-        if key in _held and (out_dir / LOCK_FILE).exists():
+        if key in _held and _same_file(_held[key], out_dir / LOCK_FILE):
             return
         lock = open(out_dir / LOCK_FILE, "a+")  # held open until the process ends
     except OSError as error:
@@ -54,6 +54,15 @@ def check_out_dir(out_dir: Path, option: str = "--out") -> None:
     if key in _held:  # the folder was removed and made again since: the old lock holds nothing
         _held[key].close()
     _held[key] = lock
+
+
+def _same_file(handle, path: Path) -> bool:
+    """Whether the open file `handle` is the file at `path` (not one made anew under that name)."""
+    try:
+        now, held = os.stat(path), os.fstat(handle.fileno())
+    except OSError:
+        return False
+    return (now.st_dev, now.st_ino) == (held.st_dev, held.st_ino)
 
 
 def holds_results(out_dir: Path) -> bool:

@@ -53,8 +53,8 @@ VEHICLE_COLUMNS = ("episode", *(f.name for f in fields(VehicleRecord)))
 
 
 def episode_kpis(records: pd.DataFrame, episode_steps: int) -> dict[str, float]:
-    """The ten KPIs of one episode from its vehicle records and its real length [primitive steps] (NaN where
-    no AV qualifies)."""
+    """The KPIs of KPIS of one episode from its vehicle records and its real length [primitive steps] (NaN
+    where no AV qualifies)."""
     count = len(records)
     shares = {
         kpi: 100.0 * float(np.sum(records["outcome"] == outcome)) / count if count else np.nan

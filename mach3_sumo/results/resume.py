@@ -67,7 +67,7 @@ def parse_vehicles(text: str) -> pd.DataFrame:
 
 def _text(path: Path) -> str | None:
     try:
-        return path.read_text()
+        return path.read_bytes().decode()  # as written and hashed: UTF-8, newlines as they are
     except (OSError, UnicodeDecodeError):
         return None
 
@@ -99,7 +99,7 @@ def _csv(rows: tuple[list[str], dict[str, list[list[str]]]], episodes: int, head
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(header or own)
     for episode in range(episodes):
-        writer.writerows(by_episode[str(episode)])
+        writer.writerows(by_episode.get(str(episode), []))  # an episode without AVs has no vehicle rows
     return buffer.getvalue()
 
 

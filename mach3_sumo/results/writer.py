@@ -46,6 +46,9 @@ class ResultWriter:
         mode: `new` (refuse a folder with results), `overwrite`, or `resume`.
         provenance: written into the manifest, not compared (git commit, SUMO version, seeds: a run
             resumed under another commit says the commit of its last part).
+        begin: write run.json (and remove an overwritten run's tables) now; False: at `begin()`, once the
+            run is sure to start (attach: once SUMO answered), so that a run that never started leaves the
+            folder as it was.
     """
 
     def __init__(
@@ -55,6 +58,7 @@ class ResultWriter:
         identity: dict[str, object] | None = None,
         mode: str = "new",
         provenance: dict[str, object] | None = None,
+        begin: bool = True,
     ):
         self.out_dir = Path(out_dir)
         check_out_dir(self.out_dir)
@@ -74,7 +78,12 @@ class ResultWriter:
                 )
             if mode == "resume":
                 self._load()
-        self.write()  # before any episode: the folder is this run's and agrees with itself from here
+        if begin:
+            self.begin()
+
+    def begin(self) -> None:
+        """Before any episode: the folder is this run's, and agrees with itself from here (`write`)."""
+        self.write()
 
     @property
     def finished(self) -> int:

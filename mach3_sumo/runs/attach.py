@@ -211,6 +211,7 @@ def attach(
         identity={"command": "attach", "policy": policy_name, "config": dataclasses.asdict(config)},
         mode="overwrite" if overwrite else "new",
         provenance={**provenance(Path(config.sim.net), checkpoint), "port": port, "host": host, "seed": seed},
+        begin=False,  # a SUMO that does not answer leaves an overwritten run's tables as they were
     )
     try:
         bridge.attach(port, host, order)
@@ -218,6 +219,7 @@ def attach(
         if made:  # nothing ran: leave no folder behind
             shutil.rmtree(out, ignore_errors=True)
         raise
+    writer.begin()
     try:
         step_length = bridge.step_length
         n = substeps(step_length, config.sim.step_length)

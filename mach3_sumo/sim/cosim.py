@@ -415,7 +415,8 @@ class CoSimulation(SlotTable):
         self.active[k] = False
 
     def _end_all(self, outcome: str) -> None:
-        """End every active AV now with `outcome`: the episode is over (`timeout`, or `cut` at the horizon)."""
+        """End every active AV now with `outcome`: the episode is over (`timeout`, `cut` at the horizon, or
+        `unfinished` when a scenario of the user's ends)."""
         for k in np.flatnonzero(self.active).tolist():
             self._close_record(k, self._record(k, outcome))
 

@@ -8,6 +8,7 @@ it runs before anything heavy is imported. This module imports nothing heavy, on
 
 from __future__ import annotations
 
+import ctypes
 import importlib
 import multiprocessing
 import os
@@ -17,6 +18,8 @@ import time
 from collections.abc import Callable
 from typing import Any
 
+PR_SET_PDEATHSIG = 1
+"""Linux prctl option: a signal the kernel sends this process when the thread that started it ends."""
 PARENT_POLL = 0.25
 """How often a worker looks whether its parent is still there [s]: well under the second the README
 promises, as the look can wait for the interpreter's lock while the worker imports compiled modules."""
@@ -29,6 +32,7 @@ def exit_with_parent(poll: float = PARENT_POLL) -> None:
     still importing has made it an orphan already."""
     started_by = multiprocessing.parent_process()
     parent = started_by.pid if started_by is not None else os.getppid()
+    _killed_with_parent()
 
     def watch() -> None:
         while os.getppid() == parent:
@@ -36,6 +40,16 @@ def exit_with_parent(poll: float = PARENT_POLL) -> None:
         os._exit(1)  # no clean-up left to do for anyone: the results are the parent's, and it is gone
 
     threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
+
+
+def _killed_with_parent() -> None:
+    """Where Linux allows it, have the kernel SIGKILL this process the moment its parent's starting thread
+    ends (the pools are started from the main thread, whose end is the process's): the watcher's thread
+    needs the interpreter's lock, which a long compiled import can hold for a second."""
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0)
+    except (OSError, AttributeError):  # not Linux: the watcher alone
+        pass
 
 
 def watched(initializer: Callable[..., None], *args: Any) -> dict[str, Any]:

@@ -86,15 +86,14 @@ def test_a_hand_set_actor_gives_the_sigmoid_of_its_last_bias():
 
 
 @pytest.mark.parametrize("kernels", list(OTHER_KERNELS))
-def test_other_cpu_kernels_change_torchs_bits_but_not_the_portable_actors(kernels):
+def test_other_cpu_kernels_leave_the_portable_actors_bits_as_they_are(kernels):
+    """Why the portable actor exists: on an AVX-512 machine torch's float32 outputs of the shipped actor
+    differed under each ATEN_CPU_CAPABILITY (default, avx2, avx512; measured, not asserted: it depends on
+    the CPU and the torch build)."""
     environment = OTHER_KERNELS[kernels]
     if not usable(environment):
         pytest.skip(f"this CPU lacks what {environment} switches off")
-    here_torch, here_portable = output_bits({})
-    there_torch, there_portable = output_bits(environment)
-    assert here_portable == there_portable
-    if environment.get("ATEN_CPU_CAPABILITY") == "default" and torch.backends.cpu.get_cpu_capability() != "DEFAULT":
-        assert here_torch != there_torch  # why the portable actor exists: torch's bits depend on the CPU
+    assert output_bits({})[1] == output_bits(environment)[1]
 
 
 @pytest.mark.parametrize("net", ["roundabout", "intersection"])

@@ -14,6 +14,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from mach3_sumo.episodes import kernels_compiled
 from mach3_sumo.results.folder import LOCK_FILE, holds_results
 
 RUN = ("evaluate", "--net", "intersection", "--policy", "track", "--agents", "6", "--horizon", "100", "--quiet")
@@ -100,6 +101,8 @@ def test_a_write_that_fails_names_its_file_and_leaves_a_folder_resumable_or_empt
     """30 AVs: run.json (about 3 kB) fits under 5 kB and the first vehicles.csv (about 6 kB) does not."""
     run = ("evaluate", "--net", "intersection", "--policy", "track", "--agents", "30", "--horizon", "100", "--quiet")
     run = (*run, "--out", str(tmp_path))
+    if not kernels_compiled():  # numba's first compilation writes its cache: that write is not under test
+        assert cli(*run[:-2], "--episodes", "1", "--out", str(tmp_path / "warm-up")).returncode == 0
     failed = cli(*run, "--episodes", "1", preexec_fn=file_size_limit(limit))
     one_line(failed, str(tmp_path / failing), "File too large")
     assert not list(tmp_path.glob(".*.tmp")) and not any((tmp_path / name).exists() for name in TABLES)

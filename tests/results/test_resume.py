@@ -9,9 +9,11 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
+from mach3_sumo.results.kpi import VEHICLE_COLUMNS, episode_kpis
 from mach3_sumo.results.resume import finished_tables
 
 RUN = ("evaluate", "--net", "intersection", "--policy", "track", "--agents", "6", "--horizon", "100", "--quiet")
@@ -115,3 +117,21 @@ def test_a_run_written_before_a_kpi_existed_resumes_with_it_worked_out(tmp_path,
     assert "do not agree" not in resumed.stderr
     for name in TABLES:
         assert (out / name).read_bytes() == (whole / name).read_bytes(), name
+
+
+def test_an_episode_without_avs_is_kept_when_the_hashes_do_not_match(tmp_path):
+    """A run of the user's scenario may have an episode that no AV entered: no vehicles.csv rows, its KPI
+    rates NaN. Hand-made: episode 0 with one AV (success, 300 steps), episode 1 with none; the hashes in
+    run.json are stale, so every episode is checked."""
+    vehicle = {column: 0 for column in VEHICLE_COLUMNS} | {"episode": 0, "vehicle_id": "av.0", "route": "r"}
+    vehicle |= {"outcome": "success", "steps": 300, "collided_with": "", "collided_with_kind": ""}
+    vehicles = pd.DataFrame([vehicle], columns=list(VEHICLE_COLUMNS))
+    rows = [
+        {"episode": 0, "seed": 0, "vehicles": 1, "steps": 1000, **episode_kpis(vehicles, 1000)},
+        {"episode": 1, "seed": 1, "vehicles": 0, "steps": 1000, **episode_kpis(vehicles.iloc[:0], 1000)},
+    ]
+    (tmp_path / "vehicles.csv").write_text(vehicles.to_csv(index=False))
+    (tmp_path / "episodes.csv").write_text(pd.DataFrame(rows).to_csv(index=False))
+    kept_vehicles, kept = finished_tables(tmp_path, {"episodes_finished": 2, "sha256": {}})
+    assert list(kept["episode"]) == [0, 1] and len(kept_vehicles) == 1
+    assert kept.loc[0, "SR"] == 100.0 and np.isnan(kept.loc[1, "SR"])

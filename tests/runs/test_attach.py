@@ -179,3 +179,15 @@ def test_attach_takes_a_bundled_network_by_name_and_nothing_listening_is_one_lin
     )  # fmt: skip
     assert result.returncode == 2 and result.stderr.startswith(f"mach3-sumo: error: --port {port}: no SUMO"), result
     assert len(result.stderr.strip().splitlines()) == 1 and not (tmp_path / "out").exists()
+    earlier = tmp_path / "earlier"  # an earlier run's folder, to be overwritten: left as it was
+    earlier.mkdir()
+    files = {name: f"{name} of an earlier run\n" for name in ("vehicles.csv", "episodes.csv", "run.json")}
+    for name, text in files.items():
+        (earlier / name).write_text(text)
+    again = subprocess.run(
+        [sys.executable, "-m", "mach3_sumo.cli", "attach", "--port", str(port), "--av-type", "av", "--net",
+         "intersection", "--out", str(earlier), "--overwrite"],
+        capture_output=True, text=True, timeout=120,
+    )  # fmt: skip
+    assert again.returncode == 2 and f"--port {port}: no SUMO" in again.stderr
+    assert {name: (earlier / name).read_text() for name in files} == files

@@ -84,7 +84,7 @@ def test_av_share_takes_no_long_vehicle_that_names_no_class(user_scenario, tmp_p
     episode = pd.read_csv(tmp_path / "o" / "episodes.csv").iloc[0]
     assert len(vehicles) and not vehicles["vehicle_id"].str.startswith(("coach", "bus", "truck")).any()
     assert episode["left_to_sumo_not_a_car"] == 4  # 120 veh/h for 100 s
-    assert list(episode.index[-1:]) == ["left_to_sumo_not_a_car"]  # a new column comes last
+    assert list(episode.index[-2:]) == ["left_to_sumo_not_a_car", "avs_taken_over"]  # new columns come last
 
 
 def test_routes_an_av_cannot_finish_within_its_step_limit_are_reported(tmp_path):
