@@ -118,11 +118,14 @@ def add_scenario_options(parser: argparse.ArgumentParser, several_nets: bool = F
             "--net",
             nargs="+",
             action="extend",
-            help="bundled networks (roundabout, intersection) or .net.xml paths, one or more [default: roundabout]",
+            help="bundled networks (roundabout, intersection, signalised, signalised-large) or .net.xml paths, "
+            "one or more [default: roundabout]",
         )
     else:
         parser.add_argument(
-            "--net", help="bundled network (roundabout, intersection) or a .net.xml path [default: roundabout]"
+            "--net",
+            help="bundled network (roundabout, intersection, signalised, signalised-large) or a .net.xml path "
+            "[default: roundabout]",
         )
     parser.add_argument(
         "--agents", type=positive_int, help="AVs kept active at once [default: roundabout 40, intersection 30]"

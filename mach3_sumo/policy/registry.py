@@ -80,9 +80,10 @@ def shipped_checkpoint(name: str, net_file: Path) -> tuple[Path | None, str | No
     from ..sim.network import BUNDLED_NETWORKS, mentions, network_name
 
     own = network_name(net_file)
-    if own in BUNDLED_NETWORKS and net_file.parent.resolve() == _bundled_dir():
+    bundled = own in BUNDLED_NETWORKS and net_file.parent.resolve() == _bundled_dir()
+    if bundled and (shipped_checkpoint_dir() / f"{name}-{own}" / "checkpoint.pt").is_file():
         base = own
-    else:
+    else:  # a user's network, or a bundled one no checkpoint was trained on (the signalised ones)
         base = "roundabout" if mentions(net_file, "roundabout") else "intersection"
     path = shipped_checkpoint_dir() / f"{name}-{base}" / "checkpoint.pt"
     if not path.is_file():

@@ -22,7 +22,7 @@ from ..geometry.frenet import PathSet, smooth_polyline
 from .netfile import NetworkError, Route, entry_exit_pairs, poly_length, read_net, route_lanes
 from .road import ROAD_BORDER, ROAD_INSIDE, RoadClearance, RoadGrid, cell_kinds
 
-BUNDLED_NETWORKS = ("roundabout", "intersection")
+BUNDLED_NETWORKS = ("roundabout", "intersection", "signalised", "signalised-large")
 DEFAULT_AGENTS = {"roundabout": 40, "intersection": 30}
 """Paper defaults for the AVs kept active on each bundled network."""
 FALLBACK_AGENTS = 30

@@ -120,3 +120,20 @@ def test_going_on_green_within_a_long_step_is_no_red_run(user_scenario, tmp_path
         assert result.returncode == 0, result.stderr
         runs[policy] = pd.read_csv(tmp_path / policy / "episodes.csv").loc[0, "RLV"]
     assert runs["sumo"] == 0 and runs["track"] > 0
+
+
+@pytest.mark.parametrize("net", ["signalised", "signalised-large"])
+def test_every_hll_but_the_blind_one_keeps_the_lights_on_the_bundled_signalised_networks(net, tmp_path):
+    """networks/signalised (a two-lane cross) and signalised-large (three lanes, a 30 m junction radius: long
+    internal lanes), netconvert's light programs: RLV 0 and no WR for yield, cruise and the shipped mach3
+    (the intersection's checkpoint, the most similar); `track`, blind by design, runs reds."""
+    for policy in ("yield", "cruise", "mach3", "track"):
+        result = subprocess.run(
+            [sys.executable, "-m", "mach3_sumo.cli", "evaluate", "--net", net, "--policy", policy, "--agents", "12",
+             "--episodes", "1", "--quiet", "--out", str(tmp_path / policy)],
+            capture_output=True, text=True,
+        )  # fmt: skip
+        assert result.returncode == 0, result.stderr
+        episode = pd.read_csv(tmp_path / policy / "episodes.csv").iloc[0]
+        assert (episode["RLV"] > 0) == (policy == "track"), (policy, episode["RLV"])
+        assert episode["WR"] == 0, policy
