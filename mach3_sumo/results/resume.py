@@ -39,8 +39,10 @@ def finished_tables(out_dir: Path, manifest: dict) -> tuple[pd.DataFrame, pd.Dat
     kept = 0
     while kept < done and _agrees(kept, vehicle_rows, episode_rows):
         kept += 1
-    vehicles = parse_vehicles(_csv(vehicle_rows, kept, header=list(VEHICLE_COLUMNS)))
-    episodes = pd.read_csv(io.StringIO(_csv(episode_rows, kept))) if kept else pd.DataFrame()
+    vehicles = parse_vehicles(_csv(list(VEHICLE_COLUMNS), _first_rows(vehicle_rows, kept)))
+    episodes = pd.DataFrame()
+    if kept:
+        episodes = pd.read_csv(io.StringIO(_csv(episode_rows[0], _first_rows(episode_rows, kept))))
     return vehicles, with_kpis_added_since(vehicles, episodes)
 
 
@@ -92,14 +94,17 @@ def _rows(text: str | None) -> tuple[list[str], dict[str, list[list[str]]]]:
     return lines[0], by_episode
 
 
-def _csv(rows: tuple[list[str], dict[str, list[list[str]]]], episodes: int, header: list[str] | None = None) -> str:
-    """The text of the first `episodes` episodes' rows, under `header` (default: the table's own)."""
-    own, by_episode = rows
+def _first_rows(rows: tuple[list[str], dict[str, list[list[str]]]], episodes: int) -> list[list[str]]:
+    """The rows of a table's first `episodes` episodes, in order (an episode without AVs has no vehicle rows)."""
+    return [row for episode in range(episodes) for row in rows[1].get(str(episode), [])]
+
+
+def _csv(header: list[str], rows: list[list[str]]) -> str:
+    """CSV text of `rows` under `header`, as pandas writes it."""
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(header or own)
-    for episode in range(episodes):
-        writer.writerows(by_episode.get(str(episode), []))  # an episode without AVs has no vehicle rows
+    writer.writerow(header)
+    writer.writerows(rows)
     return buffer.getvalue()
 
 
@@ -113,8 +118,8 @@ def _agrees(episode: int, vehicle_rows, episode_rows) -> bool:
     if any(len(row) != len(vehicle_header) for row in mine):
         return False
     try:
-        row = pd.read_csv(io.StringIO(_csv((episode_header, {"0": own}), 1))).iloc[0]
-        frame = parse_vehicles(_csv((vehicle_header, {"0": mine}), 1))
+        row = pd.read_csv(io.StringIO(_csv(episode_header, own))).iloc[0]
+        frame = parse_vehicles(_csv(vehicle_header, mine))
         if int(row["vehicles"]) != len(frame) or frame[list(REQUIRED)].isna().any().any():
             return False
         if not frame["outcome"].isin(OUTCOMES).all():

@@ -17,9 +17,8 @@ from pathlib import Path
 
 from ..config import VehicleConfig
 from ..io import atomic_write_text
-from .bridge import BridgeError
 from .network import BUNDLED_NETWORKS, Network, data_dir
-from .tools import sumo_binary
+from .tools import BridgeError, sumo_binary
 from .traffic import av_routes_xml
 
 _GENERATED_ON = re.compile(r"<!-- generated on \S+ by (Eclipse SUMO netconvert [^\n]*)")
