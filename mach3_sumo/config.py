@@ -98,6 +98,10 @@ class VehicleConfig:
         return self.length - self.rear_overhang
 
 
+INTERACTIONS = ("predicted", "off")
+"""Values of `[planner] interaction`."""
+
+
 @dataclass(frozen=True)
 class PlannerConfig:
     """The MLL Frenet lattice (paper §3.2, §4.1)."""
@@ -132,6 +136,18 @@ class PlannerConfig:
     curve_decel: float = 2.0
     """Deceleration [m/s^2] by which the speed cap falls ahead of a bend or a lower limit, so an AV slows
     down before it rather than in it."""
+    interaction: str = "predicted"
+    """"predicted": every candidate is checked over the horizon against the other AVs' shared plans and
+    SUMO's vehicles' predicted boxes, and an AV without a safe plan brakes (`planning.interaction`; not in
+    the paper); "off": the paper's MLL, which leaves the others to the HLL. A configuration saved without
+    this key (an earlier version's) reads as "off"."""
+    interaction_margin: float = 0.3
+    """[m] added to each half size of the others' predicted boxes."""
+    clearance_distance: float = 1.0
+    """[m] separation from a predicted box below which a candidate's cost grows."""
+    clearance_weight: float = 10.0
+    """Cost per m^2 of shortfall below `clearance_distance`, per sample (J's speed term costs 1 per
+    (m/s)^2 per sample)."""
 
     def validate(self) -> "PlannerConfig":
         """Raise ConfigError naming the first unusable value; return self."""
@@ -167,6 +183,22 @@ class PlannerConfig:
                 (
                     _finite(self.curve_decel) and self.curve_decel > 0,
                     f"planner.curve_decel = {self.curve_decel} m/s^2 must be positive",
+                ),
+                (
+                    self.interaction in INTERACTIONS,
+                    f"planner.interaction = {self.interaction!r} must be one of {', '.join(INTERACTIONS)}",
+                ),
+                (
+                    _finite(self.interaction_margin) and self.interaction_margin >= 0,
+                    f"planner.interaction_margin = {self.interaction_margin} m must be >= 0",
+                ),
+                (
+                    _finite(self.clearance_distance) and self.clearance_distance >= 0,
+                    f"planner.clearance_distance = {self.clearance_distance} m must be >= 0",
+                ),
+                (
+                    _finite(self.clearance_weight) and self.clearance_weight >= 0,
+                    f"planner.clearance_weight = {self.clearance_weight} must be >= 0",
                 ),
             ]
         )
@@ -619,6 +651,8 @@ def with_defaults(saved: dict, defaults: dict | None = None) -> dict:
     `dataclasses.asdict` gives it, with the options added since at their defaults: a run resumes under a
     newer version as long as it leaves them there."""
     defaults = dataclasses.asdict(Config()) if defaults is None else defaults
+    if isinstance(saved.get("planner"), dict) and "interaction" not in saved["planner"]:
+        saved = {**saved, "planner": {**saved["planner"], "interaction": "off"}}  # what it ran with
     merged = dict(defaults)
     for key, value in saved.items():
         merged[key] = with_defaults(value, defaults[key]) if isinstance(value, dict) and key in defaults else value

@@ -279,3 +279,16 @@ def test_with_defaults_keeps_the_saved_values_over_given_defaults():
         "g": 7,
     }
     assert with_defaults({}, defaults) == defaults
+
+
+def test_a_configuration_saved_before_the_planner_saw_the_others_reads_as_the_papers_mll():
+    saved = dataclasses.asdict(Config())
+    del saved["planner"]["interaction"]
+    assert Config().planner.interaction == "predicted"
+    assert with_defaults(saved)["planner"]["interaction"] == "off"  # as it ran
+    assert with_defaults(dataclasses.asdict(Config()))["planner"]["interaction"] == "predicted"
+
+
+def test_an_unknown_interaction_is_one_line():
+    with pytest.raises(ConfigError, match=r"^planner.interaction = 'yes' must be one of predicted, off$"):
+        PlannerConfig(interaction="yes").validate()

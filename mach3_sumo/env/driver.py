@@ -20,6 +20,7 @@ import numpy as np
 
 from ..config import PlannerConfig, TrackerConfig
 from ..control.lqr import LqrTracker
+from ..planning.interaction import BRAKE_DECEL_SHARE, Others, put_plans, put_straight
 from ..planning.lattice import D_DDOT, D_DOT, TRAJECTORY_FIELDS, FrenetState, LatticePlanner, X, Y, frenet_state, take
 from ..sim.cosim import CoSimulation
 from ..sim.signals import COMFORT_DECEL, STOP_MARGIN
@@ -32,6 +33,9 @@ line (or just past it) it stands: only a moving AV is in the dilemma zone."""
 HOLD_TIME = 0.5
 """[s] A holding AV stops within the distance it covers in this time at its speed (or its braking distance
 at COMFORT_DECEL if longer): room for a smooth stop, and none for an AV that stands (no creeping on)."""
+
+BRAKE_STRETCH_MAX = 4.0
+"""Longest braking distance a fallback stop tries, in multiples of the predicted one (`_brake`)."""
 
 
 def holds_at_red(gap: np.ndarray, speed: np.ndarray) -> np.ndarray:
@@ -49,6 +53,11 @@ def waypoint(u: np.ndarray, d: np.ndarray, lane_width, max_speed: float) -> tupl
     current = np.round(d / lane_width)
     change = np.where(u[:, 0] < 1 / 3, -1.0, np.where(u[:, 0] > 2 / 3, 1.0, 0.0))
     return (current + change) * lane_width, max_speed * u[:, 1]
+
+
+def _rows(seen: dict, rows: np.ndarray) -> dict:
+    """`seen` (`HierarchicalDriver.others`) for `rows` of the batch it was made for."""
+    return {"others": seen["others"], "rows": seen["rows"][rows]} if seen else {}
 
 
 class HierarchicalDriver:
@@ -101,12 +110,17 @@ class HierarchicalDriver:
 
     def _plan_first_valid(self, slots: np.ndarray, u: np.ndarray, commit: bool) -> tuple[np.ndarray, np.ndarray]:
         """(chosen macro-actions (M, 2), rows of `slots` without a valid trajectory); with `commit` the
-        plans become the slots' current plans."""
+        plans become the slots' current plans. Seeing the others, the AVs plan in `priority_order`, each
+        keeping clear of the plans of those before it, and one that finds no safe plan brakes."""
         sim = self.sim
         slots = np.asarray(slots, dtype=np.int64)
+        order = self.priority_order(slots) if self.planner.sees_others else np.arange(len(slots))
+        slots = slots[order]
         u = u[:, None, :] if u.ndim == 2 else u
+        u = u[order]
         chosen = u[:, 0].copy()
         state = self.start_state(sim, slots)
+        seen = self.others(slots, state) if self.planner.sees_others else {}
         pending = np.arange(len(slots))
         for option in range(u.shape[1]):
             if not len(pending):
@@ -118,21 +132,81 @@ class HierarchicalDriver:
             v_f = np.minimum(v_f, self.speed_cap(rows))
             start = type(state)(*(a[pending] for a in state))
             stop = sim.stop_line[rows]
-            plan = self.planner.plan(sim.route[rows], start, d_f, v_f, stop)
+            these = _rows(seen, pending)
+            plan = self.planner.plan(sim.route[rows], start, d_f, v_f, stop, **these)
             unstoppable = ~plan.valid & np.isfinite(stop)
             if unstoppable.any():
-                self._hold_or_go(plan, np.flatnonzero(unstoppable), sim.route[rows], start, d_f, v_f, stop)
-            chosen[pending[plan.valid]] = choice[plan.valid]
+                self._hold_or_go(plan, np.flatnonzero(unstoppable), sim.route[rows], start, d_f, v_f, stop, these)
+            ok = plan.valid
+            chosen[pending[ok]] = choice[ok]
             if commit:
-                ok = rows[plan.valid]
-                self.plan[ok] = plan.trajectory[plan.valid]
-                self.plan_step[ok] = 0
-                self.macro_action[ok] = choice[plan.valid]
-                self.target[ok, 0], self.target[ok, 1] = d_f[plan.valid], v_f[plan.valid]
+                self._commit(rows[ok], plan.trajectory[ok], choice[ok], d_f[ok], v_f[ok])
             pending = pending[~plan.valid]
-        return chosen, pending
+        if seen and len(pending):
+            pending = self._brake(slots, pending, state, u[:, 0], seen, commit)
+        restored = np.empty_like(chosen)
+        restored[order] = chosen
+        return restored, np.sort(order[pending])
 
-    def _hold_or_go(self, plan, again: np.ndarray, route, start: FrenetState, d_f, v_f, stop) -> None:
+    def _commit(self, slots, trajectory, choice, d_f, v_f) -> None:
+        """`slots` follow `trajectory` from now, made for macro-actions `choice` and waypoints (d_f, v_f)."""
+        self.plan[slots] = trajectory
+        self.plan_step[slots] = 0
+        self.macro_action[slots] = choice
+        self.target[slots, 0], self.target[slots, 1] = d_f, v_f
+
+    def _brake(self, slots, pending, state: FrenetState, first_choice, seen: dict, commit: bool, stretch=1.0):
+        """Rows `pending` of `slots` found no safe plan towards any waypoint: they brake to a stop in their lane
+        within their predicted braking distance (BRAKE_DECEL_SHARE of max_decel) times `stretch`, the others
+        left unchecked since a stop is all they can do (the lattice's hardest-braking candidates); one that
+        cannot (accelerating hard as it starts) tries twice the distance, up to BRAKE_STRETCH_MAX. Returns
+        the rows that cannot stop at all (WR)."""
+        sim = self.sim
+        rows = slots[pending]
+        start = type(state)(*(a[pending] for a in state))
+        width = sim.network.lane_width_at(sim.route[rows], sim.s[rows], self.planner_config.lane_width)
+        d_f, _ = waypoint(np.full((len(rows), 2), 0.5), sim.d[rows], width, sim.vehicle.max_speed)
+        v = np.maximum(start.s_dot, 0.0)
+        line = start.s + stretch * v**2 / (2.0 * BRAKE_DECEL_SHARE * sim.vehicle.max_decel) + STOP_MARGIN
+        v_f = np.zeros(len(rows))
+        plan = self.planner.plan(sim.route[rows], start, d_f, v_f, line, seen["others"], seen["rows"][pending], False)
+        ok = plan.valid
+        if commit:
+            self._commit(rows[ok], plan.trajectory[ok], first_choice[pending][ok], d_f[ok], v_f[ok])
+        if not ok.all() and stretch < BRAKE_STRETCH_MAX:
+            return self._brake(slots, pending[~ok], state, first_choice, seen, commit, 2.0 * stretch)
+        return pending[~ok]
+
+    def priority_order(self, slots: np.ndarray) -> np.ndarray:
+        """The order in which `slots` plan when seeing the others: by time to their next junction's entry
+        at their speed (at least 1 m/s; 0 inside one, inf past the last), ties by slot; an AV on its way out
+        first, then the next one to arrive."""
+        sim = self.sim
+        time = sim.network.distance_to_junction(sim.route[slots], sim.s[slots]) / np.maximum(sim.speed[slots], 1.0)
+        return np.lexsort((slots, time))
+
+    def others(self, slots: np.ndarray, state: FrenetState) -> dict:
+        """What `slots` (about to plan from `state`) keep clear of, as `planner.plan`'s keywords: one row per
+        AV slot (the AVs not replanning follow their plans, those replanning brake until they commit) and
+        one per SUMO vehicle (straight on at its speed); `rows` the slots' own."""
+        sim, horizon = self.sim, self.planner_config.horizon_steps
+        background = sim.background_pose
+        others = Others.empty(sim.n_agents + len(background), horizon)
+        replanning = np.zeros(sim.n_agents, dtype=bool)
+        replanning[slots] = True
+        keep = np.flatnonzero(sim.active & ~replanning & np.isfinite(self.plan[:, 0, X]))
+        vehicle = sim.vehicle
+        if len(keep):
+            half = (0.5 * vehicle.length, 0.5 * vehicle.width)
+            put_plans(others, keep, self.plan[keep], self.plan_step[keep], half, vehicle.rear_to_centre)
+        self.planner.predict_braking(sim.route[slots], state, BRAKE_DECEL_SHARE * vehicle.max_decel, others, slots)
+        if len(background):
+            half_sizes = np.array(list(sim.background.values()), dtype=np.float64).reshape(-1, 2)
+            rows = sim.n_agents + np.arange(len(background))
+            put_straight(others, rows, background, half_sizes, sim.config.step_length)
+        return {"others": others, "rows": slots}
+
+    def _hold_or_go(self, plan, again: np.ndarray, route, start: FrenetState, d_f, v_f, stop, seen: dict) -> None:
         """Rows `again` found no plan behind their stop line: those in the dilemma zone (`holds_at_red` false)
         plan without the line and go on; the others hold: the line moves to where they can stop smoothly
         from where they are (HOLD_TIME; an AV creeping at the line stops there, where it used to drive
@@ -143,11 +217,12 @@ class HierarchicalDriver:
         v = np.maximum(sub.s_dot, 0.0)
         room = np.maximum(v * HOLD_TIME, v**2 / (2.0 * COMFORT_DECEL))
         line = np.where(hold, np.maximum(stop[again], sub.s + room), np.inf)
-        take(plan, again, self.planner.plan(route[again], sub, d_f[again], np.where(hold, 0.0, v_f[again]), line))
+        v_hold = np.where(hold, 0.0, v_f[again])
+        take(plan, again, self.planner.plan(route[again], sub, d_f[again], v_hold, line, **_rows(seen, again)))
         stuck = again[~plan.valid[again]]
         if len(stuck):
             sub = type(start)(*(a[stuck] for a in start))
-            take(plan, stuck, self.planner.plan(route[stuck], sub, d_f[stuck], v_f[stuck]))
+            take(plan, stuck, self.planner.plan(route[stuck], sub, d_f[stuck], v_f[stuck], **_rows(seen, stuck)))
 
     def speed_cap(self, slots: np.ndarray) -> np.ndarray:
         """Cap on the target speed of `slots` [m/s]: the path's speed limit where each AV is (lane limits,

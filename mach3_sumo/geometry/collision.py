@@ -128,6 +128,23 @@ def _overlap(ax, ay, ha, la, wa, bx, by, hb, lb, wb) -> bool:
 
 
 @numba.njit(cache=True)
+def separation(ax, ay, ca, sa, la, wa, bx, by, cb, sb, lb, wb):
+    """Separating-axis gap [m] between box a (centre (ax, ay), heading cosine/sine (ca, sa), half sizes la,
+    wa) and box b: the largest of the four axes' gaps (`boxes_overlap`'s inequalities, left minus right).
+    Positive: apart by at least that much along some axis (a lower bound of their distance); zero or less:
+    they overlap (by at least its magnitude along every axis)."""
+    tx, ty = bx - ax, by - ay
+    c = abs(ca * cb + sa * sb)
+    s = abs(sa * cb - ca * sb)
+    return max(
+        abs(tx * ca + ty * sa) - (la + lb * c + wb * s),
+        abs(ty * ca - tx * sa) - (wa + lb * s + wb * c),
+        abs(tx * cb + ty * sb) - (lb + la * c + wa * s),
+        abs(ty * cb - tx * sb) - (wb + la * s + wa * c),
+    )
+
+
+@numba.njit(cache=True)
 def _overlap_many(ax, ay, ha, la, wa, bx, by, hb, lb, wb):
     out = np.empty(len(ax), dtype=np.bool_)
     for k in range(len(ax)):

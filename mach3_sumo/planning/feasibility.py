@@ -111,15 +111,22 @@ def clearance_floor(start, limits, path, road):
 
 @numba.njit(cache=True)
 def clearance(cand, t, limits, path, road):
-    """Least signed distance [m] from the body's corners to the drivable area's edge at time t [s] of a
-    candidate (rear axle at (s, d), heading along the sampled velocity; the path's heading at rest)."""
-    s, sd, _, d, dd, _ = sample(cand, t)
-    x, y, path_heading, _, scale = pose(path, cand.s0 + s, d)
-    heading = path_heading + (np.arctan2(dd, sd * scale) if sd * sd + dd * dd > HEADING_SPEED**2 else 0.0)
-    cos_h, sin_h = np.cos(heading), np.sin(heading)
-    cx, cy = x + limits.rear_to_centre * cos_h, y + limits.rear_to_centre * sin_h
+    """Least signed distance [m] from the body's corners (`body`) to the drivable area's edge at time t [s]
+    of a candidate."""
+    cx, cy, cos_h, sin_h = body(cand, t, limits, path)
     least = np.inf
     for c in range(4):
         px, py = corner(cx, cy, cos_h, sin_h, limits.half_length, limits.half_width, c)
         least = min(least, road_clearance(road.kinds, road.fine_index, road.distance, road.x0, road.y0, px, py))
     return least
+
+
+@numba.njit(cache=True)
+def body(cand, t, limits, path):
+    """Centre (x, y) [m] and heading cosine, sine of the body at time t [s] of a candidate (rear axle at
+    (s, d), heading along the sampled velocity; the path's heading below HEADING_SPEED)."""
+    s, sd, _, d, dd, _ = sample(cand, t)
+    x, y, path_heading, _, scale = pose(path, cand.s0 + s, d)
+    heading = path_heading + (np.arctan2(dd, sd * scale) if sd * sd + dd * dd > HEADING_SPEED**2 else 0.0)
+    cos_h, sin_h = np.cos(heading), np.sin(heading)
+    return x + limits.rear_to_centre * cos_h, y + limits.rear_to_centre * sin_h, cos_h, sin_h

@@ -58,7 +58,8 @@ from .candidates import (
     candidates,
     fill,
 )
-from .feasibility import Limits, Road, clearance_floor, feasible
+from .feasibility import Limits, Road, body, clearance_floor, feasible
+from .interaction import Avoid, Others, conflict, nearby, predict_braking, share
 from .paths import Paths, corridor_of, path_of
 
 __all__ = [
@@ -201,6 +202,19 @@ class LatticePlanner:
                 )
             )
         )
+        self._avoid = Avoid(
+            config.interaction == "predicted",
+            float(config.interaction_margin),
+            float(config.clearance_distance),
+            float(config.clearance_weight),
+            float(vehicle.max_speed * config.horizon_steps * step_length),
+        )
+        self._nobody = Others.empty(0, int(config.horizon_steps))
+
+    @property
+    def sees_others(self) -> bool:
+        """Whether candidates are checked against the others (`[planner] interaction = "predicted"`)."""
+        return self._avoid.on
 
     @property
     def n_candidates(self) -> int:
@@ -213,42 +227,70 @@ class LatticePlanner:
         d_target: np.ndarray,
         v_target: np.ndarray,
         s_stop: np.ndarray | None = None,
+        others: Others | None = None,
+        rows: np.ndarray | None = None,
+        avoid: bool = True,
     ) -> Plan:
-        """Plan for each AV; see the module docstring. `s_stop` (N,) [m]: arc length of the rear axle that no
-        sample may pass (a red light's stop line; inf or None: none). An AV with a stop line whose waypoint
-        has no trajectory that keeps behind it gets stop candidates: end speed 0, end positions up to the
-        line."""
+        """Plan for each AV, in the order given; see the module docstring. `s_stop` (N,) [m]: arc length of
+        the rear axle that no sample may pass (a red light's stop line; inf or None: none). An AV with a stop
+        line whose waypoint has no trajectory that keeps behind it gets stop candidates: end speed 0, end
+        positions up to the line. `others`: the predicted vehicles candidates must keep clear of (with
+        interaction "predicted" and `avoid`), each AV's plan going into its row `rows` (N,) as it is
+        chosen (-1: none), so the AVs after it keep clear of it (`interaction`)."""
         n = len(path)
         s_stop = np.full(n, np.inf) if s_stop is None else _f64(s_stop)
-        plan = self._plan(path, state, _f64(d_target), _f64(v_target), s_stop, False)
+        if others is None:
+            others, rows = self._nobody, np.full(n, -1, dtype=np.int64)
+        seen = (others, np.ascontiguousarray(rows, dtype=np.int64), self._avoid._replace(on=self._avoid.on and avoid))
+        plan = self._plan(path, state, _f64(d_target), _f64(v_target), s_stop, False, seen)
         retry = ~plan.valid & np.isfinite(s_stop)
         if retry.any():
-            rows = np.flatnonzero(retry)
+            again = np.flatnonzero(retry)
             stop = self._plan(
-                np.asarray(path)[rows],
-                FrenetState(*(np.asarray(a)[rows] for a in state)),
-                _f64(d_target)[rows],
-                np.zeros(len(rows)),
-                s_stop[rows],
+                np.asarray(path)[again],
+                FrenetState(*(np.asarray(a)[again] for a in state)),
+                _f64(d_target)[again],
+                np.zeros(len(again)),
+                s_stop[again],
                 True,
+                (seen[0], seen[1][again], seen[2]),
             )
-            take(plan, rows, stop)
+            take(plan, again, stop)
         return plan
 
-    def _plan(self, path, state, d_target, v_target, s_stop, stop_candidates: bool) -> Plan:
-        valid, traj, cost, candidate = _plan_batch(
+    def predict_braking(self, path, state: FrenetState, decel: float, others: Others, rows: np.ndarray) -> None:
+        """Rows `rows` of `others` (in place): the AVs on `path` from `state` braking at `decel` [m/s^2] to a
+        stop at their offsets (`interaction.predict_braking`)."""
+        predict_braking(
             self._paths,
-            self._road,
             np.ascontiguousarray(path, dtype=np.int64),
-            FrenetState(*(_f64(a) for a in state)),
-            _f64(d_target),
-            _f64(v_target),
-            self._lattice,
+            _f64(state.s),
+            _f64(state.d),
+            _f64(state.s_dot),
+            float(decel),
+            self.step_length,
             self._limits,
-            s_stop,
-            stop_candidates,
+            others,
+            np.ascontiguousarray(rows, dtype=np.int64),
         )
-        return Plan(valid, traj, cost, candidate)
+
+    def _plan(self, path, state, d_target, v_target, s_stop, stop_candidates: bool, seen) -> Plan:
+        """One pass of `_plan_batch`; `seen`: (others, their rows for the AVs, Avoid)."""
+        return Plan(
+            *_plan_batch(
+                self._paths,
+                self._road,
+                np.ascontiguousarray(path, dtype=np.int64),
+                FrenetState(*(_f64(a) for a in state)),
+                _f64(d_target),
+                _f64(v_target),
+                self._lattice,
+                self._limits,
+                s_stop,
+                stop_candidates,
+                *seen,
+            )
+        )
 
     def evaluate_all(
         self, path: np.ndarray, state: FrenetState, d_target: np.ndarray, v_target: np.ndarray
@@ -273,9 +315,11 @@ def _f64(a) -> np.ndarray:
 
 # -- compiled kernels (the candidates' own in candidates.py, feasibility.py, paths.py) ---------------------
 @numba.njit(cache=True)
-def _plan_batch(paths, road, path, state, d_f, v_f, lattice, limits, s_stop, stop_candidates):
-    """For each AV i on path[i] from `state` row i: its cheapest feasible candidate towards (d_f[i], v_f[i]),
-    none passing s_stop[i] (stop candidates: ending at it at the latest). Returns `Plan`'s fields."""
+def _plan_batch(paths, road, path, state, d_f, v_f, lattice, limits, s_stop, stop_candidates, others, rows, avoid):
+    """For AV i = 0, 1, ... in turn, on path[i] from `state` row i: its cheapest feasible candidate towards
+    (d_f[i], v_f[i]) that collides with none of `others` (`interaction`), none passing s_stop[i] (stop
+    candidates: ending at it at the latest); its plan then goes into row rows[i] of `others` (-1: none),
+    where the AVs after it see it. Returns `Plan`'s fields."""
     n = len(path)
     valid = np.zeros(n, dtype=np.bool_)
     traj = np.full((n, lattice.horizon + 1, TRAJECTORY_FIELDS), np.nan)
@@ -285,23 +329,42 @@ def _plan_batch(paths, road, path, state, d_f, v_f, lattice, limits, s_stop, sto
         ds_max = s_stop[i] - state.s[i] if stop_candidates else np.inf  # stops at the line at the latest
         cands = candidates(state, i, d_f[i], v_f[i], lattice, ds_max)
         geometry = path_of(paths, path[i])
-        c = _first_feasible(cands, lattice, limits, geometry, corridor_of(paths, path[i]), road, s_stop[i])
+        x, y, cos_h, sin_h = body(candidate(cands, 0), 0.0, limits, geometry)
+        near = nearby(others, rows[i], x, y, cos_h, sin_h, limits, avoid)
+        c, cost = _cheapest(
+            cands, lattice, limits, geometry, corridor_of(paths, path[i]), road, s_stop[i], others, near, avoid
+        )
         if c >= 0:
             valid[i] = True
             best[i] = c
-            best_cost[i] = cands.cost[c]
+            best_cost[i] = cost
             fill(traj[i], candidate(cands, c), lattice, geometry)
+            if rows[i] >= 0:
+                share(others, rows[i], traj[i], limits)
     return valid, traj, best_cost, best
 
 
 @numba.njit(cache=True)
-def _first_feasible(cands, lattice, limits, geometry, corridor, road, s_stop):
-    """The cheapest feasible candidate (-1: none): checked in order of cost, stopping at the first."""
+def _cheapest(cands, lattice, limits, geometry, corridor, road, s_stop, others, near, avoid):
+    """The feasible candidate clear of rows `near` of `others` with the least J plus clearance term, and that
+    cost (-1, inf: none). Checked in order of J, stopping once J alone reaches the best total so far: with
+    nobody near, the first feasible one."""
     floor = clearance_floor(candidate(cands, 0), limits, geometry, road)
+    best, best_total = -1, np.inf
     for c in np.argsort(cands.cost, kind="mergesort"):  # stable: ties go to the lower index, as argmin
-        if feasible(candidate(cands, c), lattice, limits, geometry, corridor, road, floor, s_stop):
-            return c
-    return -1
+        if cands.cost[c] >= best_total:
+            break
+        cand = candidate(cands, c)
+        if not feasible(cand, lattice, limits, geometry, corridor, road, floor, s_stop):
+            continue
+        extra = 0.0
+        if len(near):
+            hit, extra = conflict(cand, lattice, limits, geometry, others, near, avoid)
+            if hit:
+                continue
+        if cands.cost[c] + extra < best_total:
+            best, best_total = c, cands.cost[c] + extra
+    return best, best_total
 
 
 @numba.njit(cache=True)

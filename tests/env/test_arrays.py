@@ -8,7 +8,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from mach3_sumo.config import Config, SimConfig
+from mach3_sumo.config import Config, PlannerConfig, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
 from mach3_sumo.env.observation import LIDAR
 from mach3_sumo.env.reward import OUTCOME_CODES
@@ -25,16 +25,16 @@ def off_the_road(env) -> np.ndarray:
     return np.array([[0.0 if lane == 0 else 1.0, 0.5] for lane in entry_lane])
 
 
-def make_env(net="intersection", **sim):
-    return Mach3ArrayEnv(Config(sim=SimConfig(net=net, **sim)))
+def make_env(net="intersection", interaction="predicted", **sim):
+    return Mach3ArrayEnv(Config(sim=SimConfig(net=net, **sim), planner=PlannerConfig(interaction=interaction)))
 
 
 def test_no_valid_trajectory_gets_its_penalty_and_counts_in_the_global_mean():
     """Hand-built WR: slot 0 asks for a lane that does not exist (right of the rightmost lane, or left of
     the leftmost into oncoming traffic); slot 1 stands still. Worked by hand: R^I = -10 for the WR AV; the
     standing AV earns 0; in the interval's first step the mean over both is -5, later steps hold only the
-    standing AV (0): R^G = -5 for both."""
-    env = make_env(agents=2, horizon=200)
+    standing AV (0): R^G = -5 for both. The paper's MLL (seeing the others, an AV without a plan brakes)."""
+    env = make_env(agents=2, horizon=200, interaction="off")
     try:
         decision = env.reset(seed=1)
         assert decision.mask.all()
@@ -152,7 +152,7 @@ def test_the_world_view_of_an_hll_is_read_only():
 
 
 def test_planner_and_reward_settings_reach_the_env():
-    config = Config(sim=SimConfig(net="intersection", agents=2, horizon=40))
+    config = Config(sim=SimConfig(net="intersection", agents=2, horizon=40), planner=PlannerConfig(interaction="off"))
     env = Mach3ArrayEnv(dataclasses.replace(config, reward=dataclasses.replace(config.reward, no_trajectory=-3.0)))
     try:
         env.reset(seed=1)

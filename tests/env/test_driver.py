@@ -7,16 +7,18 @@ import collections
 import numpy as np
 import pytest
 
-from mach3_sumo.config import Config, SimConfig
+from mach3_sumo.config import Config, PlannerConfig, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
 from mach3_sumo.env.driver import holds_at_red, waypoint
 from mach3_sumo.episodes import run_hll_episode
 from mach3_sumo.policy.registry import make_policy
 
+PAPER_MLL = PlannerConfig(interaction="off")
 
-def outcomes(net, policy, horizon=1000, seed=0):
+
+def outcomes(net, policy, horizon=1000, seed=0, interaction="predicted"):
     hll = make_policy(policy)
-    env = Mach3ArrayEnv(Config(sim=SimConfig(net=net, horizon=horizon)))
+    env = Mach3ArrayEnv(Config(sim=SimConfig(net=net, horizon=horizon), planner=PlannerConfig(interaction=interaction)))
     try:
         return collections.Counter(r.outcome for r in run_hll_episode(env, hll, seed)), hll
     finally:
@@ -32,12 +34,22 @@ def test_waypoint_follows_the_paper_lane_formula():
 
 
 @pytest.mark.parametrize("net", ["roundabout", "intersection"])
-def test_cruise_stays_on_the_road_and_collides_at_conflict_points(net):
-    counts, _ = outcomes(net, "cruise")
+def test_cruise_stays_on_the_road_and_collides_at_conflict_points_with_the_papers_mll(net):
+    counts, _ = outcomes(net, "cruise", interaction="off")
     assert counts["offroad"] == 0
     assert counts["no_trajectory"] == 0
     assert counts["success"] > 0
     assert counts["collision"] > 0
+
+
+@pytest.mark.parametrize("net", ["roundabout", "intersection"])
+def test_a_planner_that_sees_the_others_keeps_even_cruise_from_colliding(net):
+    """`cruise` gives way to nobody; its AVs cross each other's paths at the junction all the time. Seeing
+    the others, each keeps clear of the plans of those that planned before it, or brakes: no collision,
+    and braking instead of WR leaves at most one AV without any plan."""
+    counts, _ = outcomes(net, "cruise")
+    assert counts["collision"] == 0 and counts["offroad"] == 0
+    assert counts["no_trajectory"] <= 1 and counts["success"] > 60
 
 
 def test_yield_stays_on_the_road_at_the_intersection():
@@ -54,8 +66,8 @@ def test_yield_does_not_lock_the_intersection():
 
 
 def test_yield_collides_less_than_cruise():
-    cruise, _ = outcomes("roundabout", "cruise")
-    yielding, _ = outcomes("roundabout", "yield")
+    cruise, _ = outcomes("roundabout", "cruise", interaction="off")
+    yielding, _ = outcomes("roundabout", "yield", interaction="off")
     assert yielding["collision"] < cruise["collision"] / 2
     assert yielding["success"] > 0
 
@@ -65,7 +77,8 @@ def test_sumo_drivers_never_run_into_an_av_from_behind():
     crossing), never a SUMO car running into an AV from behind: SUMO's drivers see the AVs where they are.
     The episode table counts them in `rear_ended_by_sumo`. `cruise` gives way to no one, so it meets SUMO's
     cars often (`yield` no longer collides with them at all here)."""
-    env = Mach3ArrayEnv(Config(sim=SimConfig(net="roundabout", agents=20, horizon=400, background=900.0)))
+    sim = SimConfig(net="roundabout", agents=20, horizon=400, background=900.0)
+    env = Mach3ArrayEnv(Config(sim=sim, planner=PAPER_MLL))  # seeing the others, cruise does not meet them
     try:
         records = [r for seed in (0, 1) for r in run_hll_episode(env, make_policy("cruise"), seed, drain=True)]
     finally:
@@ -100,8 +113,9 @@ def test_a_new_episode_plans_afresh():
 
 
 def test_first_valid_names_the_alternative_decide_takes_and_changes_nothing():
-    """v_max from standstill is out of the planner's reach; 3 m/s (a scripted HLL's step) is not."""
-    env = Mach3ArrayEnv(Config(sim=SimConfig(net="intersection", agents=4, drain=False)))
+    """v_max from standstill is out of the planner's reach; 3 m/s (a scripted HLL's step) is not (the paper's
+    MLL: seeing the others, an AV without a plan brakes instead)."""
+    env = Mach3ArrayEnv(Config(sim=SimConfig(net="intersection", agents=4, drain=False), planner=PAPER_MLL))
     try:
         decision = env.reset(0)
         slots = np.flatnonzero(decision.mask)

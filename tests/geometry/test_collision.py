@@ -6,7 +6,13 @@ import numpy as np
 import pytest
 import shapely
 
-from mach3_sumo.geometry.collision import box_corners, boxes_overlap, overlapping_pairs, struck_from_behind
+from mach3_sumo.geometry.collision import (
+    box_corners,
+    boxes_overlap,
+    overlapping_pairs,
+    separation,
+    struck_from_behind,
+)
 
 L, W = 2.25, 0.925  # half length, half width of an AV [m]
 
@@ -86,3 +92,30 @@ def test_struck_from_behind_only_by_a_car_behind_going_the_same_way():
     assert not hit((-2.0, 1.9), 0.0)  # a side-swipe from the next lane: 1.9 m to the side
     # headings wrap: an AV heading -179 deg struck by a car heading +179 deg from behind (its +x side)
     assert hit((4.4, 0.0), np.radians(179), ha=np.radians(-179))
+
+
+def test_separation_is_the_gap_along_the_separating_axis_worked_by_hand():
+    """Boxes of half length 2, half width 1. Side by side along x, 10 m apart: 10 - (2 + 2) = 6 m. One turned
+    90 degrees 5 m to the side: it spans y in [3, 7] against [-1, 1], so 2 m. Nose in tail, 3 m apart:
+    overlapping by 1 m."""
+    axis_aligned = (0.0, 0.0, 1.0, 0.0, 2.0, 1.0)
+    assert separation(*axis_aligned, 10.0, 0.0, 1.0, 0.0, 2.0, 1.0) == pytest.approx(6.0)
+    assert separation(*axis_aligned, 0.0, 5.0, 0.0, 1.0, 2.0, 1.0) == pytest.approx(2.0)
+    assert separation(*axis_aligned, 3.0, 0.0, 1.0, 0.0, 2.0, 1.0) == pytest.approx(-1.0)
+
+
+def test_separation_is_negative_exactly_where_boxes_overlap():
+    rng = np.random.default_rng(3)
+    a, b = rng.uniform(-4, 4, (500, 2)), rng.uniform(-4, 4, (500, 2))
+    ha, hb = rng.uniform(-np.pi, np.pi, 500), rng.uniform(-np.pi, np.pi, 500)
+    overlap = boxes_overlap(a, ha, 2.25, 0.925, b, hb, 2.25, 0.925)
+    gaps = np.array(
+        [
+            separation(
+                *a[k], np.cos(ha[k]), np.sin(ha[k]), 2.25, 0.925, *b[k], np.cos(hb[k]), np.sin(hb[k]), 2.25, 0.925
+            )
+            for k in range(500)
+        ]
+    )
+    assert overlap.any() and not overlap.all()
+    np.testing.assert_array_equal(gaps < 0.0, overlap)

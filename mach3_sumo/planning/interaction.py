@@ -1,0 +1,229 @@
+"""The planner sees the others (issue 20; FRENETIX checks its candidates against predicted obstacles, the
+paper's MLL does not): each candidate is checked over the horizon against the predicted boxes of the other
+vehicles, and its cost gets a clearance term.
+
+The others are rows of `Others`, one predicted box per row and sample (t = 0, dt, ..., H dt):
+  * AVs that have planned in this decision step: their new plans, shared as cooperating AVs would over
+    V2V (`share`, called as each plan is committed, in the priority order the driver chooses);
+  * AVs not yet planned in this step: braking at BRAKE_DECEL along their path (`predict_braking`), which is
+    what their fallback does if they find no safe plan (so an AV that plans first never counts on another
+    one going on);
+  * AVs not replanning: the rest of their current plans;
+  * SUMO's vehicles: straight on at their present speed (README, Deviations from the paper).
+
+A candidate collides when, at some sample after the start, the body's box and a row's box inflated by
+`interaction_margin` overlap (separating-axis test, `geometry.collision.separation`). A row behind the AV,
+going the same way, is left out: a follower is the follower's to avoid (SUMO's drivers and our later
+planners both keep their distance), and counting it would forbid every braking plan. Rows are first
+narrowed to those whose sweep over the horizon can meet the AV's (a broad phase by distance), so an AV alone
+pays nothing.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numba
+import numpy as np
+
+from ..geometry.collision import REAR_END_HEADING, separation
+from .candidates import HEADING, X, Y
+from .feasibility import body
+from .paths import path_of, pose
+
+BRAKE_DECEL_SHARE = 0.5
+"""An AV not yet planned is predicted to brake at this share of its max_decel, the deceleration its
+fallback's stopping line allows on average (`env.driver`)."""
+
+
+class Others(NamedTuple):
+    """Predicted boxes of the other vehicles, K rows of H + 1 samples each."""
+
+    x: np.ndarray
+    """(K, H + 1) centre x [m]."""
+    y: np.ndarray
+    """(K, H + 1) centre y [m]."""
+    cos: np.ndarray
+    """(K, H + 1) cosine of the heading."""
+    sin: np.ndarray
+    """(K, H + 1) sine of the heading."""
+    half_length: np.ndarray
+    """(K,) [m]."""
+    half_width: np.ndarray
+    """(K,) [m]."""
+    live: np.ndarray
+    """(K,) the row holds a vehicle."""
+    hub: np.ndarray
+    """(K, 3) a circle (x, y, radius [m]) holding the row's box at every sample: the broad phase's."""
+
+    @staticmethod
+    def empty(rows: int, horizon: int) -> "Others":
+        """`rows` empty rows over `horizon` + 1 samples."""
+        shape = (rows, horizon + 1)
+        return Others(
+            np.zeros(shape),
+            np.zeros(shape),
+            np.ones(shape),
+            np.zeros(shape),
+            np.zeros(rows),
+            np.zeros(rows),
+            np.zeros(rows, dtype=np.bool_),
+            np.zeros((rows, 3)),
+        )
+
+    def copy(self) -> "Others":
+        return Others(*(a.copy() for a in self))
+
+
+class Avoid(NamedTuple):
+    """How candidates keep clear of the others."""
+
+    on: bool
+    """Check candidates against the others at all (False: the paper's MLL)."""
+    margin: float
+    """[m] added to each half size of the others' boxes."""
+    clearance_distance: float
+    """[m] separation below which the clearance term costs."""
+    clearance_weight: float
+    """Cost per m^2 of shortfall below `clearance_distance`, per sample."""
+    reach: float
+    """[m] farthest the AV's centre can move over the horizon (max speed x horizon)."""
+
+
+def put_straight(others: Others, rows: np.ndarray, pose: np.ndarray, half_size: np.ndarray, step: float) -> None:
+    """Rows `rows` of `others` (in place): vehicles going straight on at constant speed from `pose` (M, 4):
+    centre x, y [m], heading [rad], speed [m/s]; half sizes (M, 2) [m]; samples `step` [s] apart."""
+    t = step * np.arange(others.x.shape[1])
+    cos, sin = np.cos(pose[:, 2]), np.sin(pose[:, 2])
+    travel = pose[:, 3:4] * t
+    others.x[rows] = pose[:, :1] + travel * cos[:, None]
+    others.y[rows] = pose[:, 1:2] + travel * sin[:, None]
+    others.cos[rows], others.sin[rows] = cos[:, None], sin[:, None]
+    others.half_length[rows], others.half_width[rows] = half_size[:, 0], half_size[:, 1]
+    others.live[rows] = True
+    _hubs(others, rows)
+
+
+def put_plans(others: Others, rows: np.ndarray, plans: np.ndarray, start: np.ndarray, half_size, rear_to_centre):
+    """Rows `rows` of `others` (in place): the AVs following `plans` (M, H + 1, fields) from sample `start`
+    (M,) on, holding the last sample past the end; half sizes (2,) [m] of their body, whose centre lies
+    `rear_to_centre` [m] ahead of the planned rear axle."""
+    horizon = plans.shape[1] - 1
+    index = np.minimum(start[:, None] + np.arange(horizon + 1), horizon)
+    samples = np.take_along_axis(plans, index[:, :, None], axis=1)
+    cos, sin = np.cos(samples[:, :, HEADING]), np.sin(samples[:, :, HEADING])
+    others.x[rows] = samples[:, :, X] + rear_to_centre * cos
+    others.y[rows] = samples[:, :, Y] + rear_to_centre * sin
+    others.cos[rows], others.sin[rows] = cos, sin
+    others.half_length[rows], others.half_width[rows] = half_size[0], half_size[1]
+    others.live[rows] = True
+    _hubs(others, rows)
+
+
+def _hubs(others: Others, rows: np.ndarray) -> None:
+    x, y = others.x[rows], others.y[rows]
+    cx, cy = 0.5 * (x.min(axis=1) + x.max(axis=1)), 0.5 * (y.min(axis=1) + y.max(axis=1))
+    spread = np.hypot(x - cx[:, None], y - cy[:, None]).max(axis=1)
+    others.hub[rows] = np.column_stack([cx, cy, spread + np.hypot(others.half_length[rows], others.half_width[rows])])
+
+
+# -- compiled kernels ---------------------------------------------------------------------------------------
+@numba.njit(cache=True)
+def predict_braking(paths, path, s0, d0, v0, decel, step, limits, others, rows):
+    """Rows `rows` of `others` (in place): AVs on `path` from rear-axle (s0, d0) [m] at speed v0 [m/s],
+    braking at `decel` [m/s^2] to a stop, at their offset; boxes of `limits`' body."""
+    samples = others.x.shape[1]
+    for i in range(len(path)):
+        geometry, k = path_of(paths, path[i]), rows[i]
+        stop = v0[i] / decel if v0[i] > 0.0 else 0.0
+        for n in range(samples):
+            t = min(n * step, stop)
+            x, y, heading, _, _ = pose(geometry, s0[i] + max(v0[i], 0.0) * t - 0.5 * decel * t * t, d0[i])
+            c, s = np.cos(heading), np.sin(heading)
+            others.x[k, n], others.y[k, n] = x + limits.rear_to_centre * c, y + limits.rear_to_centre * s
+            others.cos[k, n], others.sin[k, n] = c, s
+        others.half_length[k], others.half_width[k] = limits.half_length, limits.half_width
+        others.live[k] = True
+        _hub(others, k)
+
+
+@numba.njit(cache=True)
+def share(others, k, trajectory, limits):
+    """Row k of `others` (in place): the AV following `trajectory` (H + 1, fields), its newly committed plan."""
+    for n in range(others.x.shape[1]):
+        c, s = np.cos(trajectory[n, HEADING]), np.sin(trajectory[n, HEADING])
+        others.x[k, n] = trajectory[n, X] + limits.rear_to_centre * c
+        others.y[k, n] = trajectory[n, Y] + limits.rear_to_centre * s
+        others.cos[k, n], others.sin[k, n] = c, s
+    others.half_length[k], others.half_width[k] = limits.half_length, limits.half_width
+    others.live[k] = True
+    _hub(others, k)
+
+
+@numba.njit(cache=True)
+def _hub(others, k):
+    lo_x, hi_x = others.x[k].min(), others.x[k].max()
+    lo_y, hi_y = others.y[k].min(), others.y[k].max()
+    cx, cy = 0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y)
+    spread = 0.0
+    for n in range(others.x.shape[1]):
+        spread = max(spread, np.hypot(others.x[k, n] - cx, others.y[k, n] - cy))
+    others.hub[k, 0], others.hub[k, 1] = cx, cy
+    others.hub[k, 2] = spread + np.hypot(others.half_length[k], others.half_width[k])
+
+
+@numba.njit(cache=True)
+def nearby(others, own, x, y, cos, sin, limits, avoid):
+    """Rows of `others` that an AV whose body is at centre (x, y) [m], heading (cos, sin), now, can meet over
+    the horizon: live, not its own row `own`, within reach, and not a follower (behind it, the same way)."""
+    found = np.empty(len(others.live), dtype=np.int64)
+    count = 0
+    if not avoid.on:
+        return found[:0]
+    reach = avoid.reach + np.hypot(limits.half_length, limits.half_width) + avoid.margin + avoid.clearance_distance
+    for k in range(len(others.live)):
+        if k == own or not others.live[k]:
+            continue
+        if np.hypot(others.hub[k, 0] - x, others.hub[k, 1] - y) > reach + others.hub[k, 2]:
+            continue
+        rel_x, rel_y = others.x[k, 0] - x, others.y[k, 0] - y
+        behind = rel_x * cos + rel_y * sin < 0.0
+        beside = abs(-rel_x * sin + rel_y * cos) < 2.0 * limits.half_width
+        same_way = others.cos[k, 0] * cos + others.sin[k, 0] * sin > np.cos(REAR_END_HEADING)
+        if behind and beside and same_way:
+            continue
+        found[count] = k
+        count += 1
+    return found[:count]
+
+
+@numba.njit(cache=True)
+def conflict(cand, lattice, limits, path, others, near, avoid):
+    """(collides, clearance cost) of a candidate against rows `near` of `others` over the horizon."""
+    cost = 0.0
+    radius = np.hypot(limits.half_length, limits.half_width)
+    for n in range(1, lattice.horizon + 1):
+        x, y, cos_h, sin_h = body(cand, n * lattice.step, limits, path)
+        for k in near:
+            far = radius + np.hypot(others.half_length[k], others.half_width[k]) + avoid.margin
+            if np.hypot(others.x[k, n] - x, others.y[k, n] - y) > far + avoid.clearance_distance:
+                continue
+            gap = separation(
+                x,
+                y,
+                cos_h,
+                sin_h,
+                limits.half_length,
+                limits.half_width,
+                others.x[k, n],
+                others.y[k, n],
+                others.cos[k, n],
+                others.sin[k, n],
+                others.half_length[k] + avoid.margin,
+                others.half_width[k] + avoid.margin,
+            )
+            if gap <= 0.0:
+                return True, np.inf
+            if gap < avoid.clearance_distance:
+                cost += avoid.clearance_weight * (avoid.clearance_distance - gap) ** 2
+    return False, cost
