@@ -296,6 +296,45 @@ def bench_stack(
     return result
 
 
+def bench_interaction(net: str = "roundabout", agents: int = 40, steps: int = 1000, hll="cruise", rounds: int = 3):
+    """Primitive steps/s of the whole stack with the planner seeing the others (`[planner] interaction =
+    "predicted"`) and without ("off"), timed alternately in this run, `rounds` times each: the same network,
+    AVs, HLL, episode seed and number of steps (the AVs' paths differ, since the plans do). Returns the
+    median steps/s of each and their ratio on / off."""
+    from ..config import PlannerConfig
+    from ..env.arrays import Mach3ArrayEnv
+    from ..episodes import hll_step
+    from ..policy.registry import make_policy
+
+    policy = make_policy(hll) if isinstance(hll, str) else hll
+    rates: dict[str, list[float]] = {"predicted": [], "off": []}
+    for _ in range(rounds):
+        for mode, measured in rates.items():  # one SUMO at a time: libsumo runs one per process
+            config = Config(
+                sim=SimConfig(net=net, agents=agents, horizon=10 * steps), planner=PlannerConfig(interaction=mode)
+            )
+            env = Mach3ArrayEnv(config)
+            try:
+                decision = env.reset(1)  # warm-up: numba compiles (or loads its cache) on first use
+                for _ in range(5):
+                    decision = hll_step(env, policy, decision)[1]
+                decision = env.reset(0)
+                t0 = time.perf_counter()
+                while not decision.done and env.sim.step_count < steps:
+                    decision = hll_step(env, policy, decision)[1]
+                measured.append(env.sim.step_count / (time.perf_counter() - t0))
+            finally:
+                env.close()
+    result = {f"{mode}_steps_per_s": float(np.median(r)) for mode, r in rates.items()}
+    result["ratio"] = result["predicted_steps_per_s"] / result["off_steps_per_s"]
+    print(
+        f"planner seeing the others ({policy.name} HLL, {net}, {agents} AVs, {steps} steps of episode seed 0, "
+        f"median of {rounds} alternating runs): interaction predicted {result['predicted_steps_per_s']:.0f} "
+        f"steps/s, off {result['off_steps_per_s']:.0f} steps/s, ratio on / off {result['ratio']:.2f} (target >= 0.85)"
+    )
+    return result
+
+
 def _write_latency_table(out: Path, rows: list, hll: str, net: str, agents: int, steps: int) -> None:
     """The real-time table: per-layer latency per agent per call [ms] beside the paper's laptop figures."""
     from ..io import atomic_write_text

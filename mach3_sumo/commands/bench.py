@@ -44,13 +44,14 @@ def cmd_bench(args: argparse.Namespace) -> int:
     """Run the parts of --part in turn, each printing its table."""
     from ..bench.attach import bench_attach
     from ..bench.cosim import bench_cosim
-    from ..bench.stack import bench_stack
+    from ..bench.stack import bench_interaction, bench_stack
     from ..bench.train import bench_train
 
     if args.part in ("cosim", "all"):
         bench_cosim(args.net, args.agents, args.steps, args.repeats)
     if args.part in ("stack", "all"):
         bench_stack(args.net, args.agents, args.steps, _hll(args), args.out)
+        bench_interaction(args.net, args.agents, args.steps, _hll(args))
     if args.part in ("train", "all"):
         if args.train_episodes < 0:
             from ..config import ConfigError

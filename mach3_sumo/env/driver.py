@@ -20,7 +20,7 @@ import numpy as np
 
 from ..config import PlannerConfig, TrackerConfig
 from ..control.lqr import LqrTracker
-from ..planning.interaction import BRAKE_DECEL_SHARE, Others, put_plans, put_straight
+from ..planning.interaction import BRAKE_DECEL_SHARE, Others, put_along, put_plans, put_straight
 from ..planning.lattice import D_DDOT, D_DOT, TRAJECTORY_FIELDS, FrenetState, LatticePlanner, X, Y, frenet_state, take
 from ..sim.cosim import CoSimulation
 from ..sim.signals import COMFORT_DECEL, STOP_MARGIN
@@ -188,7 +188,8 @@ class HierarchicalDriver:
     def others(self, slots: np.ndarray, state: FrenetState) -> dict:
         """What `slots` (about to plan from `state`) keep clear of, as `planner.plan`'s keywords: one row per
         AV slot (the AVs not replanning follow their plans, those replanning brake until they commit) and
-        one per SUMO vehicle (straight on at its speed); `rows` the slots' own."""
+        one per SUMO vehicle (along its route if it is one of the network's, else straight on); `rows` the
+        slots' own."""
         sim, horizon = self.sim, self.planner_config.horizon_steps
         background = sim.background_pose
         others = Others.empty(sim.n_agents + len(background), horizon)
@@ -202,8 +203,13 @@ class HierarchicalDriver:
         self.planner.predict_braking(sim.route[slots], state, BRAKE_DECEL_SHARE * vehicle.max_decel, others, slots)
         if len(background):
             half_sizes = np.array(list(sim.background.values()), dtype=np.float64).reshape(-1, 2)
-            rows = sim.n_agents + np.arange(len(background))
-            put_straight(others, rows, background, half_sizes, sim.config.step_length)
+            route = np.array([sim.background_route.get(vid, -1) for vid in sim.background], dtype=np.int64)
+            rows, step = sim.n_agents + np.arange(len(background)), sim.config.step_length
+            known = route >= 0
+            put_straight(others, rows[~known], background[~known], half_sizes[~known], step)
+            if known.any():
+                paths, accel = sim.network.paths, sim.background_accel[known]
+                put_along(others, rows[known], paths, route[known], background[known], accel, half_sizes[known], step)
         return {"others": others, "rows": slots}
 
     def _hold_or_go(self, plan, again: np.ndarray, route, start: FrenetState, d_f, v_f, stop, seen: dict) -> None:

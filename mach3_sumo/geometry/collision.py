@@ -66,6 +66,25 @@ def struck_from_behind(centre_a, heading_a, centre_b, heading_b, width: float = 
     return (behind < 0.0) & (np.abs(beside) < width) & (turn < REAR_END_HEADING)
 
 
+STRIKE_CONE = np.radians(60.0)
+"""Largest angle [rad] between a vehicle's heading and the direction to the other's centre at which, in a
+collision, it struck the other whatever the other did."""
+
+
+def strikes(centre_a, heading_a, centre_b, heading_b) -> np.ndarray:
+    """Element-wise: in a collision of a with b, was a a striking vehicle? True where b's centre lies ahead
+    of a's within STRIKE_CONE of a's heading (a ran into it with its front), or a's heading points at b at
+    least as much as b's points at a (converging side by side: the one turning into the other); in every
+    collision one at least struck, in a head-on both. (P,) bool; centres (P, 2) [m], headings (P,) [rad]."""
+    centre_a, centre_b = np.atleast_2d(centre_a), np.atleast_2d(centre_b)
+    heading_a, heading_b = np.asarray(heading_a, dtype=np.float64), np.asarray(heading_b, dtype=np.float64)
+    rel_x, rel_y = centre_b[:, 0] - centre_a[:, 0], centre_b[:, 1] - centre_a[:, 1]
+    distance = np.maximum(np.hypot(rel_x, rel_y), 1e-9)
+    towards_b = (rel_x * np.cos(heading_a) + rel_y * np.sin(heading_a)) / distance
+    towards_a = -(rel_x * np.cos(heading_b) + rel_y * np.sin(heading_b)) / distance
+    return (towards_b > np.cos(STRIKE_CONE)) | (towards_b >= towards_a)
+
+
 def boxes_overlap(
     centre_a, heading_a, half_length_a, half_width_a, centre_b, heading_b, half_length_b, half_width_b
 ) -> np.ndarray:

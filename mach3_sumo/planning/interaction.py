@@ -9,7 +9,8 @@ The others are rows of `Others`, one predicted box per row and sample (t = 0, dt
     what their fallback does if they find no safe plan (so an AV that plans first never counts on another
     one going on);
   * AVs not replanning: the rest of their current plans;
-  * SUMO's vehicles: straight on at their present speed (README, Deviations from the paper).
+  * SUMO's vehicles: along their route (when it is one of the network's routes: the bundled scenarios'
+    traffic) at their present speed and acceleration, else straight on at their speed (`put_along`).
 
 A candidate collides when, at some sample after the start, the body's box and a row's box inflated by
 `interaction_margin` overlap (separating-axis test, `geometry.collision.separation`). A row behind the AV,
@@ -27,6 +28,7 @@ import numba
 import numpy as np
 
 from ..geometry.collision import REAR_END_HEADING, separation
+from ..geometry.frenet import PathSet
 from .candidates import HEADING, X, Y
 from .feasibility import body
 from .paths import path_of, pose
@@ -99,6 +101,38 @@ def put_straight(others: Others, rows: np.ndarray, pose: np.ndarray, half_size: 
     others.x[rows] = pose[:, :1] + travel * cos[:, None]
     others.y[rows] = pose[:, 1:2] + travel * sin[:, None]
     others.cos[rows], others.sin[rows] = cos[:, None], sin[:, None]
+    others.half_length[rows], others.half_width[rows] = half_size[:, 0], half_size[:, 1]
+    others.live[rows] = True
+    _hubs(others, rows)
+
+
+ALONG_OFFSET = 2.0
+"""[m] A SUMO vehicle farther than this from the centreline of its route, or heading more than 45 degrees
+off it, is predicted straight on instead (changing lanes, or off our reference path)."""
+
+
+def put_along(others: Others, rows: np.ndarray, paths: PathSet, path: np.ndarray, pose, accel, half_size, step):
+    """Rows `rows` of `others` (in place): SUMO vehicles following the network route `path` (M,) of their
+    SUMO route at their offset from it, from `pose` (M, 4: centre x, y [m], heading [rad], speed [m/s]) at
+    constant acceleration `accel` (M,) [m/s^2] until they stop; half sizes (M, 2) [m]; `step` [s] apart.
+    Those off their route's centreline (ALONG_OFFSET) go straight on (`put_straight`)."""
+    foot = paths.to_frenet(path, pose[:, :2])
+    _, path_heading = paths.to_cartesian(path, foot.s, np.zeros(len(path)))
+    on = (np.abs(foot.d) <= ALONG_OFFSET) & (np.cos(pose[:, 2] - path_heading) > np.cos(np.radians(45.0)))
+    if not on.all():
+        put_straight(others, rows[~on], pose[~on], half_size[~on], step)
+    rows, path, pose, accel, half_size = rows[on], path[on], pose[on], accel[on], half_size[on]
+    s0, d0 = foot.s[on], foot.d[on]
+    t = step * np.arange(others.x.shape[1])
+    speed = pose[:, 3:4]
+    a = accel[:, None]
+    stop = np.where(a < 0.0, speed / np.maximum(-a, 1e-9), np.inf)  # when a braking vehicle stands
+    held = np.minimum(t[None, :], stop)
+    s = s0[:, None] + speed * held + 0.5 * a * held**2
+    samples = s.shape[1]
+    xy, heading = paths.to_cartesian(np.repeat(path, samples), s.ravel(), np.repeat(d0, samples))
+    others.x[rows], others.y[rows] = xy[:, 0].reshape(s.shape), xy[:, 1].reshape(s.shape)
+    others.cos[rows], others.sin[rows] = np.cos(heading).reshape(s.shape), np.sin(heading).reshape(s.shape)
     others.half_length[rows], others.half_width[rows] = half_size[:, 0], half_size[:, 1]
     others.live[rows] = True
     _hubs(others, rows)

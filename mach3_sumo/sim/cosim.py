@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from ..config import ConfigError, SimConfig
-from ..geometry.collision import struck_from_behind
+from ..geometry.collision import strikes, struck_from_behind
 from .bridge import SumoBridge
 from .checks import NO_BACKGROUND, Checks
 from .entry import HUMAN_PREFIX, EntryQueue
@@ -92,6 +92,10 @@ class CoSimulation(SlotTable):
         self._drive_limits = DriveLimits.of(self.vehicle, config.step_length)
         self.checks = Checks(self.network, config)
         self.background: dict[str, tuple[float, float]] = {}
+        self.background_route: dict[str, int] = {}
+        """Background vehicle -> the network route its SUMO route is (-1: none of them)."""
+        self.background_accel = np.zeros(0)
+        """(B,) the background vehicles' accelerations [m/s^2], in `background_pose`'s order."""
         """Background vehicle id -> (half length, half width) [m]."""
         self.background_pose = np.zeros((0, 4))
         """Background vehicles' box centre x, y [m], heading [rad] and speed [m/s], one row each."""
@@ -194,7 +198,9 @@ class CoSimulation(SlotTable):
         """Forget the last episode: every slot free and parked, no background, counters at zero."""
         self.clear_slots()
         self.background.clear()
+        self.background_route.clear()
         self.background_pose = np.zeros((0, 4))
+        self.background_accel = np.zeros(0)
         self.step_count = 0
         self.sumo_collision_reports = 0
         self.entry.clear()
@@ -229,6 +235,7 @@ class CoSimulation(SlotTable):
         self.bridge.step()
         self.step_count += 1
         self._sync_with_sumo(moved)
+        self._track_junctions()
         self.entry.withdraw()
         self._read_rules()
         self._check()
@@ -294,6 +301,7 @@ class CoSimulation(SlotTable):
     def _sync_with_sumo(self, moved: np.ndarray | None = None) -> None:
         """Take over newly inserted AVs, track background traffic, read SUMO-driven poses."""
         for vid in self.bridge.arrived:
+            self.background_route.pop(vid, None)
             if self.background.pop(vid, None) is not None and vid.startswith(HUMAN_PREFIX) and not self.draining:
                 self.entry.add_human(self.demand.reinsertion(self._rng))  # the number of SUMO's cars is held
             k = self.slot_of(vid)
@@ -304,6 +312,7 @@ class CoSimulation(SlotTable):
             if k is None:
                 length, width = self.bridge.subscribe_pose(vid, trip=self.trip_stats)
                 self.background[vid] = (0.5 * length, 0.5 * width)
+                self.background_route[vid] = self.network.route_of_edges.get(self.bridge.route_of(vid), -1)
             else:
                 self._enter(k)
         poses = self.bridge.poses()
@@ -320,8 +329,9 @@ class CoSimulation(SlotTable):
             heading = from_sumo_angle(rows[:, 2])
             centre = offset_along(rows[:, 0], rows[:, 1], heading, -half_length)
             self.background_pose = np.column_stack([centre, heading, rows[:, 3]])
+            self.background_accel = rows[:, 4]
         elif len(self.background_pose):
-            self.background_pose = np.zeros((0, 4))
+            self.background_pose, self.background_accel = np.zeros((0, 4)), np.zeros(0)
 
     def _read_rules(self) -> None:
         """After a SUMO step: each active AV's stop line, from its next traffic light (`Signals`) and the
@@ -373,7 +383,8 @@ class CoSimulation(SlotTable):
         hit = {int(k): self._vehicle_at(int(partner[k]), n) for k in ended if code[k] == 1}
         for k in ended.tolist():
             rear_ended = bool(code[k] == 1 and partner[k] >= n) and self._struck_from_behind(k, int(partner[k]) - n)
-            self._finish(k, CHECK_OUTCOMES[code[k]], hit=hit.get(k, ("", "")), rear_ended=rear_ended)
+            at_fault = bool(code[k] == 1) and self._at_fault(k, int(partner[k]), n)
+            self._finish(k, CHECK_OUTCOMES[code[k]], hit=hit.get(k, ("", "")), rear_ended=rear_ended, at_fault=at_fault)
 
     def _struck_from_behind(self, k: int, j: int) -> bool:
         """Did background vehicle j run into AV slot k from behind?"""
@@ -388,6 +399,20 @@ class CoSimulation(SlotTable):
             )[0]
         )
 
+    def _track_junctions(self) -> None:
+        """After a step: the standstills of AVs inside a junction (`junction_wait`)."""
+        self.track_junction_waits(self.network.distance_to_junction(self.route, self.s) == 0.0, self.config.step_length)
+
+    def _at_fault(self, k: int, index: int, n: int) -> bool:
+        """Was AV slot k at fault in its collision with row `index` of the check (`VehicleRecord.at_fault`)?"""
+        centres = self.box_centres()
+        if index < n:
+            other, other_heading = centres[index], self.heading[index : index + 1]
+        else:
+            other, other_heading = self.background_pose[index - n, :2], self.background_pose[index - n, 2:3]
+        broke_a_rule = self.red_runs[k] > 0 or self.priority_runs[k] > 0
+        return bool(broke_a_rule or strikes(centres[k], self.heading[k : k + 1], other, other_heading)[0])
+
     def _vehicle_at(self, index: int, n: int) -> tuple[str, str]:
         """(id, kind) of row `index` of the collision check: AV slots first, then background vehicles."""
         if index < n:
@@ -395,11 +420,18 @@ class CoSimulation(SlotTable):
         return list(self.background)[index - n], "background"
 
     def _finish(
-        self, k: int, outcome: str, in_sumo: bool = True, hit: tuple[str, str] = ("", ""), rear_ended: bool = False
+        self,
+        k: int,
+        outcome: str,
+        in_sumo: bool = True,
+        hit: tuple[str, str] = ("", ""),
+        rear_ended: bool = False,
+        at_fault: bool = False,
     ) -> None:
-        """Close slot k with `outcome` (and, for a collision, the id and kind of the vehicle hit and whether
-        it ran into the AV from behind), take the AV out of SUMO and queue a replacement."""
-        self._close_record(k, self._record(k, outcome, hit, rear_ended))
+        """Close slot k with `outcome` (and, for a collision, the id and kind of the vehicle hit, whether it
+        ran into the AV from behind and whether the AV was at fault), take the AV out of SUMO and queue a
+        replacement."""
+        self._close_record(k, self._record(k, outcome, hit, rear_ended, at_fault))
         if in_sumo:
             self.bridge.remove_vehicle(self.vehicle_id[k])
         self.release(k)
@@ -420,7 +452,9 @@ class CoSimulation(SlotTable):
         for k in np.flatnonzero(self.active).tolist():
             self._close_record(k, self._record(k, outcome))
 
-    def _record(self, k: int, outcome: str, hit: tuple[str, str] = ("", ""), rear_ended: bool = False) -> VehicleRecord:
+    def _record(
+        self, k: int, outcome: str, hit: tuple[str, str] = ("", ""), rear_ended: bool = False, at_fault: bool = False
+    ) -> VehicleRecord:
         centre = offset_along(
             self.x[k : k + 1], self.y[k : k + 1], self.heading[k : k + 1], self.vehicle.rear_to_centre
         )[0]
@@ -443,4 +477,6 @@ class CoSimulation(SlotTable):
             end_y=float(centre[1]),
             red_light_runs=int(self.red_runs[k]),
             priority_violations=int(self.priority_runs[k]),
+            junction_standstill=float(self.junction_wait_max[k]),
+            at_fault=at_fault,
         )

@@ -48,3 +48,9 @@ class VehicleRecord:
     """Stop lines it crossed on red (detected by us: SUMO does not flag a moved vehicle that runs a red)."""
     priority_violations: int = 0
     """Junctions it entered from a minor link while it had to give way to a SUMO vehicle (`cosim`)."""
+    junction_standstill: float = 0.0
+    """Longest time [s] it stood (below 0.1 m/s) inside a junction."""
+    at_fault: bool = False
+    """In a collision: it was the striking vehicle (the other one's centre ahead of it along its heading,
+    `geometry.collision.strikes`), or it had run a red light or entered a junction against the right of
+    way on its way there."""

@@ -12,6 +12,8 @@ from ..config import VehicleConfig
 from .vehicle import from_sumo_angle, offset_along, wrap_angle
 
 PARK_XY = (1e6, 1e6)
+STANDSTILL_SPEED = 0.1
+"""[m/s] Below this an AV stands (for its junction standstill, `junction_wait`)."""
 """Where inactive slots wait, far outside any network [m]."""
 
 
@@ -47,6 +49,10 @@ class SlotTable:
         """Per slot: the rear-axle arc length [m] the AV must stay behind (a red light's stop line, less
         STOP_MARGIN; a yellow one it can still stop for comfortably; a junction it must give way at), inf
         when none."""
+        self._junction_wait = np.zeros((2, n))
+        self.junction_wait, self.junction_wait_max = self._junction_wait
+        """Per slot: how long [s] its AV has stood inside a junction (below STANDSTILL_SPEED) until now, and
+        the longest such standstill of its run."""
         self._slot_of: dict[str, int] = {}
         self._ended: list[int] = []
         """Slots whose AV ended in the last step: they keep its final pose until the next step parks them."""
@@ -108,6 +114,13 @@ class SlotTable:
         self._sum_steer_rate[k] = self._sum_accel[k] = self._sum_jerk[k] = 0.0
         self.entry_step[k] = step
         self.stop_line[k] = np.inf
+        self.junction_wait[k] = self.junction_wait_max[k] = 0.0
+
+    def track_junction_waits(self, inside: np.ndarray, dt: float) -> None:
+        """Add a step of `dt` [s] to the standstill of the active AVs standing `inside` (N,) a junction."""
+        standing = self.active & inside & (self.speed < STANDSTILL_SPEED)
+        self.junction_wait[:] = np.where(standing, self.junction_wait + dt, 0.0)
+        np.maximum(self.junction_wait_max, self.junction_wait, out=self.junction_wait_max)
 
     def box_centres(self) -> np.ndarray:
         """(N, 2) body-box centres of every slot [m]."""

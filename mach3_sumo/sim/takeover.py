@@ -182,6 +182,7 @@ class TakeOver(CoSimulation):
         else:
             self._phase += 1
             self._carry_background()
+        self._track_junctions()
         self._check()
         if self.done and self.active.any():
             self._end_all("unfinished")
@@ -248,14 +249,21 @@ class TakeOver(CoSimulation):
             self.bridge.take_over(vid)
         if not just_departed:  # SUMO drove it since its departure: no longer background
             self.background.pop(vid, None)
+            self.background_route.pop(vid, None)
             self._enter(k)
 
     def _finish(
-        self, k: int, outcome: str, in_sumo: bool = True, hit: tuple[str, str] = ("", ""), rear_ended: bool = False
+        self,
+        k: int,
+        outcome: str,
+        in_sumo: bool = True,
+        hit: tuple[str, str] = ("", ""),
+        rear_ended: bool = False,
+        at_fault: bool = False,
     ) -> None:
         """Close slot k; at its route's end an AV we drive is let go to arrive as SUMO's vehicles do, any
         other outcome takes it out of SUMO. No replacement: the scenario's demand is the user's."""
-        self._close_record(k, self._record(k, outcome, hit, rear_ended))
+        self._close_record(k, self._record(k, outcome, hit, rear_ended, at_fault))
         vid = self.vehicle_id[k]
         if in_sumo and outcome == "success" and not self.sumo_driven:
             self.bridge.release(vid, float(self.speed[k]))

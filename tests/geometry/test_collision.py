@@ -11,6 +11,7 @@ from mach3_sumo.geometry.collision import (
     boxes_overlap,
     overlapping_pairs,
     separation,
+    strikes,
     struck_from_behind,
 )
 
@@ -119,3 +120,16 @@ def test_separation_is_negative_exactly_where_boxes_overlap():
     )
     assert overlap.any() and not overlap.all()
     np.testing.assert_array_equal(gaps < 0.0, overlap)
+
+
+def test_the_striking_vehicle_worked_by_hand():
+    """a at the origin heading east. b at (3, 1) or (1, 1.5), 18.4 and 56.3 deg off a's heading: a struck,
+    whatever b did. b at (1, 2) (63.4 deg) heading north, away: a points at it more (cos 0.447) than it at
+    a (-0.894): a struck. b at (0, 3) heading south, at a: a (cos 0) did not, b (cos 1) did. b at (-3, 0)
+    heading east: b ran into a from behind."""
+    others = np.array([[3.0, 1.0], [1.0, 1.5], [1.0, 2.0], [0.0, 3.0], [-3.0, 0.0]])
+    headings = np.array([np.pi, np.pi, np.pi / 2, -np.pi / 2, 0.0])
+    hit = strikes(np.zeros((5, 2)), np.zeros(5), others, headings)
+    np.testing.assert_array_equal(hit, [True, True, True, False, False])
+    back = strikes(others, headings, np.zeros((5, 2)), np.zeros(5))
+    np.testing.assert_array_equal(back, [True, True, False, True, True])  # head-ons: both

@@ -243,3 +243,40 @@ def test_a_sumo_car_on_the_minor_road_gives_way_to_an_av_on_the_major_road(prior
         assert min(speeds[: car_entered + 1]) < max(speeds) - 2.0  # it slowed down for it
     finally:
         env.close()
+
+
+def test_standstills_inside_a_junction_are_timed_and_the_longest_kept():
+    """Worked by hand, one slot, 0.1 s steps: standing inside 3 steps (0.3 s), moving inside (reset), standing
+    outside (not counted), standing inside 2 steps: longest 0.3 s, current 0.2 s."""
+    from mach3_sumo.config import VehicleConfig
+    from mach3_sumo.sim.slots import SlotTable
+
+    slots = SlotTable(1, VehicleConfig())
+    slots.active[0] = True
+    for inside, speed in [(1, 0.0)] * 3 + [(1, 5.0), (0, 0.0)] + [(1, 0.05)] * 2:
+        slots.speed[0] = speed
+        slots.track_junction_waits(np.array([bool(inside)]), 0.1)
+    assert slots.junction_wait_max[0] == pytest.approx(0.3) and slots.junction_wait[0] == pytest.approx(0.2)
+
+
+def test_in_every_collision_of_two_avs_one_at_least_struck_and_a_rear_ended_av_did_not():
+    """`cruise` with the paper's MLL gives way to nobody: its AVs run into each other at the conflict points."""
+    from mach3_sumo.config import Config, PlannerConfig
+    from mach3_sumo.env.arrays import Mach3ArrayEnv
+    from mach3_sumo.episodes import run_hll_episode
+    from mach3_sumo.policy.registry import make_policy
+
+    env = Mach3ArrayEnv(
+        Config(sim=SimConfig(net="intersection", horizon=400), planner=PlannerConfig(interaction="off"))
+    )
+    try:
+        records = {r.vehicle_id: r for r in run_hll_episode(env, make_policy("cruise"), 0)}
+    finally:
+        env.close()
+    pairs = {frozenset((r.vehicle_id, r.collided_with)) for r in records.values() if r.collided_with_kind == "av"}
+    assert pairs
+    for pair in pairs:
+        a, b = (records[v] for v in pair)
+        assert a.at_fault or b.at_fault
+    assert not any(r.at_fault for r in records.values() if r.outcome != "collision")
+    assert not any(r.at_fault for r in records.values() if r.rear_ended)
