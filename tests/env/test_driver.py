@@ -92,7 +92,8 @@ def test_yield_does_not_wait_for_every_background_car():
     """Background cars (route unknown) once counted as inside a junction, first in every order: among
     600 veh/h of them `yield`'s AVs waited until they timed out (TR 72 %). They now get the time to the
     nearest junction area, like an AV's key."""
-    env = Mach3ArrayEnv(Config(sim=SimConfig(net="intersection", agents=10, horizon=400, background=600.0)))
+    sim = SimConfig(net="intersection", agents=10, horizon=400, background=600.0)
+    env = Mach3ArrayEnv(Config(sim=sim, planner=PAPER_MLL))  # yield's own keys, not the planner's caution
     try:
         counts = collections.Counter(r.outcome for r in run_hll_episode(env, make_policy("yield"), 0, drain=True))
     finally:

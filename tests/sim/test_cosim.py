@@ -148,7 +148,9 @@ def _av_beside_a_sumo_car():
     from mach3_sumo.env.arrays import Mach3ArrayEnv
 
     # a 2 s lateral move: the paper's fastest one leaves the road at this speed (the driving-fidelity issue)
-    config = Config(sim=SimConfig(net="intersection", agents=1, horizon=400), planner=PlannerConfig(lateral_t_min=2.0))
+    # the paper's MLL: seeing the others, the AV would not cut in before the car (this is SUMO's side of it)
+    planner = PlannerConfig(lateral_t_min=2.0, interaction="off")
+    config = Config(sim=SimConfig(net="intersection", agents=1, horizon=400), planner=planner)
     env = Mach3ArrayEnv(config)
     sim = env.sim
     for seed in range(40):  # a start on the left lane, far enough up the approach
