@@ -141,6 +141,9 @@ class PlannerConfig:
     SUMO's vehicles' predicted boxes, and an AV without a safe plan brakes (`planning.interaction`; not in
     the paper); "off": the paper's MLL, which leaves the others to the HLL. A configuration saved without
     this key (an earlier version's) reads as "off"."""
+    interaction_checks: int = 289
+    """Most candidates of one AV checked against the others per plan, cheapest first; an AV none of whose
+    checked candidates keeps clear brakes. Bounds the planner's work (README, Speed)."""
     interaction_margin: float = 0.3
     """[m] added to each half size of the others' predicted boxes."""
     clearance_distance: float = 1.0
@@ -187,6 +190,10 @@ class PlannerConfig:
                 (
                     self.interaction in INTERACTIONS,
                     f"planner.interaction = {self.interaction!r} must be one of {', '.join(INTERACTIONS)}",
+                ),
+                (
+                    isinstance(self.interaction_checks, int) and self.interaction_checks >= 1,
+                    f"planner.interaction_checks = {self.interaction_checks} must be a whole number >= 1",
                 ),
                 (
                     _finite(self.interaction_margin) and self.interaction_margin >= 0,

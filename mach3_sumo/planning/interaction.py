@@ -90,6 +90,12 @@ class Avoid(NamedTuple):
     """Cost per m^2 of shortfall below `clearance_distance`, per sample."""
     reach: float
     """[m] farthest the AV's centre can move over the horizon (max speed x horizon)."""
+    checks: int
+    """Most candidates of one AV checked against the others per plan (`[planner] interaction_checks`)."""
+    alternatives: int
+    """Clear candidates checked after the first one (the clearance term's search)."""
+    order: np.ndarray
+    """(H,) the samples 1..H in the order they are checked (`visiting_order`)."""
 
 
 def put_straight(others: Others, rows: np.ndarray, pose: np.ndarray, half_size: np.ndarray, step: float) -> None:
@@ -231,14 +237,47 @@ def nearby(others, own, x, y, cos, sin, limits, avoid):
     return found[:count]
 
 
+COARSE = 5
+"""`conflict` visits every COARSE-th sample first (`visiting_order`)."""
+
+
+def visiting_order(horizon: int) -> np.ndarray:
+    """Samples 1..horizon in the order `conflict` checks them: the last, every COARSE-th before it, then
+    the rest in order (a meeting of two cars lasts several samples, so it is found sooner)."""
+    coarse = list(range(horizon, 0, -COARSE))
+    return np.array(coarse + [n for n in range(1, horizon + 1) if n not in coarse], dtype=np.int64)
+
+
 @numba.njit(cache=True)
-def conflict(cand, lattice, limits, path, others, near, avoid):
-    """(collides, clearance cost) of a candidate against rows `near` of `others` over the horizon."""
+def within_reach(others, near, x, y, limits, avoid, step):
+    """(H + 1, len(near)) which rows `near` of `others` an AV whose body is at centre (x, y) [m] now can meet
+    at each sample: within max_speed t of it (plus both boxes, the margin and the clearance distance)."""
+    samples = others.x.shape[1]
+    mask = np.zeros((samples, len(near)), dtype=np.bool_)
+    radius = np.hypot(limits.half_length, limits.half_width) + avoid.margin + avoid.clearance_distance
+    for j in range(len(near)):
+        k = near[j]
+        size = radius + np.hypot(others.half_length[k], others.half_width[k])
+        for n in range(1, samples):
+            reach = limits.max_speed * n * step + size
+            mask[n, j] = np.hypot(others.x[k, n] - x, others.y[k, n] - y) <= reach
+    return mask
+
+
+@numba.njit(cache=True)
+def conflict(cand, lattice, limits, path, others, near, reach, avoid):
+    """(collides, clearance cost) of a candidate against rows `near` of `others` over the horizon's samples,
+    in `avoid.order`, where `within_reach` (`reach`) lets them meet."""
     cost = 0.0
     radius = np.hypot(limits.half_length, limits.half_width)
-    for n in range(1, lattice.horizon + 1):
+    for n in avoid.order:
+        if not reach[n].any():
+            continue
         x, y, cos_h, sin_h = body(cand, n * lattice.step, limits, path)
-        for k in near:
+        for j in range(len(near)):
+            if not reach[n, j]:
+                continue
+            k = near[j]
             far = radius + np.hypot(others.half_length[k], others.half_width[k]) + avoid.margin
             if np.hypot(others.x[k, n] - x, others.y[k, n] - y) > far + avoid.clearance_distance:
                 continue

@@ -59,8 +59,11 @@ from .candidates import (
     fill,
 )
 from .feasibility import Limits, Road, body, clearance_floor, feasible
-from .interaction import Avoid, Others, conflict, nearby, predict_braking, share
+from .interaction import Avoid, Others, conflict, nearby, predict_braking, share, visiting_order, within_reach
 from .paths import Paths, corridor_of, path_of
+
+INTERACTION_ALTERNATIVES = 1
+"""Clear candidates checked after the first one, for a lower J plus clearance term (`_cheapest`)."""
 
 __all__ = [
     "ACCEL",
@@ -208,6 +211,9 @@ class LatticePlanner:
             float(config.clearance_distance),
             float(config.clearance_weight),
             float(vehicle.max_speed * config.horizon_steps * step_length),
+            int(config.interaction_checks),
+            INTERACTION_ALTERNATIVES,
+            visiting_order(int(config.horizon_steps)),
         )
         self._nobody = Others.empty(0, int(config.horizon_steps))
 
@@ -331,8 +337,9 @@ def _plan_batch(paths, road, path, state, d_f, v_f, lattice, limits, s_stop, sto
         geometry = path_of(paths, path[i])
         x, y, cos_h, sin_h = body(candidate(cands, 0), 0.0, limits, geometry)
         near = nearby(others, rows[i], x, y, cos_h, sin_h, limits, avoid)
+        reach = within_reach(others, near, x, y, limits, avoid, lattice.step)
         c, cost = _cheapest(
-            cands, lattice, limits, geometry, corridor_of(paths, path[i]), road, s_stop[i], others, near, avoid
+            cands, lattice, limits, geometry, corridor_of(paths, path[i]), road, s_stop[i], others, near, reach, avoid
         )
         if c >= 0:
             valid[i] = True
@@ -345,23 +352,30 @@ def _plan_batch(paths, road, path, state, d_f, v_f, lattice, limits, s_stop, sto
 
 
 @numba.njit(cache=True)
-def _cheapest(cands, lattice, limits, geometry, corridor, road, s_stop, others, near, avoid):
+def _cheapest(cands, lattice, limits, geometry, corridor, road, s_stop, others, near, reach, avoid):
     """The feasible candidate clear of rows `near` of `others` with the least J plus clearance term, and that
     cost (-1, inf: none). Checked in order of J, stopping once J alone reaches the best total so far: with
-    nobody near, the first feasible one."""
+    nobody near, the first feasible one. With others near, at most `avoid.checks` candidates are checked
+    against them, and at most `avoid.alternatives` after the first clear one (bounded work per AV: one
+    whose cheapest candidates all meet the others brakes)."""
     floor = clearance_floor(candidate(cands, 0), limits, geometry, road)
     best, best_total = -1, np.inf
+    checks = clear = 0
     for c in np.argsort(cands.cost, kind="mergesort"):  # stable: ties go to the lower index, as argmin
         if cands.cost[c] >= best_total:
             break
         cand = candidate(cands, c)
-        if not feasible(cand, lattice, limits, geometry, corridor, road, floor, s_stop):
-            continue
         extra = 0.0
-        if len(near):
-            hit, extra = conflict(cand, lattice, limits, geometry, others, near, avoid)
+        if len(near):  # first, as most candidates that meet the others are feasible: the cheaper refusal
+            if checks == avoid.checks or clear > avoid.alternatives:
+                break
+            checks += 1
+            hit, extra = conflict(cand, lattice, limits, geometry, others, near, reach, avoid)
             if hit:
                 continue
+        if not feasible(cand, lattice, limits, geometry, corridor, road, floor, s_stop):
+            continue
+        clear += len(near) > 0
         if cands.cost[c] + extra < best_total:
             best, best_total = c, cands.cost[c] + extra
     return best, best_total
