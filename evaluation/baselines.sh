@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Re-measure the tables of evaluation/baselines/ (and the README's KPI table): every policy that needs no
-# learning on both bundled networks, 5 episodes, seeds 0-4, the episode protocol of `mach3-sumo evaluate`.
+# learning on both bundled networks, 5 episodes, seeds 0-4, the episode protocol of `mach3-sumo evaluate`,
+# the default planner (seeing the others).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 for net in roundabout intersection; do
