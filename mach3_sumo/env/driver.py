@@ -155,11 +155,12 @@ class HierarchicalDriver:
         self.macro_action[slots] = choice
         self.target[slots, 0], self.target[slots, 1] = d_f, v_f
 
-    def _brake(self, slots, pending, state: FrenetState, first_choice, seen: dict, commit: bool, stretch=1.0):
+    def _brake(self, slots, pending, state: FrenetState, first_choice, seen: dict, commit: bool, stretch=0.0):
         """Rows `pending` of `slots` found no safe plan towards any waypoint: they brake to a stop in their lane
-        within their predicted braking distance (BRAKE_DECEL_SHARE of max_decel) times `stretch`, the others
-        left unchecked since a stop is all they can do (the lattice's hardest-braking candidates); one that
-        cannot (accelerating hard as it starts) tries twice the distance, up to BRAKE_STRETCH_MAX. Returns
+        within their predicted braking distance (BRAKE_DECEL_SHARE of max_decel), the others left unchecked
+        since a stop is all they can do (the lattice's hardest-braking candidates). First (`stretch` 0) no
+        farther than their stop line (a red light's, a give-way's); one that cannot tries its braking
+        distance, then twice and four times it (BRAKE_STRETCH_MAX; accelerating hard as it starts). Returns
         the rows that cannot stop at all (WR)."""
         sim = self.sim
         rows = slots[pending]
@@ -167,14 +168,17 @@ class HierarchicalDriver:
         width = sim.network.lane_width_at(sim.route[rows], sim.s[rows], self.planner_config.lane_width)
         d_f, _ = waypoint(np.full((len(rows), 2), 0.5), sim.d[rows], width, sim.vehicle.max_speed)
         v = np.maximum(start.s_dot, 0.0)
-        line = start.s + stretch * v**2 / (2.0 * BRAKE_DECEL_SHARE * sim.vehicle.max_decel) + STOP_MARGIN
+        room = max(stretch, 1.0) * v**2 / (2.0 * BRAKE_DECEL_SHARE * sim.vehicle.max_decel) + STOP_MARGIN
+        line = start.s + room
+        if stretch == 0.0:
+            line = np.minimum(line, np.where(sim.stop_line[rows] > start.s, sim.stop_line[rows], np.inf))
         v_f = np.zeros(len(rows))
         plan = self.planner.plan(sim.route[rows], start, d_f, v_f, line, seen["others"], seen["rows"][pending], False)
         ok = plan.valid
         if commit:
             self._commit(rows[ok], plan.trajectory[ok], first_choice[pending][ok], d_f[ok], v_f[ok])
         if not ok.all() and stretch < BRAKE_STRETCH_MAX:
-            return self._brake(slots, pending[~ok], state, first_choice, seen, commit, 2.0 * stretch)
+            return self._brake(slots, pending[~ok], state, first_choice, seen, commit, max(2.0 * stretch, 1.0))
         return pending[~ok]
 
     def priority_order(self, slots: np.ndarray) -> np.ndarray:
@@ -216,7 +220,8 @@ class HierarchicalDriver:
         """Rows `again` found no plan behind their stop line: those in the dilemma zone (`holds_at_red` false)
         plan without the line and go on; the others hold: the line moves to where they can stop smoothly
         from where they are (HOLD_TIME; an AV creeping at the line stops there, where it used to drive
-        through the red). A hold that still finds no plan goes on too: an AV never ends WR for a line."""
+        through the red). A hold that still finds no plan goes on too (an AV never ends WR for a line),
+        unless the planner sees the others: then the others block it, and it brakes."""
         sub = type(start)(*(a[again] for a in start))
         gap = stop[again] - sub.s + STOP_MARGIN
         hold = holds_at_red(gap, sub.s_dot)
@@ -225,7 +230,8 @@ class HierarchicalDriver:
         line = np.where(hold, np.maximum(stop[again], sub.s + room), np.inf)
         v_hold = np.where(hold, 0.0, v_f[again])
         take(plan, again, self.planner.plan(route[again], sub, d_f[again], v_hold, line, **_rows(seen, again)))
-        stuck = again[~plan.valid[again]]
+        # seeing the others, a holding AV that finds no plan is blocked by them: it brakes (`_brake`), never on
+        stuck = again[~plan.valid[again] & ~(hold & bool(seen))]
         if len(stuck):
             sub = type(start)(*(a[stuck] for a in start))
             take(plan, stuck, self.planner.plan(route[stuck], sub, d_f[stuck], v_f[stuck], **_rows(seen, stuck)))
