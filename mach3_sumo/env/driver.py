@@ -10,6 +10,9 @@ gives every active AV a macro-action u = (u_lambda, u_nu) in [0, 1]^2, which bec
 lane's posted speed limit, lowered ahead of a lower one, and of bends if `max_lateral_accel` is set,
 `Network.speed_limits`). The MLL plans a
 trajectory to it (`decide`); the AVs for which none is feasible are returned, to end with outcome WR.
+With the planner seeing the others (`[planner] interaction = "predicted"`, `planning.interaction`) the AVs
+plan one after another in `priority_order`, each keeping clear of the plans before it, and an AV without a
+safe plan brakes (`_brake`) rather than ending WR.
 Every primitive step the LLL tracks the current plan (`act`). A scripted HLL may give (M, K, 2)
 alternatives, tried in order until one has a valid trajectory.
 """

@@ -21,6 +21,9 @@ reference path and a waypoint (target lateral offset d_f, target speed v_f):
 The cost needs no Cartesian conversion, so candidates are ranked by cost first and checked for
 feasibility in that order, stopping at the first feasible one: the argmin over the feasible set, usually
 after one or two checks. No feasible candidate means the waypoint has no valid trajectory (outcome WR).
+With `[planner] interaction = "predicted"` a candidate must also keep clear of the others' predicted boxes,
+and the cost gains a clearance term (`interaction`); the AVs of one call plan in turn, each seeing the plans
+of those before it.
 
 The per-AV loops are compiled with numba (no Python loop per AV or per candidate): the candidates in
 `candidates.py`, the feasibility check in `feasibility.py`, the path geometry in `paths.py`; this module holds
