@@ -209,6 +209,9 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=20)
     parser.add_argument("--agents", type=int, default=10)
     parser.add_argument("--config", help="a TOML config for every run (e.g. planner or tracker variants)")
+    parser.add_argument(
+        "--write", action="store_true", help="with --config: still write layouts/summary.csv and table.md"
+    )
     parser.add_argument("--runs", default=str(ROOT / "evaluation" / "runs" / "layouts"), help="per-run tables")
     args = parser.parse_args()
     for name in args.only:
@@ -220,7 +223,7 @@ def main() -> None:
         rows.append(measure(name, args.episodes, args.agents, Path(args.runs), args.config))
         print(rows[-1], flush=True)
     table = pd.DataFrame(rows)
-    if set(args.only) == set(LAYOUTS) and not args.config:
+    if set(args.only) == set(LAYOUTS) and (not args.config or args.write):
         table.to_csv(OUT / "summary.csv", index=False)
         write_table(table, args.agents, args.episodes)
     print(table.to_string(index=False))

@@ -32,6 +32,7 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=10)
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--policy", nargs="+", default=["mach3", "hrl-itd3", "cruise", "yield", "sumo"])
+    parser.add_argument("--config", help="a TOML config for every run (evaluation/paper-mll.toml: the paper's MLL)")
     args = parser.parse_args()
     rows = []
     for net, total in TOTALS.items():
@@ -51,6 +52,7 @@ def main() -> None:
             command += ["--background-count", str(humans), "--policy", *args.policy, "--episodes", str(args.episodes)]
             command += ["--workers", str(args.workers), "--quiet", "--overwrite", "--out", str(out)]
             command += ["--sumo-output", str(out / "sumo")]
+            command += ["--config", args.config] if args.config else []
             subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
             for policy in args.policy:
                 run = out / net / policy if len(args.policy) > 1 else out
