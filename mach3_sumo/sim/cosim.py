@@ -41,7 +41,7 @@ from .outputs import output_options
 from .priority import Priority
 from .records import VehicleRecord
 from .signals import Signals
-from .slots import SlotTable
+from .slots import STANDSTILL_SPEED, SlotTable
 from .traffic import Demand, approach_rates, route_files
 from .vehicle import from_sumo_angle, offset_along
 from .view import WorldView
@@ -400,8 +400,13 @@ class CoSimulation(SlotTable):
         )
 
     def _track_junctions(self) -> None:
-        """After a step: the standstills of AVs inside a junction (`junction_wait`)."""
-        self.track_junction_waits(self.network.distance_to_junction(self.route, self.s) == 0.0, self.config.step_length)
+        """After a step: the standstills of AVs inside a junction (`junction_wait`), looked up for the
+        standing AVs only (few, most steps: a per-step cost of the co-simulation)."""
+        inside = np.zeros(len(self.active), dtype=bool)
+        standing = np.flatnonzero(self.active & (self.speed < STANDSTILL_SPEED))
+        if len(standing):
+            inside[standing] = self.network.distance_to_junction(self.route[standing], self.s[standing]) == 0.0
+        self.track_junction_waits(inside, self.config.step_length)
 
     def _at_fault(self, k: int, index: int, n: int) -> bool:
         """Was AV slot k at fault in its collision with row `index` of the check (`VehicleRecord.at_fault`)?"""
