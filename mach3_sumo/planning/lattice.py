@@ -285,28 +285,18 @@ class LatticePlanner:
 
     def _plan(self, path, state, d_target, v_target, s_stop, stop_candidates: bool, seen) -> Plan:
         """One pass of `_plan_batch`; `seen`: (others, their rows for the AVs, Avoid)."""
-        return Plan(
-            *_plan_batch(
-                self._paths,
-                self._road,
-                np.ascontiguousarray(path, dtype=np.int64),
-                FrenetState(*(_f64(a) for a in state)),
-                _f64(d_target),
-                _f64(v_target),
-                self._lattice,
-                self._limits,
-                s_stop,
-                stop_candidates,
-                *seen,
-            )
-        )
+        return Plan(*_plan_batch(*self._inputs(path, state, d_target, v_target), s_stop, stop_candidates, *seen))
 
     def evaluate_all(
         self, path: np.ndarray, state: FrenetState, d_target: np.ndarray, v_target: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray]:
         """Cost and feasibility of every candidate of every AV, (N, candidates) each: the exhaustive
         version of what `plan` does lazily (for tests and benchmarks)."""
-        return _evaluate_all(
+        return _evaluate_all(*self._inputs(path, state, d_target, v_target))
+
+    def _inputs(self, path, state, d_target, v_target) -> tuple:
+        """The kernels' first arguments: geometry, the batch typed as numba sees it, lattice and limits."""
+        return (
             self._paths,
             self._road,
             np.ascontiguousarray(path, dtype=np.int64),
