@@ -5,9 +5,9 @@ vehicles, and its cost gets a clearance term.
 The others are rows of `Others`, one predicted box per row and sample (t = 0, dt, ..., H dt):
   * AVs that have planned in this decision step: their new plans, shared as cooperating AVs would over
     V2V (`share`, called as each plan is committed, in the priority order the driver chooses);
-  * AVs not yet planned in this step: braking at BRAKE_DECEL along their path (`predict_braking`), which is
-    what their fallback does if they find no safe plan (so an AV that plans first never counts on another
-    one going on);
+  * AVs not yet planned in this step: braking at BRAKE_DECEL_SHARE of their max_decel along their path
+    (`predict_braking`), which is what their fallback does if they find no safe plan (so an AV that plans
+    first never counts on another one going on);
   * AVs not replanning: the rest of their current plans;
   * SUMO's vehicles: along their route (when it is one of the network's routes: the bundled scenarios'
     traffic) at their present speed and acceleration, else straight on at their speed (`put_along`).
@@ -72,9 +72,6 @@ class Others(NamedTuple):
             np.zeros(rows, dtype=np.bool_),
             np.zeros((rows, 3)),
         )
-
-    def copy(self) -> "Others":
-        return Others(*(a.copy() for a in self))
 
 
 class Avoid(NamedTuple):
