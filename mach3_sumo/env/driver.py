@@ -37,6 +37,9 @@ HOLD_TIME = 0.5
 """[s] A holding AV stops within the distance it covers in this time at its speed (or its braking distance
 at COMFORT_DECEL if longer): room for a smooth stop, and none for an AV that stands (no creeping on)."""
 
+LEADER_BRAKE = 4.5
+"""[m/s^2] A SUMO car an AV follows may brake this hard (SUMO's default deceleration of a passenger car):
+the AV keeps a gap it can stop in (rows `leader_only`)."""
 BRAKE_STRETCH_MAX = 4.0
 """Longest braking distance a fallback stop tries, in multiples of the predicted one (`_brake`)."""
 
@@ -199,7 +202,7 @@ class HierarchicalDriver:
         slots' own."""
         sim, horizon = self.sim, self.planner_config.horizon_steps
         background = sim.background_pose
-        others = Others.empty(sim.n_agents + len(background), horizon)
+        others = Others.empty(sim.n_agents + 2 * len(background), horizon)
         replanning = np.zeros(sim.n_agents, dtype=bool)
         replanning[slots] = True
         keep = np.flatnonzero(sim.active & ~replanning & np.isfinite(self.plan[:, 0, X]))
@@ -217,6 +220,11 @@ class HierarchicalDriver:
             if known.any():
                 paths, accel = sim.network.paths, sim.background_accel[known]
                 put_along(others, rows[known], paths, route[known], background[known], accel, half_sizes[known], step)
+                # ... and, for the AVs behind them, braking hard: a gap the follower can stop in
+                braking = rows[known] + len(background)
+                hard = np.full(int(known.sum()), -LEADER_BRAKE)
+                put_along(others, braking, paths, route[known], background[known], hard, half_sizes[known], step)
+                others.leader_only[braking] = True
         return {"others": others, "rows": slots}
 
     def _hold_or_go(self, plan, again: np.ndarray, route, start: FrenetState, d_f, v_f, stop, seen: dict) -> None:

@@ -57,6 +57,9 @@ class Others(NamedTuple):
     """(K,) the row holds a vehicle."""
     hub: np.ndarray
     """(K, 3) a circle (x, y, radius [m]) holding the row's box at every sample: the broad phase's."""
+    leader_only: np.ndarray
+    """(K,) the row counts only for an AV it leads (ahead of it in its lane, the same way): a leader's
+    hard-braking hypothesis, which the AV behind must be able to stop for."""
 
     @staticmethod
     def empty(rows: int, horizon: int) -> "Others":
@@ -71,6 +74,7 @@ class Others(NamedTuple):
             np.zeros(rows),
             np.zeros(rows, dtype=np.bool_),
             np.zeros((rows, 3)),
+            np.zeros(rows, dtype=np.bool_),
         )
 
 
@@ -228,6 +232,8 @@ def nearby(others, own, x, y, cos, sin, limits, avoid):
         beside = abs(-rel_x * sin + rel_y * cos) < 2.0 * limits.half_width
         same_way = others.cos[k, 0] * cos + others.sin[k, 0] * sin > np.cos(REAR_END_HEADING)
         if behind and beside and same_way:
+            continue
+        if others.leader_only[k] and not (beside and same_way):
             continue
         found[count] = k
         count += 1

@@ -10,7 +10,7 @@ import pytest
 from mach3_sumo.config import Config, PlannerConfig, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
 from mach3_sumo.env.driver import holds_at_red, waypoint
-from mach3_sumo.episodes import run_hll_episode
+from mach3_sumo.episodes import hll_step, run_hll_episode
 from mach3_sumo.policy.registry import make_policy
 
 PAPER_MLL = PlannerConfig(interaction="off")
@@ -144,3 +144,33 @@ def test_only_a_moving_av_that_cannot_stop_before_the_line_goes_on_at_red():
         # 16.7 m <= 20 m and 6 m <= 6 m: stop; below the creep speed: hold; moving at it, 1/6 m > 0: go on
         [True, True, False, True, True, True, False],
     )
+
+
+def test_an_av_behind_a_braking_sumo_car_stops_behind_it():
+    """A SUMO car 20 m ahead in the AV's lane at 8 m/s brakes to a stop and stays (setSpeed 0: at SUMO's
+    own 4.5 m/s^2); the AV (`cruise`: up to v_max, giving way to nobody) keeps a gap it can stop in and
+    stops behind it."""
+    env = Mach3ArrayEnv(Config(sim=SimConfig(net="intersection", agents=1, horizon=400)))
+    sim = env.sim
+    try:
+        for seed in range(40):  # an AV far enough up its approach
+            decision = env.reset(seed)
+            if sim.s[0] > 60:
+                break
+        api, av = sim.bridge.api, str(sim.vehicle_id[0])
+        route = sim.network.routes[sim.route[0]]
+        position, lane = api.vehicle.getLanePosition(av), api.vehicle.getLaneIndex(av)
+        api.vehicle.add("car", route.id, departLane=str(lane), departPos=str(position + 20.0), departSpeed="8")
+        api.vehicle.setLaneChangeMode("car", 0)
+        records, cruise = [], make_policy("cruise")
+        for interval in range(40):
+            if interval == 8:
+                api.vehicle.setSpeed("car", 0.0)
+            step, decision = hll_step(env, cruise, decision)
+            records += step.records
+        assert "car" in sim.background and not records  # the AV neither collided nor ended otherwise
+        assert sim.speed[0] < 0.5 and api.vehicle.getSpeed("car") < 0.1
+        moved, gap = api.vehicle.getLanePosition(av) - position, api.vehicle.getLanePosition("car") - position
+        assert moved > 5.0 and gap - moved > sim.vehicle.length  # it drove up, and stands behind the car
+    finally:
+        env.close()
