@@ -23,7 +23,7 @@ import numpy as np
 
 from ..config import PlannerConfig, TrackerConfig
 from ..control.lqr import LqrTracker
-from ..planning.interaction import BRAKE_DECEL_SHARE, Others, put_along, put_plans, put_straight
+from ..planning.interaction import BRAKE_DECEL_SHARE, Others, put_along, put_straight
 from ..planning.lattice import D_DDOT, D_DOT, TRAJECTORY_FIELDS, FrenetState, LatticePlanner, X, Y, frenet_state, take
 from ..sim.cosim import CoSimulation
 from ..sim.signals import COMFORT_DECEL, STOP_MARGIN
@@ -208,8 +208,7 @@ class HierarchicalDriver:
         keep = np.flatnonzero(sim.active & ~replanning & np.isfinite(self.plan[:, 0, X]))
         vehicle = sim.vehicle
         if len(keep):
-            half = (0.5 * vehicle.length, 0.5 * vehicle.width)
-            put_plans(others, keep, self.plan[keep], self.plan_step[keep], half, vehicle.rear_to_centre)
+            self.planner.share_plans(others, keep, self.plan[keep], self.plan_step[keep])
         self.planner.predict_braking(sim.route[slots], state, BRAKE_DECEL_SHARE * vehicle.max_decel, others, slots)
         if len(background):
             half_sizes = np.array(list(sim.background.values()), dtype=np.float64).reshape(-1, 2)

@@ -8,7 +8,7 @@ The others are rows of `Others`, one predicted box per row and sample (t = 0, dt
   * AVs not yet planned in this step: braking at BRAKE_DECEL_SHARE of their max_decel along their path
     (`predict_braking`), which is what their fallback does if they find no safe plan (so an AV that plans
     first never counts on another one going on);
-  * AVs not replanning: the rest of their current plans;
+  * AVs not replanning: the rest of their current plans (`share_plans`);
   * SUMO's vehicles: along their route (when it is one of the network's routes: the bundled scenarios'
     traffic) at their present speed and acceleration, else straight on at their speed (`put_along`).
 
@@ -110,7 +110,7 @@ def put_straight(others: Others, rows: np.ndarray, pose: np.ndarray, half_size: 
     others.cos[rows], others.sin[rows] = cos[:, None], sin[:, None]
     others.half_length[rows], others.half_width[rows] = half_size[:, 0], half_size[:, 1]
     others.live[rows] = True
-    _hubs(others, rows)
+    hubs(others, np.ascontiguousarray(rows, dtype=np.int64))
 
 
 ALONG_OFFSET = 2.0
@@ -142,30 +142,7 @@ def put_along(others: Others, rows: np.ndarray, paths: PathSet, path: np.ndarray
     others.cos[rows], others.sin[rows] = np.cos(heading).reshape(s.shape), np.sin(heading).reshape(s.shape)
     others.half_length[rows], others.half_width[rows] = half_size[:, 0], half_size[:, 1]
     others.live[rows] = True
-    _hubs(others, rows)
-
-
-def put_plans(others: Others, rows: np.ndarray, plans: np.ndarray, start: np.ndarray, half_size, rear_to_centre):
-    """Rows `rows` of `others` (in place): the AVs following `plans` (M, H + 1, fields) from sample `start`
-    (M,) on, holding the last sample past the end; half sizes (2,) [m] of their body, whose centre lies
-    `rear_to_centre` [m] ahead of the planned rear axle."""
-    horizon = plans.shape[1] - 1
-    index = np.minimum(start[:, None] + np.arange(horizon + 1), horizon)
-    samples = np.take_along_axis(plans, index[:, :, None], axis=1)
-    cos, sin = np.cos(samples[:, :, HEADING]), np.sin(samples[:, :, HEADING])
-    others.x[rows] = samples[:, :, X] + rear_to_centre * cos
-    others.y[rows] = samples[:, :, Y] + rear_to_centre * sin
-    others.cos[rows], others.sin[rows] = cos, sin
-    others.half_length[rows], others.half_width[rows] = half_size[0], half_size[1]
-    others.live[rows] = True
-    _hubs(others, rows)
-
-
-def _hubs(others: Others, rows: np.ndarray) -> None:
-    x, y = others.x[rows], others.y[rows]
-    cx, cy = 0.5 * (x.min(axis=1) + x.max(axis=1)), 0.5 * (y.min(axis=1) + y.max(axis=1))
-    spread = np.hypot(x - cx[:, None], y - cy[:, None]).max(axis=1)
-    others.hub[rows] = np.column_stack([cx, cy, spread + np.hypot(others.half_length[rows], others.half_width[rows])])
+    hubs(others, np.ascontiguousarray(rows, dtype=np.int64))
 
 
 # -- compiled kernels ---------------------------------------------------------------------------------------
@@ -189,16 +166,33 @@ def predict_braking(paths, path, s0, d0, v0, decel, step, limits, others, rows):
 
 
 @numba.njit(cache=True)
-def share(others, k, trajectory, limits):
-    """Row k of `others` (in place): the AV following `trajectory` (H + 1, fields), its newly committed plan."""
+def share(others, k, trajectory, limits, start=0):
+    """Row k of `others` (in place): the AV following `trajectory` (H + 1, fields) from sample `start` on
+    (its newly committed plan: 0), holding the last sample past the end; `limits`' body."""
+    last = trajectory.shape[0] - 1
     for n in range(others.x.shape[1]):
-        c, s = np.cos(trajectory[n, HEADING]), np.sin(trajectory[n, HEADING])
-        others.x[k, n] = trajectory[n, X] + limits.rear_to_centre * c
-        others.y[k, n] = trajectory[n, Y] + limits.rear_to_centre * s
+        m = min(start + n, last)
+        c, s = np.cos(trajectory[m, HEADING]), np.sin(trajectory[m, HEADING])
+        others.x[k, n] = trajectory[m, X] + limits.rear_to_centre * c
+        others.y[k, n] = trajectory[m, Y] + limits.rear_to_centre * s
         others.cos[k, n], others.sin[k, n] = c, s
     others.half_length[k], others.half_width[k] = limits.half_length, limits.half_width
     others.live[k] = True
     _hub(others, k)
+
+
+@numba.njit(cache=True)
+def share_plans(others, rows, plans, start, limits):
+    """Rows `rows` of `others` (in place): AVs following `plans` (M, H + 1, fields) from samples `start` (M,)."""
+    for i in range(len(rows)):
+        share(others, rows[i], plans[i], limits, start[i])
+
+
+@numba.njit(cache=True)
+def hubs(others, rows):
+    """The broad-phase circles of rows `rows` of `others` (in place), once their samples are in."""
+    for k in rows:
+        _hub(others, k)
 
 
 @numba.njit(cache=True)

@@ -62,7 +62,17 @@ from .candidates import (
     fill,
 )
 from .feasibility import Limits, Road, body, clearance_floor, feasible
-from .interaction import Avoid, Others, conflict, nearby, predict_braking, share, visiting_order, within_reach
+from .interaction import (
+    Avoid,
+    Others,
+    conflict,
+    nearby,
+    predict_braking,
+    share,
+    share_plans,
+    visiting_order,
+    within_reach,
+)
 from .paths import Paths, corridor_of, path_of
 
 INTERACTION_ALTERNATIVES = 1
@@ -281,6 +291,17 @@ class LatticePlanner:
             self._limits,
             others,
             np.ascontiguousarray(rows, dtype=np.int64),
+        )
+
+    def share_plans(self, others: Others, rows: np.ndarray, plans: np.ndarray, start: np.ndarray) -> None:
+        """Rows `rows` of `others` (in place): AVs following `plans` (M, H + 1, fields) from their samples
+        `start` (M,) on, with this planner's body (`interaction.share_plans`)."""
+        share_plans(
+            others,
+            np.ascontiguousarray(rows, dtype=np.int64),
+            np.ascontiguousarray(plans, dtype=np.float64),
+            np.ascontiguousarray(start, dtype=np.int64),
+            self._limits,
         )
 
     def _plan(self, path, state, d_target, v_target, s_stop, stop_candidates: bool, seen) -> Plan:

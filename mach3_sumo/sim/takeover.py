@@ -252,18 +252,11 @@ class TakeOver(CoSimulation):
             self.background_route.pop(vid, None)
             self._enter(k)
 
-    def _finish(
-        self,
-        k: int,
-        outcome: str,
-        in_sumo: bool = True,
-        hit: tuple[str, str] = ("", ""),
-        rear_ended: bool = False,
-        at_fault: bool = False,
-    ) -> None:
-        """Close slot k; at its route's end an AV we drive is let go to arrive as SUMO's vehicles do, any
-        other outcome takes it out of SUMO. No replacement: the scenario's demand is the user's."""
-        self._close_record(k, self._record(k, outcome, hit, rear_ended, at_fault))
+    def _finish(self, k: int, outcome: str, in_sumo: bool = True, **collision) -> None:
+        """Close slot k (`collision`: `CoSimulation._finish`'s hit, rear_ended, at_fault); at its route's end
+        an AV we drive is let go to arrive as SUMO's vehicles do, any other outcome takes it out of SUMO. No
+        replacement: the scenario's demand is the user's."""
+        self._close_record(k, self._record(k, outcome, **collision))
         vid = self.vehicle_id[k]
         if in_sumo and outcome == "success" and not self.sumo_driven:
             self.bridge.release(vid, float(self.speed[k]))
