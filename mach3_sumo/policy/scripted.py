@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..geometry.collision import boxes_overlap
 from ..sim.cosim import CoSimulation
 from ..sim.view import WorldView
 
@@ -60,6 +61,8 @@ class TrackPolicy:
 
 LIGHT_DECEL = 3.0
 """Deceleration [m/s^2] at which `yield` starts asking for a stop at a red light's line."""
+IN_THE_WAY_REACH = 15.0
+"""How far along an AV's path [m] a vehicle inside a junction counts as standing in its way."""
 SPEED_STEP = 3.0
 """Largest speed change [m/s] a scripted HLL asks of one plan: a quintic speed change over the longest
 terminal time (3 s) peaks at 1.875 dv / T of acceleration, so +3 m/s needs 1.9 m/s^2 and leaves room for a
@@ -96,9 +99,10 @@ class YieldHLL:
       The ego gives way to every conflicting vehicle with a smaller key (ties: lower slot first). One
       order for all, so the first vehicle always goes; a vehicle that others queue behind takes the
       earliest order among them, so a queue cannot wait on a vehicle that waits on a later one (every
-      wait then points to an earlier order: no deadlock). Background cars, whose route we do not know,
-      get the time to the nearest junction area (counting them as always inside made AVs wait for
-      every one of them: TR 72-79 % among 600 veh/h).
+      wait then points to an earlier order: no deadlock); so does an AV standing inside a junction in
+      another AV's way (its body on the other's path), which that AV cannot pass before it moves.
+      Background cars, whose route we do not know, get the time to the nearest junction area (counting
+      them as always inside made AVs wait for every one of them: TR 72-79 % among 600 veh/h).
     * Otherwise head for v_max as the cruise rule does; where a wish has no valid trajectory, settle for
       a gentler speed change.
     """
@@ -166,6 +170,31 @@ class YieldHLL:
         return (gap > 0) & (gap < limit[:, None]) & ~np.eye(len(active), dtype=bool)
 
     @staticmethod
+    def _in_the_way(sim: WorldView, active: np.ndarray, inside: np.ndarray) -> np.ndarray:
+        """(n, n) AV b's way is blocked by AV a (inside a junction, `inside`) at [b, a], as `leads` has its
+        leaders: a's body overlaps b's body moved along b's reference path (keeping its offset) up to
+        IN_THE_WAY_REACH m ahead. Pairs each in the other's way are left out: neither can go first."""
+        n, paths, vehicle = len(active), sim.network.paths, sim.vehicle
+        ahead = vehicle.rear_to_centre + np.arange(0.0, IN_THE_WAY_REACH + 0.5, 1.0)
+        route, s, d = sim.route[active], sim.s[active], sim.d[active]
+        arc = np.minimum(s[:, None] + ahead[None], paths.length[route][:, None])
+        xy, path_heading = paths.to_cartesian(np.repeat(route, len(ahead)), arc.ravel(), np.repeat(d, len(ahead)))
+        half_length, half_width = vehicle.length / 2.0, vehicle.width / 2.0
+        centre = sim.box_centres()[active]
+        overlap = boxes_overlap(
+            centre[:, None, None],
+            sim.heading[active][:, None, None],
+            half_length,
+            half_width,
+            xy.reshape(1, n, len(ahead), 2),
+            path_heading.reshape(1, n, len(ahead)),
+            half_length,
+            half_width,
+        )
+        blocked = (np.any(overlap, axis=2) & inside[:, None] & ~np.eye(n, dtype=bool)).T
+        return blocked & ~blocked.T
+
+    @staticmethod
     def _predict(sim: WorldView, active: np.ndarray, centre, heading, probe, times) -> tuple[np.ndarray, np.ndarray]:
         """Two predictions of the body centres [m] at `times` [s], (vehicles, times, 2) each, every vehicle
         at its probe speed [m/s]: all straight on, and the AVs along their own reference paths (keeping
@@ -227,7 +256,9 @@ class YieldHLL:
         # ever. Background cars pass no order on (a SUMO car following an AV would otherwise put it before
         # everyone); what ties is left falls to the vehicles' own order.
         base = key + 1e-6 * rank
-        passes = leads[:n, :n]
+        # ... and so does one standing in another's way inside a junction: a left turn that stopped with its
+        # nose in the oncoming lane waited for the oncoming AV that waited in front of it (a gridlock)
+        passes = leads[:n, :n] | self._in_the_way(sim, active, key[:n] == 0)
         order = base.copy()
         for _ in range(n):
             ahead_of_followers = np.min(np.where(passes, order[:n, None], np.inf), axis=0) - 1e-9

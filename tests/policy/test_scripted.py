@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from types import SimpleNamespace
 
 import numpy as np
+import pandas as pd
 
 from mach3_sumo.policy.scripted import YieldHLL
 
@@ -41,3 +44,40 @@ def test_yield_shares_lanes_across_routes(roundabout):
     sim = SimpleNamespace(network=network, route=np.array(sharing[:2]), s=np.array([20.0, 26.0]))
     leads = YieldHLL._lane_leaders(sim, np.arange(2), np.full(2, 17.0))
     assert leads[0, 1] and not leads[1, 0]
+
+
+def test_yield_puts_an_av_standing_in_anothers_way_inside_a_junction_first(roundabout):
+    """`_in_the_way` by hand on a roundabout route: AV 0 drives its lane; 8 m ahead of its body's centre
+    AV 1 stands across the lane (inside a junction): it blocks AV 0's way; AV 2 stands across it 3.5 m to
+    the side (its body from 1.25 m to 5.75 m off the lane centre, AV 0's 0.925 m wide half: apart), AV 3 on
+    the lane as AV 1 but outside a junction (a queue, `leads`' business): neither does. AV 4 overlaps AV 0
+    on the same lane: each is in the other's way, so neither counts."""
+    network, vehicle = roundabout, SimpleNamespace(length=4.5, width=1.85, rear_to_centre=1.25)
+    s = np.array([20.0, 28.0, 28.0, 28.0, 20.5])
+    d = np.array([0.0, 0.0, 3.5, 0.0, 0.0])
+    centre, heading = network.paths.to_cartesian(np.zeros(5, dtype=int), s + vehicle.rear_to_centre, d)
+    heading = heading + np.array([0.0, 1.0, 1.0, 1.0, 0.0]) * np.pi / 2
+    sim = SimpleNamespace(
+        network=network, vehicle=vehicle, route=np.zeros(5, dtype=int), s=s, d=np.zeros(5), heading=heading,
+        box_centres=lambda: centre,
+    )  # fmt: skip
+    blocked = YieldHLL._in_the_way(sim, np.arange(5), np.array([True, True, True, False, True]))
+    assert blocked[0, 1] and not blocked[0, 2] and not blocked[0, 3]
+    assert not blocked[1, 0]  # AV 0 is behind AV 1
+    assert not blocked[0, 4] and not blocked[4, 0]
+
+
+def test_yield_leaves_no_junction_blocked_on_the_large_signalised_cross(tmp_path):
+    """networks/signalised-large (three lanes, long internal lanes), 30 AVs, seed 3000: every AV ends well
+    and none stands in the junction for more than 30 s. Before AVs standing in another's way went first,
+    a left turn stopped with its nose in the oncoming lane waited for the oncoming AV that waited in front
+    of it, and 18 of 50 AVs timed out, up to 82 s standing in the junction."""
+    result = subprocess.run(
+        [sys.executable, "-m", "mach3_sumo.cli", "evaluate", "--net", "signalised-large", "--policy", "yield",
+         "--agents", "30", "--episodes", "1", "--seed", "3000", "--quiet", "--out", str(tmp_path)],
+        capture_output=True, text=True,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    vehicles = pd.read_csv(tmp_path / "vehicles.csv")
+    assert (vehicles["outcome"] == "success").all(), vehicles["outcome"].value_counts()
+    assert vehicles["junction_standstill"].max() <= 30.0
