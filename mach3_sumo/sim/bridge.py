@@ -406,6 +406,18 @@ class SumoBridge:
             raise self._refused("to report the links ahead", error) from None
         return rows
 
+    def lane_vehicles(self, lanes: Sequence[str]) -> dict[str, list[tuple[float, float, float]]]:
+        """Per lane: (front position on it [m], length [m], speed [m/s]) of each vehicle on it."""
+        vehicle = self.api.vehicle
+        try:
+            return {
+                lane: [(vehicle.getLanePosition(v), vehicle.getLength(v), vehicle.getSpeed(v)) for v in on_lane]
+                for lane in lanes
+                if (on_lane := self.api.lane.getLastStepVehicleIDs(lane))
+            }
+        except _SUMO_ERRORS as error:
+            raise self._refused("to report the vehicles on lanes", error) from None
+
     def take_over(self, vehicle_id: str) -> None:
         """Hand a SUMO vehicle to us: SUMO's car-following checks and lane changing off (SUMO-FACTS §11);
         from now on it moves where `move_to_xy` puts it."""

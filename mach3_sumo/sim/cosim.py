@@ -35,6 +35,7 @@ from ..geometry.collision import strikes, struck_from_behind
 from .bridge import SumoBridge
 from .checks import NO_BACKGROUND, Checks
 from .entry import HUMAN_PREFIX, EntryQueue
+from .keepclear import KeepClear
 from .kernels import CHECK_OUTCOMES, DriveLimits, drive_kernel
 from .network import Network, resolve_net
 from .outputs import output_options
@@ -82,6 +83,7 @@ class CoSimulation(SlotTable):
         self.entry = EntryQueue(self, self.network, self.bridge, config.decision_interval, config.horizon)
         self.signals = Signals(self.n_agents, self.bridge)
         self.priority = Priority(self.n_agents, self.network, self.vehicle, self.bridge)
+        self.keep_clear = KeepClear(self.n_agents, self.network, self.vehicle, self.bridge)
         self.signalised = self.network.signalised
         """The network has traffic lights: every step each AV's next signal is read and obeyed."""
         self.keep_priority = self.network.has_minor_links or self.signalised
@@ -334,19 +336,19 @@ class CoSimulation(SlotTable):
             self.background_pose, self.background_accel = np.zeros((0, 4)), np.zeros(0)
 
     def _read_rules(self) -> None:
-        """After a SUMO step: each active AV's stop line, from its next traffic light (`Signals`) and the
-        priority rule (`Priority`), the nearer of the two."""
+        """After a SUMO step: each active AV's stop line, from its next traffic light (`Signals`), the
+        priority rule (`Priority`) and the lane past its next junction (`KeepClear`), the nearest."""
         active = np.flatnonzero(self.active)
-        speed, s = self.speed[active], self.s[active]
+        speed, s, route = self.speed[active], self.s[active], self.route[active]
         if self.signalised:
             ids = self.vehicle_id[active].tolist()
             self.signals.read(active, ids, speed, s, self.sumo_step_length, self.stop_line)
-        elif self.keep_priority:
+        else:
             self.stop_line[:] = np.inf  # no light wrote this step's
         if self.keep_priority:
-            route, pose = self.route[active], self.background_pose
-            green = (self.signals.minor_green[active], self.signals.ahead[active])
+            pose, green = self.background_pose, (self.signals.minor_green[active], self.signals.ahead[active])
             self.priority.read(active, route, s, speed, self.background, pose, self.stop_line, green)
+        self.keep_clear.read(active, route, s, speed, self.stop_line)
 
     def _enter(self, k: int) -> None:
         """SUMO inserted the AV of slot k: start tracking it from SUMO's pose."""
@@ -358,6 +360,7 @@ class CoSimulation(SlotTable):
         self.start(k, rear, heading, speed, self.step_count)
         self.signals.enter(k)
         self.priority.enter(k)
+        self.keep_clear.enter(k)
         frenet = self.network.paths.to_frenet(self.route[k : k + 1], rear[None, :])
         self.s[k], self.d[k], self.segment[k] = frenet.s[0], frenet.d[0], frenet.segment[0]
         self.active[k] = True
