@@ -39,11 +39,13 @@ class Signals:
         (inf when none is ahead), whether it was red, and its link (light id, link index)."""
         self.red_runs = np.zeros(n, dtype=np.int64)
         """Stop lines each AV crossed on red this drive."""
+        self._stopping = np.zeros(n, dtype=bool)
+        """Per slot: it was stopping for a yellow at the last reading (it keeps stopping while it stays yellow)."""
 
     def enter(self, k: int) -> None:
         """A new AV in slot k: no light read yet, no red run."""
         self.red_runs[k] = 0
-        self.ahead[k], self._red[k] = np.inf, False
+        self.ahead[k], self._red[k], self._stopping[k] = np.inf, False, False
 
     def read(
         self,
@@ -56,10 +58,12 @@ class Signals:
     ) -> None:
         """Each active AV's next traffic light (`slots`, with their ids, speeds [m/s] and rear-axle arc
         lengths [m]): the stop line to obey, written into `stop_line` (red; yellow when it can still stop
-        at COMFORT_DECEL; inf for every other slot), and whether it crossed one on red in this SUMO step of
-        `step_length` [s] (the line it had ahead is gone, was red at the last reading, when it was within
-        this step's reach, and is red still: a light that turned green during the step lets a car waiting
-        at the line go, as SUMO's drivers do at 1 s steps)."""
+        at COMFORT_DECEL, and then for as long as it stays yellow: one that braked for a yellow and went on
+        once it no longer could stop comfortably reached the line as it turned red; inf for every other
+        slot), and whether it crossed one on red in this SUMO step of `step_length` [s] (the line it had
+        ahead is gone, was red at the last reading, when it was within this step's reach, and is red still:
+        a light that turned green during the step lets a car waiting at the line go, as SUMO's drivers do
+        at 1 s steps)."""
         stop_line[:] = np.inf
         self.priority_green[:] = self.minor_green[:] = False
         if not len(slots):
@@ -75,7 +79,8 @@ class Signals:
             still = self.bridge.signal_states(list(zip(self._tls[ran], self._index[ran], strict=True)))
             self.red_runs[ran] += np.array([state in RED for state in still], dtype=np.int64)
         stoppable = distance >= speed**2 / (2.0 * COMFORT_DECEL)
-        obey = red | (yellow & stoppable)
+        obey = red | (yellow & (stoppable | self._stopping[slots]))
+        self._stopping[slots] = yellow & obey
         stop_line[slots] = np.where(obey, s + distance - STOP_MARGIN, np.inf)
         self.ahead[slots], self._red[slots] = distance, red
         self._tls[slots] = [tls for tls, _ in links]

@@ -12,7 +12,8 @@ import pytest
 
 from mach3_sumo.config import Config, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
-from mach3_sumo.episodes import scatter
+from mach3_sumo.episodes import run_hll_episode, scatter
+from mach3_sumo.policy.registry import make_policy
 from mach3_sumo.policy.scripted import YieldHLL
 
 
@@ -137,3 +138,16 @@ def test_every_hll_but_the_blind_one_keeps_the_lights_on_the_bundled_signalised_
         episode = pd.read_csv(tmp_path / policy / "episodes.csv").iloc[0]
         assert (episode["RLV"] > 0) == (policy == "track"), (policy, episode["RLV"])
         assert episode["WR"] == 0, policy
+
+
+def test_an_av_that_began_to_stop_for_a_yellow_keeps_stopping():
+    """networks/signalised, 30 AVs, seed 3000, `cruise`: av36 braked for a yellow from 21.5 m at 8.3 m/s;
+    7.7 m before the line at 6.8 m/s it could no longer stop at COMFORT_DECEL, went on and crossed as the
+    light turned red (seed 3001 had one more such AV). Kept to its stop, every AV holds the red."""
+    env = Mach3ArrayEnv(Config(sim=SimConfig(net="signalised", agents=30)))
+    try:
+        records = run_hll_episode(env, make_policy("cruise"), 3000)
+    finally:
+        env.close()
+    assert records and sum(r.red_light_runs for r in records) == 0
+    assert all(r.outcome != "collision" for r in records)
