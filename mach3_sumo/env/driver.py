@@ -91,6 +91,7 @@ class HierarchicalDriver:
             network.clearance,
         )
         self.tracker = LqrTracker(tracker, sim.vehicle, sim.config.step_length)
+        sim.planner_sees_others = self.planner.sees_others
         self.speed_limit = network.speed_limits(planner.max_lateral_accel, planner.curve_decel)
         """(paths, samples) cap on target speeds [m/s] every CORRIDOR_SPACING m along each path."""
         n, h = sim.n_agents, planner.horizon_steps

@@ -113,9 +113,10 @@ def put_straight(others: Others, rows: np.ndarray, pose: np.ndarray, half_size: 
     hubs(others, np.ascontiguousarray(rows, dtype=np.int64))
 
 
-ALONG_OFFSET = 2.0
+ALONG_OFFSET = 4.5
 """[m] A SUMO vehicle farther than this from the centreline of its route, or heading more than 45 degrees
-off it, is predicted straight on instead (changing lanes, or off our reference path)."""
+off it, is predicted straight on instead (off our reference path); one a lane beside it follows it at its
+offset (at 2 m, cars on a two-lane ring's inner lane were predicted straight on, across the outer one)."""
 
 
 def put_along(others: Others, rows: np.ndarray, paths: PathSet, path: np.ndarray, pose, accel, half_size, step):

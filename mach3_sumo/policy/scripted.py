@@ -241,9 +241,13 @@ class YieldHLL:
         crossing_inside = ~along & (key[:, None] == 0) & (key[None] == 0) & standing[:, None] & standing[None]
         leads = ~np.eye(len(centre), dtype=bool) & ~crossing_inside & (ahead > 0) & (ahead < limit)
         leads &= np.abs(beside) < 2.0
+        n = len(active)
+        if sim.planner_sees_others:  # a SUMO car leads when it stands ahead going our way (moving, the planner
+            # follows it; straight ahead of an AV on a roundabout's ring stands the car that waits at the next
+            # entry for the ring: each waited for the other)
+            leads[:, n:] &= along[:, n:] & standing[None, n:]
         # ... and, among AVs, a leader along the lanes themselves: round a tight bend a car 5 m ahead in
         # the same lane is 2 m to the side of the straight line
-        n = len(active)
         leads[:n, :n] |= self._lane_leaders(sim, active, limit[:n, 0]) & ~crossing_inside[:n, :n]
         blocked = np.any(leads[ego_index], axis=1)
         # a light to stop for, within the comfortable braking distance (+ 2 m): ask for the stop (farther
@@ -284,6 +288,8 @@ class YieldHLL:
         conflict &= ~(sim.signal_priority[slots][:, None] & standing_now[None, :])
         if sim.signalised:  # a SUMO driver standing at a signalised junction waits for its light or for us
             conflict[:, n:] &= ~standing_now[None, n:]
+        if sim.planner_sees_others:  # SUMO's drivers: SUMO's right-of-way table (`sim.priority`) and the planner
+            conflict[:, n:] = False
         before = order[None] < order[ego_index][:, None]
         give_way = np.any(conflict & before & np.isfinite(ego_key)[:, None], axis=1)
         speed_now = sim.speed[slots]

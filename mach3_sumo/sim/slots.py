@@ -45,6 +45,9 @@ class SlotTable:
         self.entry_step = np.zeros(n, dtype=np.int64)
         self.steps = np.zeros(n, dtype=np.int64)
         """Steps the slot's AV has driven."""
+        self.planner_sees_others = False
+        """The planner driving these AVs keeps clear of the other vehicles (set by `env.driver`; HLLs read it
+        through `WorldView`, and may leave SUMO's drivers to it)."""
         self.stop_line = np.full(n, np.inf)
         """Per slot: the rear-axle arc length [m] the AV must stay behind (a red light's stop line, less
         STOP_MARGIN; a yellow one it can still stop for comfortably; a junction it must give way at), inf

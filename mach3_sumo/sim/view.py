@@ -23,6 +23,8 @@ class WorldView:
         self.network = sim.network
         self.vehicle = sim.vehicle
         self.step_count = sim.step_count
+        self.planner_sees_others = sim.planner_sees_others
+        """The planner below the HLL keeps clear of the other vehicles (`[planner] interaction`)."""
 
     def __getattr__(self, name: str) -> np.ndarray:
         if name in WorldView._ARRAYS:

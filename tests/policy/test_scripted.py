@@ -8,6 +8,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
+import pytest
 
 from mach3_sumo.policy.scripted import YieldHLL
 
@@ -81,3 +82,37 @@ def test_yield_leaves_no_junction_blocked_on_the_large_signalised_cross(tmp_path
     vehicles = pd.read_csv(tmp_path / "vehicles.csv")
     assert (vehicles["outcome"] == "success").all(), vehicles["outcome"].value_counts()
     assert vehicles["junction_standstill"].max() <= 30.0
+
+
+def _ring_scene(roundabout, sees_others: bool, car_heading: float) -> SimpleNamespace:
+    """One AV standing on the roundabout's ring just inside the N junction, and one SUMO car standing 9 m
+    straight ahead of it, heading `car_heading` [rad] off the AV's heading."""
+    network = roundabout
+    i = next(k for k, r in enumerate(network.routes) if ":N_ring_2_0" in r.lanes)
+    s = network.routes[i].lane_start[network.routes[i].lanes.index(":N_ring_2_0")] + 1.0
+    vehicle = SimpleNamespace(length=4.5, width=1.85, rear_to_centre=1.25, rear_to_front=3.5, max_speed=8.33)
+    xy, heading = network.paths.to_cartesian(np.array([i]), np.array([s]), np.zeros(1))
+    centre = xy + vehicle.rear_to_centre * np.column_stack([np.cos(heading), np.sin(heading)])
+    ahead = centre[0] + 9.0 * np.array([np.cos(heading[0]), np.sin(heading[0])])
+    car = np.array([[ahead[0], ahead[1], heading[0] + car_heading, 0.0]])
+    return SimpleNamespace(
+        network=network, vehicle=vehicle, active=np.ones(1, dtype=bool), slots=np.zeros(1, dtype=int),
+        route=np.array([i]), s=np.array([s]), d=np.zeros(1), heading=heading, speed=np.zeros(1),
+        box_centres=lambda: centre, background_pose=car, stop_line=np.full(1, np.inf),
+        signal_ahead=np.full(1, np.inf), signal_priority=np.zeros(1, dtype=bool), signalised=False,
+        planner_sees_others=sees_others,
+    )  # fmt: skip
+
+
+def test_yield_does_not_queue_behind_a_sumo_car_waiting_at_the_next_entry(roundabout):
+    """An AV on the ring, a SUMO car standing 9 m straight ahead across its way (the one waiting at the N
+    entry for the ring, which it waits for): with the planner seeing the others, not a leader, the AV goes
+    (at 600 veh/h this locked the ring; yield SR 24.7 -> 80.4 with the other fixes, SUMO's drivers 83.5);
+    with the paper's MLL, which sees nobody, yield still stops for it. A SUMO car standing ahead going the
+    AV's way is a queue in both."""
+    stop, go = 0.0, 3.0 / 8.33
+    for sees_others, car_heading, first in ((True, np.radians(-130), go), (False, np.radians(-130), stop),
+                                            (True, 0.0, stop), (False, 0.0, stop)):  # fmt: skip
+        scene = _ring_scene(roundabout, sees_others, car_heading)
+        u = YieldHLL().macro_actions(np.zeros((1, 93)), np.zeros((1, 2)), scene)
+        assert u[0, 0, 1] == pytest.approx(first), (sees_others, car_heading)
