@@ -103,6 +103,10 @@ class YieldHLL:
       another AV's way (its body on the other's path), which that AV cannot pass before it moves.
       Background cars, whose route we do not know, get the time to the nearest junction area (counting
       them as always inside made AVs wait for every one of them: TR 72-79 % among 600 veh/h).
+    * SUMO's drivers, when the planner sees the others (`WorldView.planner_sees_others`): no give-way
+      order with them (SUMO's right-of-way table, the priority rule's stop line, and the planner's check
+      settle it), and a SUMO car is a leader only while it stands ahead going the ego's way. With the
+      paper's MLL, which sees nobody, they take part in the order and the queue as above.
     * Otherwise head for v_max as the cruise rule does; where a wish has no valid trajectory, settle for
       a gentler speed change.
     """
