@@ -1,18 +1,18 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-17T09:42:50.034766+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-20T01:03:46.289594+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
-        <net-file value="/tmp/wtcmp/networks/intersection.net.xml"/>
-        <route-files value="/tmp/wtcmp/routes/intersection.rou.xml,/tmp/mach3-sumo-27zuxwhl/intersection.background.rou.xml"/>
+        <net-file value="/work/main/networks/intersection.net.xml"/>
+        <route-files value="/work/main/routes/intersection.rou.xml,/tmp/mach3-sumo-fae6v55q/intersection.background.rou.xml"/>
     </input>
 
     <output>
-        <queue-output value="/tmp/wtcmp/evaluation/compare/intersection/mach3/sumo/seed3.queue.xml"/>
+        <queue-output value="/work/main/evaluation/compare/intersection/mach3/sumo/seed3.queue.xml"/>
         <queue-output.aggregation value="60"/>
         <queue-output.percentile value="95"/>
-        <tripinfo-output value="/tmp/wtcmp/evaluation/compare/intersection/mach3/sumo/seed3.tripinfo.xml"/>
+        <tripinfo-output value="/work/main/evaluation/compare/intersection/mach3/sumo/seed3.tripinfo.xml"/>
         <tripinfo-output.write-unfinished value="true"/>
     </output>
 
@@ -37,7 +37,7 @@
         <device.ssm.probability value="1"/>
         <device.ssm.measures value="TTC DRAC PET"/>
         <device.ssm.thresholds value="1.5 3.0 1.5"/>
-        <device.ssm.file value="/tmp/wtcmp/evaluation/compare/intersection/mach3/sumo/seed3.ssm.xml"/>
+        <device.ssm.file value="/work/main/evaluation/compare/intersection/mach3/sumo/seed3.ssm.xml"/>
     </ssm_device>
 
     <random_number>
@@ -49,78 +49,83 @@
 
 <queue-export xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/queue_file.xsd">
     <interval begin="0.00" end="60.00">
-        <edge id=":C_0" samples="16" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="10.02" medianQueueLengthInMeters="9.73" percentileQueueLengthInMeters="9.96"/>
-        <edge id="E_in" samples="176" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="14.02" medianQueueLengthInMeters="5.10" percentileQueueLengthInMeters="13.21"/>
-        <edge id="N_in" samples="201" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.98" medianQueueLengthInMeters="5.10" percentileQueueLengthInMeters="12.78"/>
-        <edge id="S_in" samples="213" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="19.44" medianQueueLengthInMeters="5.10" percentileQueueLengthInMeters="13.22"/>
-        <edge id="W_in" samples="189" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="17.31" medianQueueLengthInMeters="12.81" percentileQueueLengthInMeters="16.45"/>
+        <edge id="E_in" samples="178" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="14.02" medianQueueLengthInMeters="5.10" percentileQueueLengthInMeters="13.20"/>
+        <edge id="N_in" samples="188" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="13.82" medianQueueLengthInMeters="5.10" percentileQueueLengthInMeters="12.74"/>
+        <edge id="S_in" samples="213" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="14.03" medianQueueLengthInMeters="5.10" percentileQueueLengthInMeters="13.11"/>
+        <edge id="W_in" samples="182" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="17.75" medianQueueLengthInMeters="12.84" percentileQueueLengthInMeters="16.89"/>
     </interval>
     <interval begin="60.00" end="120.00">
-        <edge id=":C_3" samples="24" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.67" medianQueueLengthInMeters="12.93" percentileQueueLengthInMeters="18.35"/>
-        <edge id=":C_7" samples="11" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="20.45" medianQueueLengthInMeters="20.14" percentileQueueLengthInMeters="20.42"/>
-        <edge id=":C_11" samples="71" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.77" medianQueueLengthInMeters="14.52" percentileQueueLengthInMeters="15.47"/>
-        <edge id=":C_12" samples="13" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="10.65" medianQueueLengthInMeters="10.55" percentileQueueLengthInMeters="10.62"/>
-        <edge id=":C_15" samples="31" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.97" medianQueueLengthInMeters="17.73" percentileQueueLengthInMeters="19.84"/>
-        <edge id="E_in" samples="178" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="6.43" medianQueueLengthInMeters="5.10" percentileQueueLengthInMeters="6.23"/>
-        <edge id="N_in" samples="381" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="41.84" medianQueueLengthInMeters="12.49" percentileQueueLengthInMeters="25.11"/>
-        <edge id="S_in" samples="474" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="31.57" medianQueueLengthInMeters="20.17" percentileQueueLengthInMeters="26.46"/>
-        <edge id="W_in" samples="623" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="27.42" medianQueueLengthInMeters="9.79" percentileQueueLengthInMeters="21.55"/>
+        <edge id=":C_1" samples="47" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="20.98" medianQueueLengthInMeters="20.14" percentileQueueLengthInMeters="20.87"/>
+        <edge id=":C_3" samples="2" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.70" medianQueueLengthInMeters="17.35" percentileQueueLengthInMeters="18.56"/>
+        <edge id=":C_4" samples="2" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="7.30" medianQueueLengthInMeters="6.67" percentileQueueLengthInMeters="7.24"/>
+        <edge id=":C_9" samples="9" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="17.25" medianQueueLengthInMeters="16.96" percentileQueueLengthInMeters="17.22"/>
+        <edge id=":C_11" samples="25" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.67" medianQueueLengthInMeters="14.20" percentileQueueLengthInMeters="16.09"/>
+        <edge id=":C_15" samples="38" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.97" medianQueueLengthInMeters="17.77" percentileQueueLengthInMeters="19.88"/>
+        <edge id="E_in" samples="196" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="7.63" medianQueueLengthInMeters="5.10" percentileQueueLengthInMeters="6.29"/>
+        <edge id="N_in" samples="385" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="29.45" medianQueueLengthInMeters="9.63" percentileQueueLengthInMeters="17.25"/>
+        <edge id="S_in" samples="496" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="32.29" medianQueueLengthInMeters="18.55" percentileQueueLengthInMeters="26.19"/>
+        <edge id="W_in" samples="639" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="27.62" medianQueueLengthInMeters="10.96" percentileQueueLengthInMeters="23.04"/>
     </interval>
     <interval begin="120.00" end="180.00">
-        <edge id=":C_3" samples="7" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.92" medianQueueLengthInMeters="19.62" percentileQueueLengthInMeters="19.89"/>
-        <edge id=":C_4" samples="32" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="10.94" medianQueueLengthInMeters="6.20" percentileQueueLengthInMeters="10.84"/>
-        <edge id=":C_5" samples="30" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.71" medianQueueLengthInMeters="17.33" percentileQueueLengthInMeters="18.85"/>
-        <edge id=":C_7" samples="10" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.93" medianQueueLengthInMeters="19.33" percentileQueueLengthInMeters="19.87"/>
-        <edge id=":C_9" samples="3" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.16" medianQueueLengthInMeters="18.04" percentileQueueLengthInMeters="18.15"/>
-        <edge id=":C_11" samples="52" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.80" medianQueueLengthInMeters="17.93" percentileQueueLengthInMeters="18.78"/>
-        <edge id=":C_12" samples="9" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="5.21" medianQueueLengthInMeters="4.98" percentileQueueLengthInMeters="5.18"/>
-        <edge id=":C_15" samples="74" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.84" medianQueueLengthInMeters="13.37" percentileQueueLengthInMeters="19.44"/>
-        <edge id="E_in" samples="517" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="23.99" medianQueueLengthInMeters="9.59" percentileQueueLengthInMeters="17.32"/>
-        <edge id="N_in" samples="734" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="24.98" medianQueueLengthInMeters="7.52" percentileQueueLengthInMeters="23.15"/>
-        <edge id="S_in" samples="678" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="41.42" medianQueueLengthInMeters="12.76" percentileQueueLengthInMeters="23.65"/>
-        <edge id="W_in" samples="949" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="27.98" medianQueueLengthInMeters="12.76" percentileQueueLengthInMeters="23.63"/>
+        <edge id=":C_3" samples="2" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.89" medianQueueLengthInMeters="19.82" percentileQueueLengthInMeters="19.88"/>
+        <edge id=":C_4" samples="12" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="9.73" medianQueueLengthInMeters="8.40" percentileQueueLengthInMeters="9.10"/>
+        <edge id=":C_5" samples="46" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="20.49" medianQueueLengthInMeters="19.37" percentileQueueLengthInMeters="20.28"/>
+        <edge id=":C_7" samples="39" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="20.48" medianQueueLengthInMeters="19.04" percentileQueueLengthInMeters="20.32"/>
+        <edge id=":C_9" samples="64" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="20.39" medianQueueLengthInMeters="13.83" percentileQueueLengthInMeters="20.30"/>
+        <edge id=":C_11" samples="84" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="20.15" medianQueueLengthInMeters="14.51" percentileQueueLengthInMeters="19.61"/>
+        <edge id=":C_15" samples="23" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.77" medianQueueLengthInMeters="12.70" percentileQueueLengthInMeters="14.45"/>
+        <edge id="E_in" samples="637" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="27.93" medianQueueLengthInMeters="12.60" percentileQueueLengthInMeters="24.70"/>
+        <edge id="N_in" samples="715" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="24.88" medianQueueLengthInMeters="12.62" percentileQueueLengthInMeters="22.61"/>
+        <edge id="S_in" samples="823" maxQueueLengthInVehicles="5.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="4.00" maxQueueLengthInMeters="55.51" medianQueueLengthInMeters="14.12" percentileQueueLengthInMeters="35.70"/>
+        <edge id="W_in" samples="1110" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="27.02" medianQueueLengthInMeters="12.97" percentileQueueLengthInMeters="23.76"/>
     </interval>
     <interval begin="180.00" end="240.00">
-        <edge id=":C_0" samples="11" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="10.26" medianQueueLengthInMeters="10.18" percentileQueueLengthInMeters="10.25"/>
-        <edge id=":C_4" samples="15" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="11.36" medianQueueLengthInMeters="10.89" percentileQueueLengthInMeters="11.31"/>
-        <edge id=":C_8" samples="33" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="11.45" medianQueueLengthInMeters="5.43" percentileQueueLengthInMeters="11.04"/>
-        <edge id=":C_11" samples="16" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="14.23" medianQueueLengthInMeters="13.54" percentileQueueLengthInMeters="14.14"/>
-        <edge id=":C_13" samples="7" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="20.93" medianQueueLengthInMeters="19.55" percentileQueueLengthInMeters="20.56"/>
-        <edge id="E_in" samples="263" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="28.64" medianQueueLengthInMeters="11.57" percentileQueueLengthInMeters="27.82"/>
-        <edge id="N_in" samples="369" maxQueueLengthInVehicles="4.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="38.94" medianQueueLengthInMeters="12.91" percentileQueueLengthInMeters="34.49"/>
-        <edge id="S_in" samples="630" maxQueueLengthInVehicles="4.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="42.70" medianQueueLengthInMeters="18.94" percentileQueueLengthInMeters="34.27"/>
-        <edge id="W_in" samples="265" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="48.21" medianQueueLengthInMeters="11.72" percentileQueueLengthInMeters="37.30"/>
+        <edge id=":C_0" samples="1" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="7.37" medianQueueLengthInMeters="7.37" percentileQueueLengthInMeters="7.37"/>
+        <edge id=":C_1" samples="50" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.91" medianQueueLengthInMeters="15.65" percentileQueueLengthInMeters="18.89"/>
+        <edge id=":C_4" samples="26" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="10.01" medianQueueLengthInMeters="9.73" percentileQueueLengthInMeters="9.90"/>
+        <edge id=":C_5" samples="36" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="20.02" medianQueueLengthInMeters="18.12" percentileQueueLengthInMeters="19.79"/>
+        <edge id=":C_8" samples="81" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="11.31" medianQueueLengthInMeters="8.92" percentileQueueLengthInMeters="11.25"/>
+        <edge id=":C_9" samples="13" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.51" medianQueueLengthInMeters="19.49" percentileQueueLengthInMeters="19.50"/>
+        <edge id=":C_12" samples="39" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="10.09" medianQueueLengthInMeters="6.34" percentileQueueLengthInMeters="9.94"/>
+        <edge id=":C_13" samples="15" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.86" medianQueueLengthInMeters="18.76" percentileQueueLengthInMeters="18.83"/>
+        <edge id="E_in" samples="540" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="30.26" medianQueueLengthInMeters="12.55" percentileQueueLengthInMeters="24.46"/>
+        <edge id="N_in" samples="474" maxQueueLengthInVehicles="4.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="35.23" medianQueueLengthInMeters="12.99" percentileQueueLengthInMeters="31.85"/>
+        <edge id="S_in" samples="926" maxQueueLengthInVehicles="5.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="4.00" maxQueueLengthInMeters="66.23" medianQueueLengthInMeters="32.03" percentileQueueLengthInMeters="55.01"/>
+        <edge id="W_in" samples="712" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="49.98" medianQueueLengthInMeters="12.60" percentileQueueLengthInMeters="32.77"/>
     </interval>
     <interval begin="240.00" end="300.00">
-        <edge id=":C_3" samples="66" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.28" medianQueueLengthInMeters="17.17" percentileQueueLengthInMeters="19.06"/>
-        <edge id=":C_4" samples="8" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="6.80" medianQueueLengthInMeters="6.62" percentileQueueLengthInMeters="6.78"/>
-        <edge id=":C_8" samples="7" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="10.85" medianQueueLengthInMeters="6.20" percentileQueueLengthInMeters="10.51"/>
-        <edge id=":C_11" samples="15" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="17.26" medianQueueLengthInMeters="16.67" percentileQueueLengthInMeters="17.22"/>
-        <edge id=":C_15" samples="15" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.14" medianQueueLengthInMeters="16.08" percentileQueueLengthInMeters="19.04"/>
-        <edge id="E_in" samples="905" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="26.67" medianQueueLengthInMeters="15.05" percentileQueueLengthInMeters="23.88"/>
-        <edge id="N_in" samples="895" maxQueueLengthInVehicles="6.00" medianQueueLengthInVehicles="4.00" percentileQueueLengthInVehicles="5.00" maxQueueLengthInMeters="56.68" medianQueueLengthInMeters="33.47" percentileQueueLengthInMeters="48.32"/>
-        <edge id="S_in" samples="1110" maxQueueLengthInVehicles="4.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="43.65" medianQueueLengthInMeters="20.10" percentileQueueLengthInMeters="30.34"/>
-        <edge id="W_in" samples="775" maxQueueLengthInVehicles="4.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="4.00" maxQueueLengthInMeters="42.86" medianQueueLengthInMeters="21.63" percentileQueueLengthInMeters="37.59"/>
+        <edge id=":C_0" samples="45" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="10.54" medianQueueLengthInMeters="6.92" percentileQueueLengthInMeters="10.53"/>
+        <edge id=":C_1" samples="49" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.70" medianQueueLengthInMeters="18.55" percentileQueueLengthInMeters="19.40"/>
+        <edge id=":C_3" samples="197" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.89" medianQueueLengthInMeters="15.25" percentileQueueLengthInMeters="19.43"/>
+        <edge id=":C_4" samples="30" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="11.44" medianQueueLengthInMeters="10.14" percentileQueueLengthInMeters="11.29"/>
+        <edge id=":C_7" samples="108" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="17.91" medianQueueLengthInMeters="15.60" percentileQueueLengthInMeters="17.72"/>
+        <edge id=":C_8" samples="70" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="10.59" medianQueueLengthInMeters="9.65" percentileQueueLengthInMeters="10.45"/>
+        <edge id=":C_9" samples="7" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="20.14" medianQueueLengthInMeters="19.95" percentileQueueLengthInMeters="20.12"/>
+        <edge id=":C_11" samples="28" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.90" medianQueueLengthInMeters="16.06" percentileQueueLengthInMeters="19.74"/>
+        <edge id=":C_13" samples="20" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="21.44" medianQueueLengthInMeters="20.72" percentileQueueLengthInMeters="21.37"/>
+        <edge id=":C_15" samples="39" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="20.41" medianQueueLengthInMeters="18.79" percentileQueueLengthInMeters="20.24"/>
+        <edge id="E_in" samples="721" maxQueueLengthInVehicles="4.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="4.00" maxQueueLengthInMeters="32.10" medianQueueLengthInMeters="22.64" percentileQueueLengthInMeters="30.49"/>
+        <edge id="N_in" samples="924" maxQueueLengthInVehicles="5.00" medianQueueLengthInVehicles="3.00" percentileQueueLengthInVehicles="4.00" maxQueueLengthInMeters="51.76" medianQueueLengthInMeters="30.11" percentileQueueLengthInMeters="44.79"/>
+        <edge id="S_in" samples="1000" maxQueueLengthInVehicles="5.00" medianQueueLengthInVehicles="3.00" percentileQueueLengthInVehicles="5.00" maxQueueLengthInMeters="46.94" medianQueueLengthInMeters="28.00" percentileQueueLengthInMeters="44.47"/>
+        <edge id="W_in" samples="819" maxQueueLengthInVehicles="6.00" medianQueueLengthInVehicles="3.00" percentileQueueLengthInVehicles="5.00" maxQueueLengthInMeters="65.81" medianQueueLengthInMeters="28.53" percentileQueueLengthInMeters="58.21"/>
     </interval>
     <interval begin="300.00" end="360.00">
-        <edge id=":C_1" samples="17" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.43" medianQueueLengthInMeters="19.42" percentileQueueLengthInMeters="19.42"/>
-        <edge id=":C_3" samples="4" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.97" medianQueueLengthInMeters="19.29" percentileQueueLengthInMeters="19.95"/>
-        <edge id=":C_4" samples="24" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="10.93" medianQueueLengthInMeters="8.80" percentileQueueLengthInMeters="9.71"/>
-        <edge id=":C_7" samples="15" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.25" medianQueueLengthInMeters="18.25" percentileQueueLengthInMeters="19.18"/>
-        <edge id=":C_8" samples="10" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="11.19" medianQueueLengthInMeters="11.06" percentileQueueLengthInMeters="11.17"/>
-        <edge id=":C_9" samples="14" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="20.39" medianQueueLengthInMeters="20.33" percentileQueueLengthInMeters="20.36"/>
-        <edge id=":C_15" samples="14" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.79" medianQueueLengthInMeters="17.51" percentileQueueLengthInMeters="18.47"/>
-        <edge id="E_in" samples="549" maxQueueLengthInVehicles="4.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="4.00" maxQueueLengthInMeters="30.95" medianQueueLengthInMeters="12.59" percentileQueueLengthInMeters="29.23"/>
-        <edge id="N_in" samples="935" maxQueueLengthInVehicles="5.00" medianQueueLengthInVehicles="3.00" percentileQueueLengthInVehicles="5.00" maxQueueLengthInMeters="55.53" medianQueueLengthInMeters="31.41" percentileQueueLengthInMeters="49.59"/>
-        <edge id="S_in" samples="924" maxQueueLengthInVehicles="5.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="4.00" maxQueueLengthInMeters="53.47" medianQueueLengthInMeters="24.64" percentileQueueLengthInMeters="45.11"/>
-        <edge id="W_in" samples="835" maxQueueLengthInVehicles="5.00" medianQueueLengthInVehicles="3.00" percentileQueueLengthInVehicles="4.00" maxQueueLengthInMeters="49.46" medianQueueLengthInMeters="25.49" percentileQueueLengthInMeters="46.20"/>
+        <edge id=":C_3" samples="59" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.92" medianQueueLengthInMeters="17.44" percentileQueueLengthInMeters="18.80"/>
+        <edge id=":C_4" samples="28" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="10.87" medianQueueLengthInMeters="9.23" percentileQueueLengthInMeters="9.73"/>
+        <edge id=":C_7" samples="24" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="16.78" medianQueueLengthInMeters="10.77" percentileQueueLengthInMeters="16.67"/>
+        <edge id=":C_8" samples="12" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="9.44" medianQueueLengthInMeters="9.42" percentileQueueLengthInMeters="9.44"/>
+        <edge id=":C_9" samples="51" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="21.43" medianQueueLengthInMeters="12.89" percentileQueueLengthInMeters="21.18"/>
+        <edge id=":C_12" samples="8" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="6.03" medianQueueLengthInMeters="5.82" percentileQueueLengthInMeters="5.97"/>
+        <edge id=":C_15" samples="17" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="18.70" medianQueueLengthInMeters="13.33" percentileQueueLengthInMeters="14.58"/>
+        <edge id="E_in" samples="988" maxQueueLengthInVehicles="4.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="4.00" maxQueueLengthInMeters="32.15" medianQueueLengthInMeters="12.61" percentileQueueLengthInMeters="28.20"/>
+        <edge id="N_in" samples="1058" maxQueueLengthInVehicles="5.00" medianQueueLengthInVehicles="3.00" percentileQueueLengthInVehicles="5.00" maxQueueLengthInMeters="42.38" medianQueueLengthInMeters="21.39" percentileQueueLengthInMeters="39.43"/>
+        <edge id="S_in" samples="1043" maxQueueLengthInVehicles="5.00" medianQueueLengthInVehicles="3.00" percentileQueueLengthInVehicles="5.00" maxQueueLengthInMeters="50.36" medianQueueLengthInMeters="31.79" percentileQueueLengthInMeters="43.66"/>
+        <edge id="W_in" samples="1058" maxQueueLengthInVehicles="6.00" medianQueueLengthInVehicles="3.00" percentileQueueLengthInVehicles="6.00" maxQueueLengthInMeters="63.27" medianQueueLengthInMeters="44.10" percentileQueueLengthInMeters="57.51"/>
     </interval>
-    <interval begin="360.00" end="388.10">
-        <edge id=":C_3" samples="30" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.92" medianQueueLengthInMeters="19.55" percentileQueueLengthInMeters="19.76"/>
-        <edge id=":C_11" samples="21" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="19.84" medianQueueLengthInMeters="19.39" percentileQueueLengthInMeters="19.79"/>
-        <edge id="E_in" samples="108" maxQueueLengthInVehicles="1.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="5.25" medianQueueLengthInMeters="5.10" percentileQueueLengthInMeters="5.11"/>
-        <edge id="N_in" samples="381" maxQueueLengthInVehicles="3.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="21.38" medianQueueLengthInMeters="12.61" percentileQueueLengthInMeters="20.14"/>
-        <edge id="S_in" samples="227" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="13.96" medianQueueLengthInMeters="11.71" percentileQueueLengthInMeters="13.31"/>
-        <edge id="W_in" samples="289" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="14.00" medianQueueLengthInMeters="12.29" percentileQueueLengthInMeters="13.47"/>
+    <interval begin="360.00" end="390.10">
+        <edge id="E_in" samples="238" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="1.00" maxQueueLengthInMeters="14.03" medianQueueLengthInMeters="5.10" percentileQueueLengthInMeters="5.12"/>
+        <edge id="N_in" samples="442" maxQueueLengthInVehicles="2.00" medianQueueLengthInVehicles="1.00" percentileQueueLengthInVehicles="2.00" maxQueueLengthInMeters="13.94" medianQueueLengthInMeters="12.53" percentileQueueLengthInMeters="13.06"/>
+        <edge id="S_in" samples="474" maxQueueLengthInVehicles="4.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="3.00" maxQueueLengthInMeters="36.09" medianQueueLengthInMeters="19.96" percentileQueueLengthInMeters="28.35"/>
+        <edge id="W_in" samples="509" maxQueueLengthInVehicles="4.00" medianQueueLengthInVehicles="2.00" percentileQueueLengthInVehicles="4.00" maxQueueLengthInMeters="31.72" medianQueueLengthInMeters="13.42" percentileQueueLengthInMeters="29.85"/>
     </interval>
 </queue-export>

@@ -1,18 +1,18 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-17T09:41:43.665073+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-20T01:01:19.929650+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
-        <net-file value="/tmp/wtcmp/networks/intersection.net.xml"/>
-        <route-files value="/tmp/wtcmp/routes/intersection.rou.xml,/tmp/mach3-sumo-2s4o4chd/intersection.background.rou.xml"/>
+        <net-file value="/work/main/networks/intersection.net.xml"/>
+        <route-files value="/work/main/routes/intersection.rou.xml,/tmp/mach3-sumo-fvem473f/intersection.background.rou.xml"/>
     </input>
 
     <output>
-        <queue-output value="/tmp/wtcmp/evaluation/compare/intersection/yield/sumo/seed2.queue.xml"/>
+        <queue-output value="/work/main/evaluation/compare/intersection/yield/sumo/seed2.queue.xml"/>
         <queue-output.aggregation value="60"/>
         <queue-output.percentile value="95"/>
-        <tripinfo-output value="/tmp/wtcmp/evaluation/compare/intersection/yield/sumo/seed2.tripinfo.xml"/>
+        <tripinfo-output value="/work/main/evaluation/compare/intersection/yield/sumo/seed2.tripinfo.xml"/>
         <tripinfo-output.write-unfinished value="true"/>
     </output>
 
@@ -37,7 +37,7 @@
         <device.ssm.probability value="1"/>
         <device.ssm.measures value="TTC DRAC PET"/>
         <device.ssm.thresholds value="1.5 3.0 1.5"/>
-        <device.ssm.file value="/tmp/wtcmp/evaluation/compare/intersection/yield/sumo/seed2.ssm.xml"/>
+        <device.ssm.file value="/work/main/evaluation/compare/intersection/yield/sumo/seed2.ssm.xml"/>
     </ssm_device>
 
     <random_number>
@@ -108,554 +108,704 @@
         <maxDRAC time="10.90" position="1.75,0.85" type="11" value="2.34" speed="10.62"/>
         <PET time="23.05" position="2.65,5.25" type="17" value="1.24" speed="11.18"/>
     </conflict>
+    <conflict begin="37.80" end="52.50" ego="av11" foe="av12">
+        <minTTC time="41.30" position="0.45,4.28" type="11" value="3.88" speed="8.30"/>
+        <maxDRAC time="41.30" position="0.45,4.28" type="11" value="0.42" speed="8.30"/>
+        <PET time="48.08" position="0.45,4.28" type="17" value="1.40" speed="8.26"/>
+    </conflict>
+    <conflict begin="37.80" end="53.90" ego="av12" foe="av11">
+        <minTTC time="41.30" position="0.45,4.28" type="10" value="3.88" speed="8.30"/>
+        <maxDRAC time="41.30" position="0.45,4.28" type="10" value="0.42" speed="8.30"/>
+        <PET time="48.08" position="0.45,4.28" type="17" value="1.40" speed="8.30"/>
+    </conflict>
+    <conflict begin="42.20" end="52.50" ego="bg_r_N_in_S_out.1" foe="av12">
+        <minTTC time="43.30" position="-5.25,6.17" type="11" value="2.91" speed="13.56"/>
+        <maxDRAC time="44.50" position="-5.25,6.18" type="11" value="3.40" speed="13.04"/>
+        <PET time="49.44" position="-5.25,6.18" type="17" value="2.01" speed="6.68"/>
+    </conflict>
     <conflict begin="43.50" end="57.10" ego="bg_r_E_in_W_out.1" foe="bg_r_N_in_S_out.1">
         <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-        <maxDRAC time="44.60" position="-5.25,6.15" type="10" value="3.10" speed="10.71"/>
+        <maxDRAC time="44.60" position="-5.25,6.15" type="10" value="3.61" speed="9.46"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="42.70" end="59.80" ego="bg_r_E_in_S_out.1" foe="bg_r_S_in_N_out.1">
-        <minTTC time="44.50" position="1.75,-3.60" type="10" value="3.26" speed="12.63"/>
-        <maxDRAC time="45.30" position="3.65,0.10" type="11" value="3.00" speed="12.25"/>
-        <PET time="55.68" position="1.75,-3.60" type="17" value="1.69" speed="12.49"/>
+    <conflict begin="42.20" end="57.10" ego="av12" foe="bg_r_N_in_S_out.1">
+        <minTTC time="43.30" position="-5.25,6.17" type="10" value="2.91" speed="8.27"/>
+        <maxDRAC time="44.50" position="-5.25,6.18" type="10" value="3.40" speed="4.00"/>
+        <PET time="49.44" position="-5.25,6.18" type="17" value="2.01" speed="8.30"/>
     </conflict>
-    <conflict begin="43.50" end="61.50" ego="bg_r_N_in_S_out.1" foe="bg_r_E_in_W_out.1">
+    <conflict begin="43.80" end="57.10" ego="bg_r_S_in_W_out.1" foe="bg_r_N_in_S_out.1">
         <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-        <maxDRAC time="44.60" position="-5.25,6.15" type="11" value="3.10" speed="12.59"/>
-        <PET time="59.60" position="-0.85,5.25" type="17" value="8.85" speed="13.60"/>
-    </conflict>
-    <conflict begin="43.60" end="62.80" ego="bg_r_E_in_W_out.1" foe="bg_r_S_in_N_out.1">
-        <minTTC time="45.00" position="1.75,4.35" type="10" value="3.65" speed="11.37"/>
-        <maxDRAC time="45.20" position="2.65,5.25" type="11" value="1.44" speed="11.05"/>
-        <PET time="59.03" position="2.65,5.25" type="17" value="1.28" speed="7.53"/>
-    </conflict>
-    <conflict begin="42.70" end="59.80" ego="bg_r_S_in_N_out.1" foe="bg_r_E_in_S_out.1">
-        <minTTC time="44.50" position="1.75,-3.60" type="11" value="3.26" speed="10.31"/>
-        <maxDRAC time="45.30" position="3.65,0.10" type="10" value="3.00" speed="10.07"/>
-        <PET time="55.68" position="1.75,-3.60" type="17" value="1.69" speed="7.24"/>
-    </conflict>
-    <conflict begin="43.60" end="65.90" ego="bg_r_S_in_N_out.1" foe="bg_r_E_in_W_out.1">
-        <minTTC time="45.00" position="1.75,4.35" type="11" value="3.65" speed="10.02"/>
-        <maxDRAC time="45.20" position="2.65,5.25" type="10" value="1.44" speed="9.82"/>
-        <PET time="59.03" position="2.65,5.25" type="17" value="1.28" speed="13.43"/>
-    </conflict>
-    <conflict begin="44.40" end="71.60" ego="av17" foe="bg_r_S_in_E_out.1">
-        <minTTC time="58.70" position="5.25,-16.10" type="2" value="1.39" speed="7.68"/>
-        <maxDRAC time="58.60" position="5.25,-16.10" type="2" value="2.86" speed="8.10"/>
+        <maxDRAC time="44.50" position="-5.25,1.87" type="10" value="3.07" speed="13.03"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="44.40" end="71.60" ego="bg_r_S_in_E_out.1" foe="av17">
-        <minTTC time="58.70" position="5.25,-16.10" type="3" value="1.39" speed="0.00"/>
-        <maxDRAC time="58.60" position="5.25,-16.10" type="3" value="2.86" speed="0.00"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="49.50" end="135.60" ego="av16" foe="bg_r_S_in_W_out.1">
-        <minTTC time="61.10" position="-0.18,-5.25" type="13" value="0.86" speed="5.30"/>
-        <maxDRAC time="61.10" position="-0.18,-5.25" type="13" value="3.07" speed="5.30"/>
-        <PET time="133.99" position="-0.18,-5.25" type="17" value="1.69" speed="7.07"/>
-    </conflict>
-    <conflict begin="49.50" end="135.60" ego="bg_r_S_in_W_out.1" foe="av16">
-        <minTTC time="61.10" position="-0.18,-5.25" type="12" value="0.86" speed="2.40"/>
-        <maxDRAC time="61.10" position="-0.18,-5.25" type="12" value="3.07" speed="2.40"/>
-        <PET time="133.99" position="-0.18,-5.25" type="17" value="1.69" speed="9.32"/>
-    </conflict>
-    <conflict begin="64.40" end="144.40" ego="av17" foe="av21">
-        <minTTC time="69.10" position="5.25,-22.71" type="3" value="1.40" speed="0.00"/>
-        <maxDRAC time="69.00" position="5.25,-22.71" type="3" value="2.85" speed="0.00"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="64.40" end="144.40" ego="av21" foe="av17">
-        <minTTC time="69.10" position="5.25,-22.71" type="2" value="1.40" speed="7.68"/>
-        <maxDRAC time="69.00" position="5.25,-22.71" type="2" value="2.85" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="79.10" end="143.10" ego="bg_r_E_in_S_out.2" foe="bg_r_S_in_N_out.2">
-        <minTTC time="134.70" position="1.75,-3.60" type="12" value="21.06" speed="1.43"/>
-        <maxDRAC time="80.20" position="1.75,-3.60" type="10" value="3.27" speed="11.85"/>
-        <PET time="139.09" position="1.75,-3.60" type="17" value="2.18" speed="10.59"/>
-    </conflict>
-    <conflict begin="79.10" end="143.10" ego="bg_r_S_in_N_out.2" foe="bg_r_E_in_S_out.2">
-        <minTTC time="134.70" position="1.75,-3.60" type="13" value="21.06" speed="0.34"/>
-        <maxDRAC time="80.20" position="1.75,-3.60" type="11" value="3.27" speed="13.43"/>
-        <PET time="139.09" position="1.75,-3.60" type="17" value="2.18" speed="7.27"/>
-    </conflict>
-    <conflict begin="88.80" end="151.80" ego="av31" foe="bg_r_E_in_N_out.2">
-        <minTTC time="93.50" position="46.05,5.25" type="2" value="1.38" speed="7.68"/>
-        <maxDRAC time="93.40" position="46.05,5.25" type="2" value="2.88" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="79.90" end="160.50" ego="bg_r_S_in_W_out.2" foe="bg_r_N_in_S_out.2">
-        <minTTC time="81.20" position="-5.25,1.87" type="10" value="4.60" speed="11.78"/>
-        <maxDRAC time="81.40" position="-4.31,0.46" type="11" value="1.05" speed="11.39"/>
-        <PET time="153.69" position="-5.25,1.87" type="17" value="1.28" speed="11.78"/>
-    </conflict>
-    <conflict begin="88.80" end="159.70" ego="bg_r_E_in_N_out.2" foe="av31">
-        <minTTC time="93.50" position="46.05,5.25" type="3" value="1.38" speed="0.00"/>
-        <maxDRAC time="93.40" position="46.05,5.25" type="3" value="2.88" speed="0.00"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="124.50" end="163.10" ego="av44" foe="bg_r_E_in_W_out.3">
-        <minTTC time="129.10" position="38.60,1.75" type="2" value="1.49" speed="7.68"/>
-        <maxDRAC time="129.00" position="38.60,1.75" type="2" value="2.69" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="79.90" end="157.50" ego="bg_r_N_in_S_out.2" foe="bg_r_S_in_W_out.2">
-        <minTTC time="81.20" position="-5.25,1.87" type="11" value="4.60" speed="8.30"/>
-        <maxDRAC time="81.40" position="-4.31,0.46" type="10" value="1.05" speed="8.16"/>
-        <PET time="153.69" position="-5.25,1.87" type="17" value="1.28" speed="7.69"/>
-    </conflict>
-    <conflict begin="73.60" end="168.20" ego="bg_r_W_in_S_out.2" foe="av29">
-        <minTTC time="85.90" position="-32.70,-5.25" type="3" value="1.41" speed="0.07"/>
-        <maxDRAC time="85.80" position="-32.71,-5.25" type="3" value="2.81" speed="0.08"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="73.60" end="168.20" ego="av29" foe="bg_r_W_in_S_out.2">
-        <minTTC time="85.90" position="-32.70,-5.25" type="2" value="1.41" speed="7.68"/>
-        <maxDRAC time="85.80" position="-32.71,-5.25" type="2" value="2.81" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="108.80" end="165.10" ego="av31" foe="av39">
-        <minTTC time="117.90" position="56.17,5.25" type="3" value="1.48" speed="0.00"/>
-        <maxDRAC time="117.80" position="56.17,5.25" type="3" value="2.61" speed="0.00"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="91.90" end="177.60" ego="av30" foe="av33">
-        <minTTC time="96.70" position="-52.93,-5.25" type="3" value="1.35" speed="0.00"/>
-        <maxDRAC time="96.60" position="-52.93,-5.25" type="3" value="2.94" speed="0.00"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="91.90" end="177.60" ego="av33" foe="av30">
-        <minTTC time="96.70" position="-52.93,-5.25" type="2" value="1.35" speed="7.68"/>
-        <maxDRAC time="96.60" position="-52.93,-5.25" type="2" value="2.94" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="108.80" end="157.40" ego="av39" foe="av31">
-        <minTTC time="117.90" position="56.17,5.25" type="2" value="1.48" speed="7.57"/>
-        <maxDRAC time="117.80" position="56.17,5.25" type="2" value="2.61" speed="7.91"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="163.80" end="206.90" ego="av56" foe="bg_r_W_in_N_out.3">
-        <minTTC time="206.90" position="0.45,4.28" type="12" value="0.07" speed="0.02"/>
-        <maxDRAC time="206.90" position="0.45,4.28" type="12" value="13.40" speed="0.02"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="141.90" end="208.80" ego="av40" foe="av53">
-        <minTTC time="146.60" position="-79.36,-5.25" type="3" value="1.41" speed="0.08"/>
-        <maxDRAC time="146.60" position="-79.36,-5.25" type="3" value="2.85" speed="0.08"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="145.40" end="208.80" ego="av40" foe="bg_r_W_in_E_out.4">
-        <minTTC time="182.90" position="-26.70,-5.25" type="2" value="1.42" speed="4.36"/>
-        <maxDRAC time="145.60" position="-79.61,-5.25" type="3" value="1.28" speed="0.00"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="141.90" end="208.80" ego="av53" foe="av40">
-        <minTTC time="146.60" position="-79.36,-5.25" type="2" value="1.41" speed="8.10"/>
-        <maxDRAC time="146.60" position="-79.36,-5.25" type="2" value="2.85" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="124.50" end="209.50" ego="bg_r_E_in_W_out.3" foe="av44">
-        <minTTC time="129.10" position="38.60,1.75" type="3" value="1.49" speed="0.00"/>
-        <maxDRAC time="129.00" position="38.60,1.75" type="3" value="2.69" speed="0.00"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="163.80" end="206.90" ego="bg_r_W_in_N_out.3" foe="av56">
-        <minTTC time="206.90" position="0.45,4.28" type="13" value="0.07" speed="1.84"/>
-        <maxDRAC time="206.90" position="0.45,4.28" type="13" value="13.40" speed="1.84"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="166.10" end="219.40" ego="bg_r_W_in_N_out.3" foe="av54">
-        <minTTC time="185.40" position="-19.45,-1.75" type="3" value="1.47" speed="0.00"/>
-        <maxDRAC time="169.70" position="-19.45,-1.75" type="3" value="1.77" speed="0.00"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="165.10" end="215.50" ego="av54" foe="bg_r_W_in_E_out.4">
-        <minTTC time="169.90" position="-26.96,-1.75" type="2" value="1.34" speed="7.68"/>
-        <maxDRAC time="169.80" position="-26.96,-1.75" type="2" value="2.97" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="166.10" end="219.40" ego="av54" foe="bg_r_W_in_N_out.3">
-        <minTTC time="185.40" position="-19.45,-1.75" type="2" value="1.47" speed="5.18"/>
-        <maxDRAC time="169.70" position="-19.45,-1.75" type="2" value="1.77" speed="8.28"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="133.30" end="222.40" ego="av45" foe="av48">
-        <minTTC time="142.60" position="-1.75,75.95" type="3" value="1.48" speed="0.08"/>
-        <maxDRAC time="142.60" position="-1.75,75.95" type="3" value="2.71" speed="0.08"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="133.30" end="222.40" ego="av48" foe="av45">
-        <minTTC time="142.60" position="-1.75,75.95" type="2" value="1.48" speed="8.11"/>
-        <maxDRAC time="142.60" position="-1.75,75.95" type="2" value="2.71" speed="8.11"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="155.70" end="227.60" ego="av49" foe="bg_r_N_in_S_out.3">
-        <minTTC time="218.50" position="-5.25,1.90" type="12" value="6.20" speed="4.44"/>
-        <maxDRAC time="218.00" position="-4.31,0.46" type="11" value="0.21" speed="6.46"/>
-        <PET time="220.84" position="-5.25,1.90" type="17" value="1.44" speed="8.25"/>
-    </conflict>
-    <conflict begin="155.70" end="226.30" ego="av49" foe="bg_r_W_in_E_out.4">
-        <minTTC time="217.40" position="-0.21,-5.25" type="12" value="1.48" speed="7.34"/>
-        <maxDRAC time="217.40" position="-0.21,-5.25" type="12" value="1.26" speed="7.34"/>
-        <PET time="219.31" position="-0.21,-5.25" type="17" value="1.40" speed="8.28"/>
-    </conflict>
-    <conflict begin="145.40" end="208.80" ego="bg_r_W_in_E_out.4" foe="av40">
-        <minTTC time="182.90" position="-26.70,-5.25" type="3" value="1.42" speed="0.99"/>
-        <maxDRAC time="145.60" position="-79.61,-5.25" type="2" value="1.28" speed="10.94"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="155.70" end="224.50" ego="bg_r_N_in_S_out.3" foe="av49">
-        <minTTC time="218.50" position="-5.25,1.90" type="13" value="6.20" speed="1.40"/>
-        <maxDRAC time="218.00" position="-4.31,0.46" type="10" value="0.21" speed="0.26"/>
-        <PET time="220.84" position="-5.25,1.90" type="17" value="1.44" speed="7.93"/>
-    </conflict>
-    <conflict begin="155.70" end="224.50" ego="bg_r_W_in_E_out.4" foe="av49">
-        <minTTC time="217.40" position="-0.21,-5.25" type="13" value="1.48" speed="3.72"/>
-        <maxDRAC time="217.40" position="-0.21,-5.25" type="13" value="1.26" speed="3.72"/>
-        <PET time="219.31" position="-0.21,-5.25" type="17" value="1.40" speed="6.50"/>
-    </conflict>
-    <conflict begin="165.10" end="207.50" ego="bg_r_W_in_E_out.4" foe="av54">
-        <minTTC time="169.90" position="-26.96,-1.75" type="3" value="1.34" speed="0.00"/>
-        <maxDRAC time="169.80" position="-26.96,-1.75" type="3" value="2.97" speed="0.01"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="202.80" end="234.50" ego="av51" foe="bg_r_W_in_E_out.5">
-        <minTTC time="234.40" position="-5.25,-0.85" type="13" value="0.03" speed="1.88"/>
-        <maxDRAC time="234.40" position="-5.25,-0.85" type="13" value="7.19" speed="1.88"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="202.80" end="234.50" ego="bg_r_W_in_E_out.5" foe="av51">
-        <minTTC time="234.40" position="-5.25,-0.85" type="12" value="0.03" speed="5.99"/>
-        <maxDRAC time="234.40" position="-5.25,-0.85" type="12" value="7.19" speed="5.99"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="155.20" end="249.60" ego="av55" foe="av57">
-        <minTTC time="159.80" position="-5.25,95.72" type="3" value="1.44" speed="0.08"/>
-        <maxDRAC time="159.80" position="-5.25,95.72" type="3" value="2.79" speed="0.08"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="211.90" end="249.60" ego="av55" foe="bg_r_S_in_W_out.4">
-        <minTTC time="243.50" position="-4.28,0.45" type="10" value="27.18" speed="0.24"/>
-        <maxDRAC time="219.00" position="-4.28,0.45" type="10" value="0.22" speed="2.12"/>
-        <PET time="247.46" position="-4.28,0.45" type="17" value="1.25" speed="8.30"/>
-    </conflict>
-    <conflict begin="155.20" end="249.60" ego="av57" foe="av55">
-        <minTTC time="159.80" position="-5.25,95.72" type="2" value="1.44" speed="8.10"/>
-        <maxDRAC time="159.80" position="-5.25,95.72" type="2" value="2.79" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="195.70" end="250.70" ego="bg_r_E_in_N_out.5" foe="av71">
-        <minTTC time="200.30" position="48.50,5.25" type="3" value="1.50" speed="0.00"/>
-        <maxDRAC time="200.20" position="48.50,5.25" type="3" value="2.67" speed="0.00"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="195.70" end="250.70" ego="av71" foe="bg_r_E_in_N_out.5">
-        <minTTC time="200.30" position="48.50,5.25" type="2" value="1.50" speed="7.68"/>
-        <maxDRAC time="200.20" position="48.50,5.25" type="2" value="2.67" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="157.20" end="255.20" ego="av57" foe="av58">
-        <minTTC time="161.50" position="-5.25,106.67" type="3" value="1.46" speed="0.25"/>
-        <maxDRAC time="161.40" position="-5.25,106.69" type="3" value="2.76" speed="0.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="157.20" end="255.20" ego="av58" foe="av57">
-        <minTTC time="161.50" position="-5.25,106.67" type="2" value="1.46" speed="7.80"/>
-        <maxDRAC time="161.40" position="-5.25,106.69" type="2" value="2.76" speed="8.16"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="160.30" end="257.10" ego="bg_r_S_in_W_out.4" foe="av59">
-        <minTTC time="172.30" position="1.75,-62.05" type="3" value="1.34" speed="0.09"/>
-        <maxDRAC time="172.20" position="1.75,-62.06" type="3" value="2.93" speed="0.09"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="160.30" end="257.10" ego="av59" foe="bg_r_S_in_W_out.4">
-        <minTTC time="172.30" position="1.75,-62.05" type="2" value="1.34" speed="7.68"/>
-        <maxDRAC time="172.20" position="1.75,-62.06" type="2" value="2.93" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="209.20" end="257.30" ego="av73" foe="bg_r_W_in_N_out.5">
-        <minTTC time="209.90" position="0.45,4.28" type="10" value="13.42" speed="4.31"/>
-        <maxDRAC time="247.50" position="1.87,5.25" type="11" value="0.39" speed="5.16"/>
-        <PET time="251.29" position="0.45,4.28" type="17" value="1.20" speed="8.29"/>
-    </conflict>
-    <conflict begin="211.90" end="249.60" ego="bg_r_S_in_W_out.4" foe="av55">
-        <minTTC time="243.50" position="-4.28,0.45" type="11" value="27.18" speed="0.46"/>
-        <maxDRAC time="219.00" position="-4.28,0.45" type="11" value="0.22" speed="3.98"/>
-        <PET time="247.46" position="-4.28,0.45" type="17" value="1.25" speed="6.87"/>
-    </conflict>
-    <conflict begin="209.20" end="255.90" ego="bg_r_W_in_N_out.5" foe="av73">
-        <minTTC time="209.90" position="0.45,4.28" type="11" value="13.42" speed="4.08"/>
-        <maxDRAC time="247.50" position="1.87,5.25" type="10" value="0.39" speed="0.82"/>
-        <PET time="251.29" position="0.45,4.28" type="17" value="1.20" speed="7.64"/>
-    </conflict>
-    <conflict begin="203.00" end="263.10" ego="av60" foe="bg_r_E_in_W_out.5">
-        <minTTC time="248.50" position="6.17,1.75" type="10" value="2.01" speed="4.99"/>
-        <maxDRAC time="247.90" position="5.25,0.85" type="11" value="1.51" speed="6.49"/>
-        <PET time="255.53" position="6.18,1.75" type="17" value="1.46" speed="8.30"/>
-    </conflict>
-    <conflict begin="203.00" end="259.60" ego="bg_r_E_in_W_out.5" foe="av60">
-        <minTTC time="248.50" position="6.17,1.75" type="11" value="2.01" speed="3.85"/>
-        <maxDRAC time="247.90" position="5.25,0.85" type="10" value="1.51" speed="2.72"/>
-        <PET time="255.53" position="6.18,1.75" type="17" value="1.46" speed="6.77"/>
-    </conflict>
-    <conflict begin="223.80" end="263.10" ego="bg_r_E_in_W_out.5" foe="av62">
-        <minTTC time="255.40" position="5.25,0.85" type="10" value="0.99" speed="3.98"/>
-        <maxDRAC time="255.40" position="5.25,0.85" type="10" value="3.56" speed="3.98"/>
-        <PET time="258.69" position="5.25,0.85" type="17" value="1.94" speed="12.68"/>
-    </conflict>
-    <conflict begin="223.80" end="263.10" ego="av62" foe="bg_r_E_in_W_out.5">
-        <minTTC time="255.40" position="5.25,0.85" type="11" value="0.99" speed="7.06"/>
-        <maxDRAC time="255.40" position="5.25,0.85" type="11" value="3.56" speed="7.06"/>
-        <PET time="258.69" position="5.25,0.85" type="17" value="1.94" speed="7.44"/>
-    </conflict>
-    <conflict begin="218.80" end="278.40" ego="av82" foe="bg_r_E_in_N_out.6">
-        <minTTC time="226.30" position="72.25,5.25" type="2" value="1.49" speed="7.68"/>
-        <maxDRAC time="226.20" position="72.28,5.25" type="2" value="2.56" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="238.90" end="273.60" ego="av66" foe="av78">
-        <minTTC time="265.80" position="5.25,-0.21" type="12" value="1.49" speed="2.13"/>
-        <maxDRAC time="265.80" position="5.25,-0.21" type="12" value="2.11" speed="2.13"/>
-        <PET time="271.52" position="5.25,-0.21" type="17" value="4.25" speed="8.27"/>
-    </conflict>
-    <conflict begin="201.20" end="284.00" ego="av68" foe="av74">
-        <minTTC time="205.90" position="1.75,-92.04" type="3" value="1.45" speed="0.00"/>
-        <maxDRAC time="205.80" position="1.75,-92.04" type="3" value="2.76" speed="0.00"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="201.20" end="284.00" ego="av74" foe="av68">
-        <minTTC time="205.90" position="1.75,-92.04" type="2" value="1.45" speed="7.68"/>
-        <maxDRAC time="205.80" position="1.75,-92.04" type="2" value="2.76" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="238.90" end="273.60" ego="av78" foe="av66">
-        <minTTC time="265.80" position="5.25,-0.21" type="13" value="1.49" speed="6.30"/>
-        <maxDRAC time="265.80" position="5.25,-0.21" type="13" value="2.11" speed="6.30"/>
-        <PET time="271.52" position="5.25,-0.21" type="17" value="4.25" speed="7.07"/>
-    </conflict>
-    <conflict begin="218.80" end="287.50" ego="bg_r_E_in_N_out.6" foe="av82">
-        <minTTC time="226.30" position="72.25,5.25" type="3" value="1.49" speed="0.32"/>
-        <maxDRAC time="226.20" position="72.28,5.25" type="3" value="2.56" speed="0.35"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="212.00" end="288.40" ego="av67" foe="av69">
-        <minTTC time="275.40" position="-5.25,26.44" type="3" value="1.48" speed="0.00"/>
-        <maxDRAC time="212.20" position="-5.25,131.43" type="3" value="2.61" speed="0.08"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="212.00" end="288.40" ego="av69" foe="av67">
-        <minTTC time="275.40" position="-5.25,26.44" type="2" value="1.48" speed="7.06"/>
-        <maxDRAC time="212.20" position="-5.25,131.43" type="2" value="2.61" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="253.70" end="289.20" ego="av82" foe="av84">
-        <minTTC time="289.10" position="6.17,5.25" type="13" value="0.02" speed="3.44"/>
-        <maxDRAC time="289.10" position="6.17,5.25" type="13" value="88.99" speed="3.44"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="253.70" end="289.20" ego="av84" foe="av82">
-        <minTTC time="289.10" position="6.17,5.25" type="12" value="0.02" speed="0.00"/>
-        <maxDRAC time="289.10" position="6.17,5.25" type="12" value="88.99" speed="0.00"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="260.10" end="332.80" ego="bg_r_E_in_W_out.7" foe="bg_r_N_in_S_out.5">
-        <minTTC time="293.50" position="-1.75,6.15" type="10" value="4.38" speed="4.00"/>
-        <maxDRAC time="294.00" position="-0.85,5.25" type="11" value="0.46" speed="3.50"/>
-        <PET time="325.02" position="-1.75,2.65" type="17" value="1.05" speed="14.05"/>
-    </conflict>
-    <conflict begin="261.20" end="334.20" ego="bg_r_W_in_E_out.7" foe="bg_r_S_in_N_out.6">
-        <minTTC time="272.10" position="1.75,-6.15" type="10" value="31.56" speed="1.24"/>
-        <maxDRAC time="275.80" position="0.85,-5.25" type="11" value="0.13" speed="3.09"/>
-        <PET time="326.39" position="5.25,-6.15" type="17" value="1.44" speed="13.96"/>
-    </conflict>
-    <conflict begin="282.00" end="334.20" ego="bg_r_W_in_E_out.7" foe="av98">
-        <minTTC time="286.70" position="-16.10,-5.25" type="3" value="1.39" speed="0.00"/>
-        <maxDRAC time="286.60" position="-16.10,-5.25" type="3" value="2.86" speed="0.00"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="261.20" end="330.00" ego="bg_r_S_in_N_out.6" foe="bg_r_W_in_E_out.7">
-        <minTTC time="272.10" position="1.75,-6.15" type="11" value="31.56" speed="1.26"/>
-        <maxDRAC time="275.80" position="0.85,-5.25" type="10" value="0.13" speed="1.05"/>
-        <PET time="326.39" position="5.25,-6.15" type="17" value="1.44" speed="4.69"/>
-    </conflict>
-    <conflict begin="260.10" end="329.40" ego="bg_r_N_in_S_out.5" foe="bg_r_E_in_W_out.7">
-        <minTTC time="293.50" position="-1.75,6.15" type="11" value="4.38" speed="0.11"/>
-        <maxDRAC time="294.00" position="-0.85,5.25" type="10" value="0.46" speed="0.10"/>
-        <PET time="325.02" position="-1.75,2.65" type="17" value="1.05" speed="5.66"/>
-    </conflict>
-    <conflict begin="282.00" end="334.20" ego="av98" foe="bg_r_W_in_E_out.7">
-        <minTTC time="286.70" position="-16.10,-5.25" type="2" value="1.39" speed="7.68"/>
-        <maxDRAC time="286.60" position="-16.10,-5.25" type="2" value="2.86" speed="8.10"/>
-        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-    </conflict>
-    <conflict begin="282.60" end="335.80" ego="av98" foe="bg_r_S_in_N_out.7">
-        <minTTC time="324.50" position="1.75,-6.17" type="10" value="3.45" speed="5.19"/>
-        <maxDRAC time="324.60" position="0.85,-5.25" type="11" value="0.81" speed="5.18"/>
-        <PET time="330.51" position="0.85,-5.25" type="17" value="1.44" speed="8.30"/>
-    </conflict>
-    <conflict begin="282.60" end="335.80" ego="bg_r_S_in_N_out.7" foe="av98">
-        <minTTC time="324.50" position="1.75,-6.17" type="11" value="3.45" speed="1.21"/>
-        <maxDRAC time="324.60" position="0.85,-5.25" type="10" value="0.81" speed="1.42"/>
-        <PET time="330.51" position="0.85,-5.25" type="17" value="1.44" speed="8.83"/>
-    </conflict>
-    <conflict begin="264.90" end="341.70" ego="bg_r_E_in_S_out.6" foe="bg_r_S_in_W_out.6">
+    <conflict begin="42.70" end="61.70" ego="bg_r_E_in_S_out.1" foe="av13">
+        <minTTC time="53.50" position="2.19,0.81" type="10" value="1.99" speed="2.56"/>
+        <maxDRAC time="45.50" position="4.85,0.73" type="11" value="2.31" speed="11.35"/>
+        <PET time="56.93" position="2.19,0.81" type="17" value="1.20" speed="11.18"/>
+    </conflict>
+    <conflict begin="42.70" end="59.10" ego="bg_r_E_in_S_out.1" foe="bg_r_S_in_N_out.1">
+        <minTTC time="44.60" position="3.65,0.10" type="11" value="2.58" speed="12.68"/>
+        <maxDRAC time="44.80" position="1.75,-3.60" type="10" value="3.13" speed="12.59"/>
+        <PET time="54.83" position="3.65,0.10" type="17" value="1.71" speed="7.34"/>
+    </conflict>
+    <conflict begin="42.70" end="59.10" ego="bg_r_S_in_N_out.1" foe="bg_r_E_in_S_out.1">
+        <minTTC time="44.60" position="3.65,0.10" type="10" value="2.58" speed="13.19"/>
+        <maxDRAC time="44.80" position="1.75,-3.60" type="11" value="3.13" speed="12.29"/>
+        <PET time="54.83" position="3.65,0.10" type="17" value="1.71" speed="13.12"/>
+    </conflict>
+    <conflict begin="45.80" end="65.90" ego="av16" foe="bg_r_S_in_W_out.1">
         <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-        <maxDRAC time="305.60" position="0.73,-4.82" type="10" value="0.10" speed="1.01"/>
-        <PET time="334.60" position="0.73,-4.82" type="17" value="1.43" speed="12.58"/>
+        <maxDRAC time="51.00" position="-0.18,-5.25" type="11" value="1.43" speed="7.98"/>
+        <PET time="61.71" position="1.12,-6.27" type="17" value="1.43" speed="8.30"/>
     </conflict>
-    <conflict begin="229.40" end="342.20" ego="bg_r_W_in_N_out.6" foe="bg_r_N_in_E_out.6">
-        <minTTC time="244.20" position="-0.73,4.82" type="10" value="23.67" speed="1.80"/>
-        <maxDRAC time="274.60" position="-0.81,2.19" type="11" value="0.21" speed="3.69"/>
-        <PET time="333.90" position="-0.73,4.82" type="17" value="1.46" speed="13.80"/>
-    </conflict>
-    <conflict begin="291.60" end="340.10" ego="av98" foe="av101">
-        <minTTC time="301.50" position="-26.29,-5.25" type="3" value="1.45" speed="0.00"/>
-        <maxDRAC time="301.40" position="-26.29,-5.25" type="3" value="2.75" speed="0.00"/>
+    <conflict begin="43.50" end="61.40" ego="bg_r_N_in_S_out.1" foe="bg_r_E_in_W_out.1">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="44.60" position="-5.25,6.15" type="11" value="3.61" speed="12.59"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="264.90" end="338.50" ego="bg_r_S_in_W_out.6" foe="bg_r_E_in_S_out.6">
+    <conflict begin="43.80" end="63.90" ego="bg_r_N_in_S_out.1" foe="bg_r_S_in_W_out.1">
         <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-        <maxDRAC time="305.60" position="0.73,-4.82" type="11" value="0.10" speed="2.31"/>
-        <PET time="334.60" position="0.73,-4.82" type="17" value="1.43" speed="7.12"/>
-    </conflict>
-    <conflict begin="229.40" end="337.80" ego="bg_r_N_in_E_out.6" foe="bg_r_W_in_N_out.6">
-        <minTTC time="244.20" position="-0.73,4.82" type="11" value="23.67" speed="1.43"/>
-        <maxDRAC time="274.60" position="-0.81,2.19" type="10" value="0.21" speed="0.78"/>
-        <PET time="333.90" position="-0.73,4.82" type="17" value="1.46" speed="3.51"/>
-    </conflict>
-    <conflict begin="255.70" end="349.20" ego="av90" foe="bg_r_N_in_S_out.6">
-        <minTTC time="269.10" position="-1.75,31.17" type="2" value="1.32" speed="7.68"/>
-        <maxDRAC time="269.00" position="-1.75,31.18" type="2" value="2.98" speed="8.10"/>
+        <maxDRAC time="44.50" position="-5.25,1.87" type="11" value="3.07" speed="13.04"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="255.70" end="349.20" ego="bg_r_N_in_S_out.6" foe="av90">
-        <minTTC time="269.10" position="-1.75,31.17" type="3" value="1.32" speed="0.06"/>
-        <maxDRAC time="269.00" position="-1.75,31.18" type="3" value="2.98" speed="0.07"/>
+    <conflict begin="55.40" end="67.90" ego="av18" foe="bg_r_N_in_E_out.1">
+        <minTTC time="59.90" position="0.18,5.25" type="11" value="2.80" speed="8.30"/>
+        <maxDRAC time="59.50" position="0.18,5.25" type="11" value="0.80" speed="8.30"/>
+        <PET time="62.70" position="0.18,5.25" type="17" value="0.99" speed="8.30"/>
+    </conflict>
+    <conflict begin="45.80" end="65.90" ego="bg_r_S_in_W_out.1" foe="av16">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="51.00" position="-0.18,-5.25" type="10" value="1.43" speed="2.24"/>
+        <PET time="61.71" position="1.12,-6.27" type="17" value="1.43" speed="6.59"/>
+    </conflict>
+    <conflict begin="42.70" end="61.70" ego="av13" foe="bg_r_E_in_S_out.1">
+        <minTTC time="53.50" position="2.19,0.81" type="11" value="1.99" speed="2.81"/>
+        <maxDRAC time="45.50" position="4.85,0.73" type="10" value="2.31" speed="3.92"/>
+        <PET time="56.93" position="2.19,0.81" type="17" value="1.20" speed="7.59"/>
+    </conflict>
+    <conflict begin="61.80" end="76.20" ego="bg_r_W_in_N_out.1" foe="av19">
+        <minTTC time="66.10" position="-0.83,2.17" type="11" value="3.54" speed="2.53"/>
+        <maxDRAC time="66.20" position="-0.73,4.82" type="10" value="1.51" speed="2.70"/>
+        <PET time="69.39" position="-0.73,4.82" type="17" value="0.36" speed="10.32"/>
+    </conflict>
+    <conflict begin="55.40" end="69.10" ego="bg_r_N_in_E_out.1" foe="av18">
+        <minTTC time="59.90" position="0.18,5.25" type="10" value="2.80" speed="3.16"/>
+        <maxDRAC time="59.50" position="0.18,5.25" type="10" value="0.80" speed="2.43"/>
+        <PET time="62.70" position="0.18,5.25" type="17" value="0.99" speed="8.69"/>
+    </conflict>
+    <conflict begin="61.80" end="74.40" ego="av19" foe="bg_r_W_in_N_out.1">
+        <minTTC time="66.10" position="-0.83,2.17" type="10" value="3.54" speed="8.07"/>
+        <maxDRAC time="66.20" position="-0.73,4.82" type="11" value="1.51" speed="7.75"/>
+        <PET time="69.39" position="-0.73,4.82" type="17" value="0.36" speed="8.30"/>
+    </conflict>
+    <conflict begin="79.90" end="92.70" ego="bg_r_S_in_W_out.2" foe="bg_r_W_in_E_out.2">
+        <minTTC time="80.10" position="0.10,-3.65" type="11" value="4.64" speed="11.79"/>
+        <maxDRAC time="80.30" position="-3.60,-1.75" type="10" value="3.07" speed="11.70"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="297.40" end="349.50" ego="bg_r_W_in_N_out.7" foe="bg_r_E_in_W_out.8">
+    <conflict begin="79.80" end="98.10" ego="bg_r_E_in_W_out.2" foe="bg_r_N_in_E_out.2">
         <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-        <maxDRAC time="331.30" position="0.46,4.31" type="11" value="0.45" speed="3.94"/>
-        <PET time="341.50" position="1.87,5.25" type="17" value="1.46" speed="13.91"/>
-    </conflict>
-    <conflict begin="291.60" end="332.40" ego="av101" foe="av98">
-        <minTTC time="301.50" position="-26.29,-5.25" type="2" value="1.45" speed="7.72"/>
-        <maxDRAC time="301.40" position="-26.29,-5.25" type="2" value="2.75" speed="8.13"/>
+        <maxDRAC time="80.90" position="-1.11,6.24" type="10" value="3.47" speed="12.62"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="297.40" end="345.10" ego="bg_r_E_in_W_out.8" foe="bg_r_W_in_N_out.7">
+    <conflict begin="78.10" end="92.70" ego="bg_r_S_in_N_out.2" foe="bg_r_W_in_E_out.2">
+        <minTTC time="79.90" position="0.85,-1.75" type="10" value="2.44" speed="13.98"/>
+        <maxDRAC time="80.10" position="0.85,-1.75" type="10" value="1.96" speed="13.85"/>
+        <PET time="88.51" position="1.75,-2.65" type="17" value="1.24" speed="7.58"/>
+    </conflict>
+    <conflict begin="78.10" end="95.40" ego="bg_r_W_in_E_out.2" foe="bg_r_S_in_N_out.2">
+        <minTTC time="79.90" position="0.85,-1.75" type="11" value="2.44" speed="14.05"/>
+        <maxDRAC time="80.10" position="0.85,-1.75" type="11" value="1.96" speed="13.50"/>
+        <PET time="88.51" position="1.75,-2.65" type="17" value="1.24" speed="12.95"/>
+    </conflict>
+    <conflict begin="79.10" end="97.00" ego="bg_r_W_in_E_out.2" foe="bg_r_E_in_S_out.2">
         <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-        <maxDRAC time="331.30" position="0.46,4.31" type="10" value="0.45" speed="1.88"/>
-        <PET time="341.50" position="1.87,5.25" type="17" value="1.46" speed="3.71"/>
+        <maxDRAC time="80.10" position="-1.10,-1.75" type="11" value="3.08" speed="13.50"/>
+        <PET time="94.58" position="3.03,-0.25" type="17" value="7.55" speed="10.52"/>
     </conflict>
-    <conflict begin="304.40" end="356.80" ego="bg_r_S_in_N_out.8" foe="bg_r_E_in_S_out.7">
-        <minTTC time="347.10" position="6.24,1.11" type="10" value="1.46" speed="5.80"/>
-        <maxDRAC time="347.10" position="6.24,1.11" type="10" value="0.58" speed="5.80"/>
-        <PET time="354.32" position="6.24,1.11" type="17" value="5.93" speed="12.92"/>
+    <conflict begin="79.10" end="95.50" ego="bg_r_W_in_E_out.2" foe="bg_r_N_in_S_out.2">
+        <minTTC time="83.80" position="-5.25,-0.85" type="10" value="2.32" speed="1.77"/>
+        <maxDRAC time="80.40" position="-6.15,-1.75" type="11" value="3.56" speed="12.15"/>
+        <PET time="94.08" position="-5.25,-0.85" type="17" value="7.71" speed="11.11"/>
     </conflict>
-    <conflict begin="294.50" end="357.20" ego="bg_r_N_in_S_out.6" foe="bg_r_W_in_E_out.8">
-        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-        <maxDRAC time="294.50" position="-2.65,-1.75" type="10" value="0.08" speed="0.10"/>
-        <PET time="350.35" position="-2.65,-1.75" type="17" value="1.28" speed="12.78"/>
-    </conflict>
-    <conflict begin="294.50" end="354.50" ego="bg_r_W_in_E_out.8" foe="bg_r_N_in_S_out.6">
-        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-        <maxDRAC time="294.50" position="-2.65,-1.75" type="11" value="0.08" speed="12.10"/>
-        <PET time="350.35" position="-2.65,-1.75" type="17" value="1.28" speed="7.63"/>
-    </conflict>
-    <conflict begin="333.60" end="364.80" ego="av91" foe="bg_r_W_in_E_out.9">
-        <minTTC time="357.00" position="-5.25,-4.35" type="11" value="1.16" speed="6.53"/>
-        <maxDRAC time="357.00" position="-5.25,-4.35" type="11" value="2.77" speed="6.53"/>
-        <PET time="360.45" position="-5.25,-4.35" type="17" value="2.00" speed="7.63"/>
-    </conflict>
-    <conflict begin="304.40" end="353.90" ego="bg_r_E_in_S_out.7" foe="bg_r_S_in_N_out.8">
-        <minTTC time="347.10" position="6.24,1.11" type="11" value="1.46" speed="5.60"/>
-        <maxDRAC time="347.10" position="6.24,1.11" type="11" value="0.58" speed="5.60"/>
+    <conflict begin="79.90" end="96.30" ego="bg_r_W_in_E_out.2" foe="bg_r_S_in_W_out.2">
+        <minTTC time="80.10" position="0.10,-3.65" type="10" value="4.64" speed="13.50"/>
+        <maxDRAC time="80.30" position="-3.60,-1.75" type="11" value="3.07" speed="12.60"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="331.00" end="364.80" ego="bg_r_E_in_S_out.7" foe="bg_r_W_in_E_out.9">
-        <minTTC time="347.10" position="-1.87,-5.25" type="10" value="3.86" speed="5.60"/>
-        <maxDRAC time="347.20" position="-0.46,-4.31" type="11" value="0.77" speed="5.15"/>
-        <PET time="358.04" position="-1.87,-5.25" type="17" value="1.28" speed="13.37"/>
+    <conflict begin="87.80" end="100.40" ego="av30" foe="bg_r_N_in_S_out.2">
+        <minTTC time="93.60" position="-6.15,-5.25" type="11" value="2.02" speed="4.89"/>
+        <maxDRAC time="93.00" position="-6.15,-5.25" type="11" value="1.14" speed="5.69"/>
+        <PET time="95.69" position="-6.15,-5.25" type="17" value="0.33" speed="7.60"/>
     </conflict>
-    <conflict begin="331.00" end="361.80" ego="bg_r_W_in_E_out.9" foe="bg_r_E_in_S_out.7">
-        <minTTC time="347.10" position="-1.87,-5.25" type="11" value="3.86" speed="3.43"/>
-        <maxDRAC time="347.20" position="-0.46,-4.31" type="10" value="0.77" speed="3.58"/>
-        <PET time="358.04" position="-1.87,-5.25" type="17" value="1.28" speed="7.72"/>
-    </conflict>
-    <conflict begin="333.60" end="364.80" ego="bg_r_W_in_E_out.9" foe="av91">
-        <minTTC time="357.00" position="-5.25,-4.35" type="10" value="1.16" speed="3.66"/>
-        <maxDRAC time="357.00" position="-5.25,-4.35" type="10" value="2.77" speed="3.66"/>
-        <PET time="360.45" position="-5.25,-4.35" type="17" value="2.00" speed="8.66"/>
-    </conflict>
-    <conflict begin="336.30" end="377.90" ego="bg_r_E_in_W_out.9" foe="bg_r_W_in_N_out.8">
+    <conflict begin="79.10" end="95.80" ego="bg_r_S_in_N_out.2" foe="bg_r_E_in_S_out.2">
         <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-        <maxDRAC time="338.40" position="1.87,5.25" type="11" value="1.00" speed="9.34"/>
-        <PET time="374.15" position="1.87,5.25" type="17" value="1.29" speed="7.68"/>
+        <maxDRAC time="80.20" position="1.75,-3.60" type="11" value="3.32" speed="13.48"/>
+        <PET time="94.46" position="3.65,0.10" type="17" value="5.03" speed="13.86"/>
     </conflict>
-    <conflict begin="352.30" end="377.90" ego="av95" foe="bg_r_W_in_N_out.8">
-        <minTTC time="367.20" position="-6.27,-1.12" type="10" value="0.62" speed="7.82"/>
-        <maxDRAC time="367.20" position="-6.27,-1.12" type="10" value="1.93" speed="7.82"/>
-        <PET time="369.90" position="-6.27,-1.12" type="17" value="1.49" speed="8.29"/>
+    <conflict begin="79.10" end="98.10" ego="bg_r_E_in_S_out.2" foe="bg_r_N_in_E_out.2">
+        <minTTC time="80.50" position="4.82,0.73" type="11" value="3.35" speed="11.79"/>
+        <maxDRAC time="80.90" position="2.19,0.81" type="10" value="2.75" speed="11.80"/>
+        <PET time="94.19" position="4.82,0.73" type="17" value="1.45" speed="7.28"/>
     </conflict>
-    <conflict begin="365.50" end="378.80" ego="av95" foe="bg_r_W_in_E_out.10">
-        <minTTC time="367.60" position="-6.18,-5.25" type="10" value="1.90" speed="7.00"/>
-        <maxDRAC time="367.60" position="-6.18,-5.25" type="10" value="3.80" speed="7.00"/>
-        <PET time="376.70" position="-6.18,-5.25" type="17" value="7.32" speed="8.30"/>
-    </conflict>
-    <conflict begin="365.80" end="379.00" ego="bg_r_E_in_S_out.8" foe="bg_r_W_in_E_out.10">
-        <minTTC time="367.60" position="-0.46,-4.31" type="11" value="2.72" speed="3.71"/>
-        <maxDRAC time="367.70" position="-1.87,-5.25" type="10" value="3.23" speed="3.91"/>
-        <PET time="377.53" position="-1.87,-5.25" type="17" value="7.30" speed="13.34"/>
-    </conflict>
-    <conflict begin="290.40" end="380.90" ego="bg_r_W_in_N_out.8" foe="av104">
-        <minTTC time="342.60" position="-23.68,-1.75" type="3" value="1.39" speed="0.08"/>
-        <maxDRAC time="301.40" position="-47.05,-1.75" type="3" value="2.29" speed="0.82"/>
+    <conflict begin="79.10" end="95.40" ego="bg_r_E_in_S_out.2" foe="bg_r_S_in_N_out.2">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="80.20" position="1.75,-3.60" type="10" value="3.32" speed="11.88"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="290.40" end="380.90" ego="av104" foe="bg_r_W_in_N_out.8">
-        <minTTC time="342.60" position="-23.68,-1.75" type="2" value="1.39" speed="6.30"/>
-        <maxDRAC time="301.40" position="-47.05,-1.75" type="2" value="2.29" speed="8.10"/>
+    <conflict begin="79.10" end="92.70" ego="bg_r_E_in_S_out.2" foe="bg_r_W_in_E_out.2">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="80.10" position="-1.10,-1.75" type="10" value="3.08" speed="11.90"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="336.30" end="380.90" ego="bg_r_E_in_W_out.9" foe="bg_r_N_in_E_out.7">
+    <conflict begin="79.10" end="101.30" ego="bg_r_N_in_E_out.2" foe="bg_r_E_in_S_out.2">
+        <minTTC time="80.50" position="4.82,0.73" type="10" value="3.35" speed="13.02"/>
+        <maxDRAC time="80.90" position="2.19,0.81" type="11" value="2.75" speed="12.66"/>
+        <PET time="94.19" position="4.82,0.73" type="17" value="1.45" speed="13.10"/>
+    </conflict>
+    <conflict begin="87.80" end="101.30" ego="av30" foe="bg_r_E_in_S_out.2">
+        <minTTC time="94.60" position="-1.87,-5.25" type="11" value="2.15" speed="4.46"/>
+        <maxDRAC time="93.00" position="-1.87,-5.25" type="11" value="0.87" speed="5.69"/>
+        <PET time="96.36" position="-1.87,-5.25" type="17" value="0.08" speed="8.28"/>
+    </conflict>
+    <conflict begin="79.80" end="102.70" ego="bg_r_N_in_E_out.2" foe="bg_r_E_in_W_out.2">
         <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-        <maxDRAC time="349.90" position="-1.11,6.24" type="10" value="0.22" speed="1.44"/>
-        <PET time="376.85" position="-1.11,6.24" type="17" value="1.48" speed="13.23"/>
+        <maxDRAC time="80.90" position="-1.11,6.24" type="11" value="3.47" speed="12.66"/>
+        <PET time="100.40" position="0.18,5.25" type="17" value="8.52" speed="13.12"/>
     </conflict>
-    <conflict begin="336.30" end="380.90" ego="bg_r_E_in_W_out.9" foe="bg_r_S_in_N_out.9">
-        <minTTC time="349.50" position="5.25,4.35" type="10" value="25.29" speed="0.74"/>
-        <maxDRAC time="351.90" position="6.15,5.25" type="11" value="0.25" speed="2.94"/>
-        <PET time="375.82" position="5.25,4.35" type="17" value="1.27" speed="10.58"/>
-    </conflict>
-    <conflict begin="336.30" end="380.90" ego="bg_r_W_in_N_out.8" foe="bg_r_E_in_W_out.9">
+    <conflict begin="87.80" end="103.00" ego="av30" foe="bg_r_S_in_W_out.2">
         <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-        <maxDRAC time="338.40" position="1.87,5.25" type="10" value="1.00" speed="2.96"/>
-        <PET time="374.15" position="1.87,5.25" type="17" value="1.29" speed="11.97"/>
+        <maxDRAC time="88.70" position="1.12,-6.27" type="10" value="0.83" speed="8.30"/>
+        <PET time="98.81" position="1.12,-6.27" type="17" value="1.43" speed="8.30"/>
     </conflict>
-    <conflict begin="352.30" end="374.50" ego="bg_r_W_in_N_out.8" foe="av95">
-        <minTTC time="367.20" position="-6.27,-1.12" type="11" value="0.62" speed="3.01"/>
-        <maxDRAC time="367.20" position="-6.27,-1.12" type="11" value="1.93" speed="3.01"/>
-        <PET time="369.90" position="-6.27,-1.12" type="17" value="1.49" speed="5.63"/>
-    </conflict>
-    <conflict begin="365.80" end="374.50" ego="bg_r_W_in_E_out.10" foe="av95">
-        <minTTC time="367.60" position="-6.18,-5.25" type="11" value="1.90" speed="14.46"/>
-        <maxDRAC time="367.60" position="-6.18,-5.25" type="11" value="3.80" speed="14.46"/>
+    <conflict begin="79.10" end="92.70" ego="bg_r_N_in_S_out.2" foe="bg_r_W_in_E_out.2">
+        <minTTC time="83.80" position="-5.25,-0.85" type="11" value="2.32" speed="8.22"/>
+        <maxDRAC time="80.40" position="-6.15,-1.75" type="10" value="3.56" speed="9.74"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="365.80" end="375.30" ego="bg_r_W_in_E_out.10" foe="bg_r_E_in_S_out.8">
-        <minTTC time="367.60" position="-0.46,-4.31" type="10" value="2.72" speed="14.46"/>
-        <maxDRAC time="367.70" position="-1.87,-5.25" type="11" value="3.23" speed="14.01"/>
+    <conflict begin="79.80" end="103.90" ego="bg_r_E_in_W_out.2" foe="bg_r_W_in_N_out.2">
+        <minTTC time="79.80" position="1.87,5.25" type="11" value="4.89" speed="12.03"/>
+        <maxDRAC time="80.30" position="0.46,4.31" type="10" value="1.62" speed="11.76"/>
+        <PET time="100.12" position="1.87,5.25" type="17" value="1.32" speed="7.78"/>
+    </conflict>
+    <conflict begin="79.80" end="106.90" ego="bg_r_W_in_N_out.2" foe="bg_r_E_in_W_out.2">
+        <minTTC time="79.80" position="1.87,5.25" type="10" value="4.89" speed="13.47"/>
+        <maxDRAC time="80.30" position="0.46,4.31" type="11" value="1.62" speed="12.81"/>
+        <PET time="100.12" position="1.87,5.25" type="17" value="1.32" speed="13.56"/>
+    </conflict>
+    <conflict begin="87.80" end="103.00" ego="bg_r_E_in_S_out.2" foe="av30">
+        <minTTC time="94.60" position="-1.87,-5.25" type="10" value="2.15" speed="5.55"/>
+        <maxDRAC time="93.00" position="-1.87,-5.25" type="10" value="0.87" speed="2.22"/>
+        <PET time="96.36" position="-1.87,-5.25" type="17" value="0.08" speed="10.09"/>
+    </conflict>
+    <conflict begin="87.80" end="103.00" ego="bg_r_N_in_S_out.2" foe="av30">
+        <minTTC time="93.60" position="-6.15,-5.25" type="10" value="2.02" speed="5.92"/>
+        <maxDRAC time="93.00" position="-6.15,-5.25" type="10" value="1.14" speed="4.75"/>
+        <PET time="95.69" position="-6.15,-5.25" type="17" value="0.33" speed="11.82"/>
+    </conflict>
+    <conflict begin="87.80" end="103.00" ego="bg_r_S_in_W_out.2" foe="av30">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="88.70" position="1.12,-6.27" type="11" value="0.83" speed="3.87"/>
+        <PET time="98.81" position="1.12,-6.27" type="17" value="1.43" speed="6.74"/>
+    </conflict>
+    <conflict begin="115.00" end="128.00" ego="bg_r_N_in_S_out.3" foe="bg_r_W_in_N_out.3">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="115.10" position="-3.65,-0.10" type="10" value="3.26" speed="10.92"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="336.30" end="380.90" ego="bg_r_S_in_N_out.9" foe="bg_r_E_in_W_out.9">
-        <minTTC time="349.50" position="5.25,4.35" type="11" value="25.29" speed="1.50"/>
-        <maxDRAC time="351.90" position="6.15,5.25" type="10" value="0.25" speed="1.87"/>
-        <PET time="375.82" position="5.25,4.35" type="17" value="1.27" speed="9.17"/>
-    </conflict>
-    <conflict begin="336.30" end="380.90" ego="bg_r_N_in_E_out.7" foe="bg_r_E_in_W_out.9">
+    <conflict begin="115.70" end="131.30" ego="bg_r_E_in_W_out.3" foe="bg_r_N_in_E_out.3">
         <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
-        <maxDRAC time="349.90" position="-1.11,6.24" type="11" value="0.22" speed="2.81"/>
-        <PET time="376.85" position="-1.11,6.24" type="17" value="1.48" speed="6.57"/>
+        <maxDRAC time="115.90" position="-0.10,3.65" type="10" value="3.22" speed="12.35"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="113.90" end="131.30" ego="bg_r_W_in_N_out.3" foe="bg_r_N_in_E_out.3">
+        <minTTC time="115.00" position="-0.73,4.82" type="10" value="2.72" speed="15.35"/>
+        <maxDRAC time="115.20" position="-0.81,2.19" type="11" value="2.30" speed="14.45"/>
+        <PET time="124.12" position="-0.73,4.82" type="17" value="1.46" speed="13.36"/>
+    </conflict>
+    <conflict begin="115.00" end="132.30" ego="bg_r_W_in_N_out.3" foe="bg_r_N_in_S_out.3">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="115.10" position="-3.65,-0.10" type="11" value="3.26" speed="14.90"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="115.30" end="130.30" ego="bg_r_W_in_N_out.3" foe="bg_r_S_in_W_out.3">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="115.40" position="-4.82,-0.73" type="11" value="3.36" speed="13.55"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="113.90" end="128.00" ego="bg_r_N_in_E_out.3" foe="bg_r_W_in_N_out.3">
+        <minTTC time="115.00" position="-0.73,4.82" type="11" value="2.72" speed="14.39"/>
+        <maxDRAC time="115.20" position="-0.81,2.19" type="10" value="2.30" speed="14.45"/>
+        <PET time="124.12" position="-0.73,4.82" type="17" value="1.46" speed="6.81"/>
+    </conflict>
+    <conflict begin="114.00" end="133.90" ego="bg_r_N_in_E_out.3" foe="bg_r_S_in_N_out.3">
+        <minTTC time="115.70" position="1.75,-1.10" type="10" value="2.41" speed="14.37"/>
+        <maxDRAC time="115.90" position="0.25,3.03" type="11" value="3.06" speed="13.53"/>
+        <PET time="127.29" position="1.75,-1.10" type="17" value="1.72" speed="12.74"/>
+    </conflict>
+    <conflict begin="115.70" end="135.70" ego="bg_r_N_in_E_out.3" foe="bg_r_E_in_W_out.3">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="115.90" position="-0.10,3.65" type="11" value="3.22" speed="13.53"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="114.00" end="131.30" ego="bg_r_S_in_N_out.3" foe="bg_r_N_in_E_out.3">
+        <minTTC time="115.70" position="1.75,-1.10" type="11" value="2.41" speed="14.26"/>
+        <maxDRAC time="115.90" position="0.25,3.03" type="10" value="3.06" speed="14.06"/>
+        <PET time="127.29" position="1.75,-1.10" type="17" value="1.72" speed="7.91"/>
+    </conflict>
+    <conflict begin="114.40" end="133.90" ego="bg_r_S_in_N_out.3" foe="bg_r_W_in_E_out.3">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="116.00" position="1.75,-6.15" type="11" value="3.70" speed="13.63"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="125.80" end="139.40" ego="av42" foe="bg_r_W_in_E_out.3">
+        <minTTC time="131.40" position="-5.25,-4.35" type="11" value="2.28" speed="8.25"/>
+        <maxDRAC time="131.10" position="-5.25,-4.35" type="11" value="1.17" speed="8.27"/>
+        <PET time="134.54" position="-5.25,-4.35" type="17" value="1.48" speed="8.30"/>
+    </conflict>
+    <conflict begin="114.40" end="139.40" ego="bg_r_E_in_S_out.3" foe="bg_r_W_in_E_out.3">
+        <minTTC time="116.20" position="-1.87,-5.25" type="10" value="2.65" speed="13.74"/>
+        <maxDRAC time="116.40" position="-0.46,-4.31" type="11" value="1.80" speed="12.84"/>
+        <PET time="132.65" position="-1.87,-5.25" type="17" value="1.25" speed="13.11"/>
+    </conflict>
+    <conflict begin="114.40" end="136.50" ego="bg_r_W_in_E_out.3" foe="bg_r_E_in_S_out.3">
+        <minTTC time="116.20" position="-1.87,-5.25" type="11" value="2.65" speed="13.17"/>
+        <maxDRAC time="116.40" position="-0.46,-4.31" type="10" value="1.80" speed="13.16"/>
+        <PET time="132.65" position="-1.87,-5.25" type="17" value="1.25" speed="7.70"/>
+    </conflict>
+    <conflict begin="114.40" end="133.90" ego="bg_r_W_in_E_out.3" foe="bg_r_S_in_N_out.3">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="116.00" position="1.75,-6.15" type="10" value="3.70" speed="13.23"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="125.80" end="139.40" ego="bg_r_W_in_E_out.3" foe="av42">
+        <minTTC time="131.40" position="-5.25,-4.35" type="10" value="2.28" speed="3.36"/>
+        <maxDRAC time="131.10" position="-5.25,-4.35" type="10" value="1.17" speed="2.67"/>
+        <PET time="134.54" position="-5.25,-4.35" type="17" value="1.48" speed="10.92"/>
+    </conflict>
+    <conflict begin="115.30" end="128.00" ego="bg_r_S_in_W_out.3" foe="bg_r_W_in_N_out.3">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="115.40" position="-4.82,-0.73" type="10" value="3.36" speed="13.72"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="149.80" end="171.50" ego="bg_r_E_in_S_out.4" foe="av49">
+        <minTTC time="160.50" position="0.83,-2.17" type="11" value="11.06" speed="0.96"/>
+        <maxDRAC time="151.20" position="0.83,-2.17" type="11" value="1.94" speed="12.77"/>
+        <PET time="164.60" position="0.73,-4.82" type="17" value="0.39" speed="10.85"/>
+    </conflict>
+    <conflict begin="149.80" end="166.30" ego="bg_r_E_in_S_out.4" foe="av50">
+        <minTTC time="150.30" position="5.25,-0.18" type="10" value="2.59" speed="14.57"/>
+        <maxDRAC time="151.20" position="6.27,1.12" type="11" value="2.14" speed="12.77"/>
+        <PET time="162.09" position="6.27,1.12" type="17" value="1.47" speed="6.70"/>
+    </conflict>
+    <conflict begin="149.80" end="166.30" ego="av50" foe="bg_r_E_in_S_out.4">
+        <minTTC time="150.30" position="5.25,-0.18" type="11" value="2.59" speed="5.76"/>
+        <maxDRAC time="151.20" position="6.27,1.12" type="10" value="2.14" speed="2.33"/>
+        <PET time="162.09" position="6.27,1.12" type="17" value="1.47" speed="8.30"/>
+    </conflict>
+    <conflict begin="152.70" end="169.10" ego="bg_r_W_in_E_out.4" foe="bg_r_N_in_S_out.4">
+        <minTTC time="162.00" position="-6.15,-5.25" type="11" value="1.50" speed="5.41"/>
+        <maxDRAC time="162.00" position="-6.15,-5.25" type="11" value="1.78" speed="5.41"/>
+        <PET time="165.93" position="-6.15,-5.25" type="17" value="1.81" speed="6.83"/>
+    </conflict>
+    <conflict begin="149.80" end="169.60" ego="av49" foe="bg_r_E_in_S_out.4">
+        <minTTC time="160.50" position="0.83,-2.17" type="10" value="11.06" speed="0.67"/>
+        <maxDRAC time="151.20" position="0.83,-2.17" type="10" value="1.94" speed="2.62"/>
+        <PET time="164.60" position="0.73,-4.82" type="17" value="0.39" speed="8.30"/>
+    </conflict>
+    <conflict begin="151.20" end="176.40" ego="bg_r_E_in_W_out.4" foe="av52">
+        <minTTC time="164.90" position="6.17,1.75" type="11" value="4045.54" speed="0.00"/>
+        <maxDRAC time="151.20" position="6.17,1.75" type="11" value="1.28" speed="12.70"/>
+        <PET time="172.25" position="6.17,1.75" type="17" value="1.42" speed="6.67"/>
+    </conflict>
+    <conflict begin="152.70" end="176.40" ego="bg_r_W_in_E_out.4" foe="av52">
+        <minTTC time="159.90" position="5.25,-6.15" type="10" value="8.39" speed="3.66"/>
+        <maxDRAC time="165.00" position="5.25,-6.15" type="10" value="0.64" speed="2.53"/>
+        <PET time="168.55" position="5.25,-6.15" type="17" value="0.11" speed="12.43"/>
+    </conflict>
+    <conflict begin="163.80" end="176.40" ego="av56" foe="av52">
+        <minTTC time="169.00" position="6.18,5.25" type="11" value="3.82" speed="4.04"/>
+        <maxDRAC time="168.10" position="6.18,5.25" type="11" value="0.76" speed="6.41"/>
+        <PET time="171.50" position="6.17,5.25" type="17" value="0.24" speed="6.65"/>
+    </conflict>
+    <conflict begin="153.80" end="174.80" ego="av49" foe="bg_r_W_in_N_out.4">
+        <minTTC time="157.60" position="-4.85,-0.73" type="10" value="4.02" speed="3.74"/>
+        <maxDRAC time="157.20" position="-4.85,-0.73" type="10" value="0.87" speed="2.62"/>
+        <PET time="167.54" position="-4.85,-0.73" type="17" value="1.40" speed="8.30"/>
+    </conflict>
+    <conflict begin="152.70" end="173.50" ego="bg_r_N_in_S_out.4" foe="bg_r_W_in_E_out.4">
+        <minTTC time="162.00" position="-6.15,-5.25" type="10" value="1.50" speed="5.44"/>
+        <maxDRAC time="162.00" position="-6.15,-5.25" type="10" value="1.78" speed="5.44"/>
+        <PET time="165.93" position="-6.15,-5.25" type="17" value="1.81" speed="7.99"/>
+    </conflict>
+    <conflict begin="152.30" end="179.80" ego="bg_r_E_in_W_out.4" foe="bg_r_S_in_N_out.4">
+        <minTTC time="160.60" position="2.65,1.75" type="11" value="28.89" speed="0.54"/>
+        <maxDRAC time="152.30" position="1.75,0.85" type="10" value="0.79" speed="10.27"/>
+        <PET time="175.45" position="1.75,0.85" type="17" value="1.48" speed="11.92"/>
+    </conflict>
+    <conflict begin="153.80" end="171.50" ego="bg_r_W_in_N_out.4" foe="av49">
+        <minTTC time="157.60" position="-4.85,-0.73" type="11" value="4.02" speed="6.80"/>
+        <maxDRAC time="157.20" position="-4.85,-0.73" type="11" value="0.87" speed="7.25"/>
+        <PET time="167.54" position="-4.85,-0.73" type="17" value="1.40" speed="7.12"/>
+    </conflict>
+    <conflict begin="159.80" end="183.50" ego="bg_r_W_in_S_out.4" foe="av55">
+        <minTTC time="171.00" position="-6.07,-7.55" type="3" value="0.61" speed="5.97"/>
+        <maxDRAC time="170.70" position="-5.25,-11.00" type="6" value="4.00" speed="5.54"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="152.30" end="179.80" ego="bg_r_S_in_N_out.4" foe="bg_r_E_in_W_out.4">
+        <minTTC time="160.60" position="2.65,1.75" type="10" value="28.89" speed="0.69"/>
+        <maxDRAC time="152.30" position="1.75,0.85" type="11" value="0.79" speed="8.94"/>
+        <PET time="175.45" position="1.75,0.85" type="17" value="1.48" speed="8.79"/>
+    </conflict>
+    <conflict begin="151.20" end="179.80" ego="av52" foe="bg_r_E_in_W_out.4">
+        <minTTC time="164.90" position="6.17,1.75" type="10" value="4045.54" speed="3.12"/>
+        <maxDRAC time="151.20" position="6.17,1.75" type="10" value="1.28" speed="6.21"/>
+        <PET time="172.25" position="6.17,1.75" type="17" value="1.42" speed="8.30"/>
+    </conflict>
+    <conflict begin="152.70" end="173.50" ego="av52" foe="bg_r_W_in_E_out.4">
+        <minTTC time="159.90" position="5.25,-6.15" type="11" value="8.39" speed="1.17"/>
+        <maxDRAC time="165.00" position="5.25,-6.15" type="11" value="0.64" speed="2.88"/>
+        <PET time="168.55" position="5.25,-6.15" type="17" value="0.11" speed="6.65"/>
+    </conflict>
+    <conflict begin="163.80" end="179.00" ego="av52" foe="av56">
+        <minTTC time="169.00" position="6.18,5.25" type="10" value="3.82" speed="3.79"/>
+        <maxDRAC time="168.10" position="6.18,5.25" type="10" value="0.76" speed="1.37"/>
+        <PET time="171.50" position="6.17,5.25" type="17" value="0.24" speed="8.30"/>
+    </conflict>
+    <conflict begin="159.80" end="183.50" ego="av55" foe="bg_r_W_in_S_out.4">
+        <minTTC time="171.00" position="-6.07,-7.55" type="2" value="0.61" speed="8.00"/>
+        <maxDRAC time="170.70" position="-5.25,-11.00" type="7" value="4.00" speed="7.60"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="168.40" end="189.20" ego="bg_r_S_in_W_out.4" foe="av58">
+        <minTTC time="180.00" position="-5.25,1.87" type="12" value="0.64" speed="6.81"/>
+        <maxDRAC time="179.90" position="-5.25,1.87" type="12" value="1.16" speed="6.80"/>
+        <PET time="181.92" position="-5.25,1.87" type="17" value="1.27" speed="10.01"/>
+    </conflict>
+    <conflict begin="168.40" end="189.20" ego="av59" foe="av58">
+        <minTTC time="180.20" position="-4.28,0.45" type="11" value="3.30" speed="4.88"/>
+        <maxDRAC time="180.30" position="-5.25,1.90" type="10" value="1.64" speed="5.05"/>
+        <PET time="183.60" position="-4.28,0.45" type="17" value="0.34" speed="8.30"/>
+    </conflict>
+    <conflict begin="168.40" end="189.50" ego="av58" foe="av59">
+        <minTTC time="180.20" position="-4.28,0.45" type="10" value="3.30" speed="4.87"/>
+        <maxDRAC time="180.30" position="-5.25,1.90" type="11" value="1.64" speed="4.03"/>
+        <PET time="183.60" position="-4.28,0.45" type="17" value="0.34" speed="8.28"/>
+    </conflict>
+    <conflict begin="168.40" end="185.70" ego="av58" foe="bg_r_S_in_W_out.4">
+        <minTTC time="180.00" position="-5.25,1.87" type="13" value="0.64" speed="5.40"/>
+        <maxDRAC time="179.90" position="-5.25,1.87" type="13" value="1.16" speed="5.45"/>
+        <PET time="181.92" position="-5.25,1.87" type="17" value="1.27" speed="6.57"/>
+    </conflict>
+    <conflict begin="186.50" end="204.90" ego="bg_r_W_in_E_out.5" foe="bg_r_S_in_N_out.5">
+        <minTTC time="188.50" position="0.85,-5.25" type="11" value="2.39" speed="13.37"/>
+        <maxDRAC time="188.90" position="0.85,-5.25" type="11" value="2.37" speed="11.82"/>
+        <PET time="197.27" position="1.75,-6.15" type="17" value="1.40" speed="13.44"/>
+    </conflict>
+    <conflict begin="186.60" end="205.80" ego="bg_r_W_in_E_out.5" foe="bg_r_E_in_S_out.5">
+        <minTTC time="188.60" position="-0.46,-4.31" type="10" value="2.95" speed="13.14"/>
+        <maxDRAC time="188.70" position="-1.87,-5.25" type="11" value="3.04" speed="12.72"/>
+        <PET time="201.62" position="-0.46,-4.31" type="17" value="6.09" speed="13.43"/>
+    </conflict>
+    <conflict begin="186.50" end="201.30" ego="bg_r_S_in_N_out.5" foe="bg_r_W_in_E_out.5">
+        <minTTC time="188.50" position="0.85,-5.25" type="10" value="2.39" speed="12.97"/>
+        <maxDRAC time="188.90" position="0.85,-5.25" type="10" value="2.37" speed="12.81"/>
+        <PET time="197.27" position="1.75,-6.15" type="17" value="1.40" speed="6.60"/>
+    </conflict>
+    <conflict begin="186.60" end="201.30" ego="bg_r_E_in_S_out.5" foe="bg_r_W_in_E_out.5">
+        <minTTC time="188.60" position="-0.46,-4.31" type="11" value="2.95" speed="12.83"/>
+        <maxDRAC time="188.70" position="-1.87,-5.25" type="10" value="3.04" speed="12.72"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="187.10" end="207.50" ego="bg_r_E_in_S_out.5" foe="bg_r_N_in_E_out.5">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="189.20" position="4.82,0.73" type="11" value="3.33" speed="12.32"/>
+        <PET time="203.26" position="2.19,0.81" type="17" value="1.74" speed="12.36"/>
+    </conflict>
+    <conflict begin="187.10" end="207.50" ego="bg_r_N_in_E_out.5" foe="bg_r_E_in_S_out.5">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="189.20" position="4.82,0.73" type="10" value="3.33" speed="11.89"/>
+        <PET time="203.26" position="2.19,0.81" type="17" value="1.74" speed="8.20"/>
+    </conflict>
+    <conflict begin="196.40" end="215.20" ego="bg_r_S_in_W_out.5" foe="av67">
+        <minTTC time="206.40" position="-5.25,1.87" type="10" value="2.28" speed="5.01"/>
+        <maxDRAC time="205.90" position="-5.25,1.87" type="10" value="0.78" speed="3.97"/>
+        <PET time="208.47" position="-5.25,1.87" type="17" value="0.11" speed="10.83"/>
+    </conflict>
+    <conflict begin="202.60" end="220.80" ego="av72" foe="av66">
+        <minTTC time="211.10" position="-0.45,-4.28" type="10" value="5.33" speed="2.76"/>
+        <maxDRAC time="207.40" position="-1.90,-5.25" type="11" value="0.35" speed="6.40"/>
+        <PET time="214.86" position="-0.45,-4.28" type="17" value="0.90" speed="8.30"/>
+    </conflict>
+    <conflict begin="196.40" end="213.40" ego="av67" foe="bg_r_S_in_W_out.5">
+        <minTTC time="206.40" position="-5.25,1.87" type="11" value="2.28" speed="3.72"/>
+        <maxDRAC time="205.90" position="-5.25,1.87" type="11" value="0.78" speed="4.13"/>
+        <PET time="208.47" position="-5.25,1.87" type="17" value="0.11" speed="8.10"/>
+    </conflict>
+    <conflict begin="197.60" end="216.50" ego="av67" foe="av68">
+        <minTTC time="198.80" position="-4.28,0.45" type="10" value="6.41" speed="6.37"/>
+        <maxDRAC time="197.60" position="-4.28,0.45" type="10" value="0.34" speed="5.64"/>
+        <PET time="210.23" position="-4.28,0.45" type="17" value="0.88" speed="8.30"/>
+    </conflict>
+    <conflict begin="197.60" end="215.20" ego="av68" foe="av67">
+        <minTTC time="198.80" position="-4.28,0.45" type="11" value="6.41" speed="4.92"/>
+        <maxDRAC time="197.60" position="-4.28,0.45" type="11" value="0.34" speed="5.08"/>
+        <PET time="210.23" position="-4.28,0.45" type="17" value="0.88" speed="6.30"/>
+    </conflict>
+    <conflict begin="202.60" end="219.80" ego="av66" foe="av72">
+        <minTTC time="211.10" position="-0.45,-4.28" type="11" value="5.33" speed="3.33"/>
+        <maxDRAC time="207.40" position="-1.90,-5.25" type="10" value="0.35" speed="0.95"/>
+        <PET time="214.86" position="-0.45,-4.28" type="17" value="0.90" speed="7.70"/>
+    </conflict>
+    <conflict begin="222.70" end="248.50" ego="bg_r_S_in_W_out.6" foe="bg_r_E_in_S_out.6">
+        <minTTC time="223.50" position="0.73,-4.82" type="11" value="4.61" speed="10.28"/>
+        <maxDRAC time="223.70" position="0.81,-2.19" type="10" value="1.51" speed="10.02"/>
+        <PET time="244.65" position="0.73,-4.82" type="17" value="1.48" speed="6.84"/>
+    </conflict>
+    <conflict begin="222.70" end="251.90" ego="bg_r_E_in_S_out.6" foe="bg_r_S_in_W_out.6">
+        <minTTC time="223.50" position="0.73,-4.82" type="10" value="4.61" speed="12.62"/>
+        <maxDRAC time="223.70" position="0.81,-2.19" type="11" value="1.51" speed="12.11"/>
+        <PET time="244.65" position="0.73,-4.82" type="17" value="1.48" speed="12.64"/>
+    </conflict>
+    <conflict begin="259.70" end="279.20" ego="bg_r_E_in_W_out.7" foe="bg_r_W_in_N_out.7">
+        <minTTC time="266.00" position="0.46,4.31" type="10" value="3.18" speed="6.57"/>
+        <maxDRAC time="260.80" position="-3.03,0.25" type="10" value="1.51" speed="8.54"/>
+        <PET time="275.49" position="1.87,5.25" type="17" value="1.33" speed="7.80"/>
+    </conflict>
+    <conflict begin="261.00" end="282.30" ego="bg_r_S_in_N_out.7" foe="bg_r_E_in_W_out.7">
+        <minTTC time="262.70" position="2.65,1.75" type="10" value="4.76" speed="8.29"/>
+        <maxDRAC time="262.70" position="2.65,1.75" type="10" value="0.72" speed="8.29"/>
+        <PET time="277.17" position="5.25,4.35" type="17" value="1.27" speed="9.10"/>
+    </conflict>
+    <conflict begin="259.40" end="275.50" ego="bg_r_E_in_S_out.7" foe="av90">
+        <minTTC time="267.50" position="2.19,0.81" type="10" value="3.23" speed="3.06"/>
+        <maxDRAC time="263.50" position="4.85,0.73" type="11" value="1.85" speed="6.36"/>
+        <PET time="270.63" position="2.19,0.81" type="17" value="1.10" speed="11.12"/>
+    </conflict>
+    <conflict begin="259.50" end="282.70" ego="bg_r_W_in_N_out.7" foe="av89">
+        <minTTC time="268.10" position="-4.85,-0.73" type="11" value="9.06" speed="0.66"/>
+        <maxDRAC time="260.30" position="-4.85,-0.73" type="11" value="1.93" speed="13.11"/>
+        <PET time="274.45" position="-2.19,-0.81" type="17" value="1.34" speed="13.86"/>
+    </conflict>
+    <conflict begin="259.70" end="282.30" ego="bg_r_W_in_N_out.7" foe="bg_r_E_in_W_out.7">
+        <minTTC time="266.00" position="0.46,4.31" type="11" value="3.18" speed="5.25"/>
+        <maxDRAC time="260.80" position="-3.03,0.25" type="11" value="1.51" speed="11.49"/>
+        <PET time="275.49" position="1.87,5.25" type="17" value="1.33" speed="12.81"/>
+    </conflict>
+    <conflict begin="261.00" end="280.60" ego="bg_r_W_in_N_out.7" foe="av91">
+        <minTTC time="270.50" position="-5.25,0.18" type="10" value="1.71" speed="1.46"/>
+        <maxDRAC time="261.00" position="-6.27,-1.12" type="11" value="1.62" speed="10.83"/>
+        <PET time="273.36" position="-5.25,0.18" type="17" value="0.50" speed="9.62"/>
+    </conflict>
+    <conflict begin="259.40" end="275.50" ego="av90" foe="bg_r_E_in_S_out.7">
+        <minTTC time="267.50" position="2.19,0.81" type="11" value="3.23" speed="3.26"/>
+        <maxDRAC time="263.50" position="4.85,0.73" type="10" value="1.85" speed="8.30"/>
+        <PET time="270.63" position="2.19,0.81" type="17" value="1.10" speed="6.62"/>
+    </conflict>
+    <conflict begin="261.00" end="282.30" ego="bg_r_E_in_W_out.7" foe="bg_r_S_in_N_out.7">
+        <minTTC time="262.70" position="2.65,1.75" type="11" value="4.76" speed="7.05"/>
+        <maxDRAC time="262.70" position="2.65,1.75" type="11" value="0.72" speed="7.05"/>
+        <PET time="277.17" position="5.25,4.35" type="17" value="1.27" speed="10.38"/>
+    </conflict>
+    <conflict begin="263.40" end="286.30" ego="bg_r_E_in_W_out.7" foe="bg_r_N_in_S_out.7">
+        <minTTC time="265.40" position="-5.25,6.15" type="10" value="4.53" speed="5.57"/>
+        <maxDRAC time="266.30" position="-4.35,5.25" type="11" value="0.90" speed="6.10"/>
+        <PET time="278.70" position="-5.25,6.15" type="17" value="1.46" speed="14.04"/>
+    </conflict>
+    <conflict begin="279.80" end="291.60" ego="av96" foe="av94">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <PET time="286.58" position="-1.12,6.27" type="17" value="0.66" speed="6.19"/>
+    </conflict>
+    <conflict begin="261.00" end="282.70" ego="av91" foe="av89">
+        <minTTC time="273.60" position="-4.28,0.45" type="12" value="1.66" speed="2.45"/>
+        <maxDRAC time="273.10" position="-4.28,0.45" type="12" value="1.06" speed="2.03"/>
+        <PET time="274.91" position="-4.28,0.45" type="17" value="0.28" speed="8.30"/>
+    </conflict>
+    <conflict begin="261.00" end="279.20" ego="av91" foe="bg_r_W_in_N_out.7">
+        <minTTC time="270.50" position="-5.25,0.18" type="11" value="1.71" speed="2.17"/>
+        <maxDRAC time="261.00" position="-6.27,-1.12" type="10" value="1.62" speed="8.30"/>
+        <PET time="273.36" position="-5.25,0.18" type="17" value="0.50" speed="6.41"/>
+    </conflict>
+    <conflict begin="263.40" end="282.30" ego="bg_r_N_in_S_out.7" foe="bg_r_E_in_W_out.7">
+        <minTTC time="265.40" position="-5.25,6.15" type="11" value="4.53" speed="8.31"/>
+        <maxDRAC time="266.30" position="-4.35,5.25" type="10" value="0.90" speed="6.69"/>
+        <PET time="278.70" position="-5.25,6.15" type="17" value="1.46" speed="6.72"/>
+    </conflict>
+    <conflict begin="259.50" end="279.20" ego="av89" foe="bg_r_W_in_N_out.7">
+        <minTTC time="268.10" position="-4.85,-0.73" type="10" value="9.06" speed="2.90"/>
+        <maxDRAC time="260.30" position="-4.85,-0.73" type="10" value="1.93" speed="8.30"/>
+        <PET time="274.45" position="-2.19,-0.81" type="17" value="1.34" speed="4.01"/>
+    </conflict>
+    <conflict begin="261.00" end="280.60" ego="av89" foe="av91">
+        <minTTC time="273.60" position="-4.28,0.45" type="13" value="1.66" speed="4.21"/>
+        <maxDRAC time="273.10" position="-4.28,0.45" type="13" value="1.06" speed="4.37"/>
+        <PET time="274.91" position="-4.28,0.45" type="17" value="0.28" speed="5.45"/>
+    </conflict>
+    <conflict begin="283.40" end="296.30" ego="av99" foe="av98">
+        <minTTC time="286.90" position="1.12,-6.27" type="11" value="3.08" speed="8.28"/>
+        <maxDRAC time="286.90" position="1.12,-6.27" type="11" value="0.80" speed="8.28"/>
+        <PET time="290.97" position="1.12,-6.27" type="17" value="0.31" speed="6.75"/>
+    </conflict>
+    <conflict begin="279.80" end="291.60" ego="av94" foe="av96">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <PET time="286.58" position="-1.12,6.27" type="17" value="0.66" speed="8.30"/>
+    </conflict>
+    <conflict begin="283.40" end="296.30" ego="av98" foe="av99">
+        <minTTC time="286.90" position="1.12,-6.27" type="10" value="3.08" speed="8.30"/>
+        <maxDRAC time="286.90" position="1.12,-6.27" type="10" value="0.80" speed="8.30"/>
+        <PET time="290.97" position="1.12,-6.27" type="17" value="0.31" speed="8.30"/>
+    </conflict>
+    <conflict begin="294.30" end="312.10" ego="bg_r_N_in_E_out.8" foe="bg_r_E_in_S_out.8">
+        <minTTC time="296.30" position="2.19,0.81" type="11" value="2.33" speed="13.66"/>
+        <maxDRAC time="296.20" position="2.19,0.81" type="11" value="2.01" speed="13.62"/>
+        <PET time="304.95" position="4.82,0.73" type="17" value="1.44" speed="13.48"/>
+    </conflict>
+    <conflict begin="296.00" end="311.20" ego="bg_r_N_in_E_out.8" foe="bg_r_W_in_N_out.8">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="296.40" position="-0.73,4.82" type="11" value="3.18" speed="13.24"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="296.00" end="314.80" ego="bg_r_S_in_W_out.8" foe="bg_r_W_in_E_out.8">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="297.10" position="-3.60,-1.75" type="10" value="3.08" speed="12.50"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="294.30" end="305.20" ego="bg_r_E_in_S_out.8" foe="av100">
+        <minTTC time="294.40" position="6.27,1.12" type="11" value="3.99" speed="13.36"/>
+        <maxDRAC time="296.70" position="6.27,1.12" type="11" value="3.04" speed="12.89"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="294.30" end="308.90" ego="bg_r_E_in_S_out.8" foe="bg_r_N_in_E_out.8">
+        <minTTC time="296.30" position="2.19,0.81" type="10" value="2.33" speed="13.38"/>
+        <maxDRAC time="296.20" position="2.19,0.81" type="10" value="2.01" speed="13.27"/>
+        <PET time="304.95" position="4.82,0.73" type="17" value="1.44" speed="7.15"/>
+    </conflict>
+    <conflict begin="294.10" end="311.80" ego="av95" foe="bg_r_W_in_E_out.8">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="297.10" position="-6.18,-1.75" type="10" value="3.48" speed="2.10"/>
+        <PET time="307.16" position="-6.18,-1.75" type="17" value="7.42" speed="8.30"/>
+    </conflict>
+    <conflict begin="294.30" end="306.50" ego="av100" foe="bg_r_E_in_S_out.8">
+        <minTTC time="294.40" position="6.27,1.12" type="10" value="3.99" speed="6.33"/>
+        <maxDRAC time="296.70" position="6.27,1.12" type="10" value="3.04" speed="2.75"/>
+        <PET time="304.61" position="6.27,1.12" type="17" value="5.07" speed="8.30"/>
+    </conflict>
+    <conflict begin="300.60" end="317.30" ego="av103" foe="av102">
+        <minTTC time="302.30" position="5.25,-0.21" type="10" value="4.47" speed="8.30"/>
+        <maxDRAC time="308.60" position="5.25,-0.21" type="10" value="1.54" speed="4.60"/>
+        <PET time="312.60" position="6.27,1.12" type="17" value="1.00" speed="5.68"/>
+    </conflict>
+    <conflict begin="299.40" end="314.80" ego="av102" foe="bg_r_W_in_E_out.8">
+        <minTTC time="306.10" position="5.25,-2.65" type="11" value="10.12" speed="1.96"/>
+        <maxDRAC time="304.60" position="5.25,-2.65" type="11" value="0.09" speed="3.46"/>
+        <PET time="310.50" position="5.25,-2.65" type="17" value="0.76" speed="8.30"/>
+    </conflict>
+    <conflict begin="294.50" end="305.30" ego="bg_r_W_in_E_out.8" foe="av95">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="297.10" position="-6.18,-1.75" type="11" value="3.48" speed="11.82"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="294.60" end="317.60" ego="bg_r_W_in_E_out.8" foe="bg_r_S_in_N_out.8">
+        <minTTC time="296.80" position="0.85,-1.75" type="11" value="2.35" speed="13.09"/>
+        <maxDRAC time="296.80" position="0.85,-1.75" type="11" value="1.82" speed="13.09"/>
+        <PET time="310.65" position="1.75,-2.65" type="17" value="1.31" speed="13.07"/>
+    </conflict>
+    <conflict begin="296.00" end="318.50" ego="bg_r_W_in_E_out.8" foe="bg_r_S_in_W_out.8">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="297.10" position="-3.60,-1.75" type="11" value="3.08" speed="11.82"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="299.40" end="317.30" ego="bg_r_W_in_E_out.8" foe="av102">
+        <minTTC time="306.10" position="5.25,-2.65" type="10" value="10.12" speed="2.02"/>
+        <maxDRAC time="304.60" position="5.25,-2.65" type="10" value="0.09" speed="0.31"/>
+        <PET time="310.50" position="5.25,-2.65" type="17" value="0.76" speed="12.42"/>
+    </conflict>
+    <conflict begin="294.60" end="314.80" ego="bg_r_S_in_N_out.8" foe="bg_r_W_in_E_out.8">
+        <minTTC time="296.80" position="0.85,-1.75" type="10" value="2.35" speed="12.88"/>
+        <maxDRAC time="296.80" position="0.85,-1.75" type="10" value="1.82" speed="12.88"/>
+        <PET time="310.65" position="1.75,-2.65" type="17" value="1.31" speed="7.52"/>
+    </conflict>
+    <conflict begin="300.60" end="327.10" ego="bg_r_S_in_W_out.8" foe="av104">
+        <minTTC time="317.40" position="-4.82,-0.73" type="10" value="3.53" speed="3.40"/>
+        <maxDRAC time="317.20" position="-4.82,-0.73" type="10" value="0.41" speed="2.91"/>
+        <PET time="320.26" position="-4.82,-0.73" type="17" value="0.35" speed="11.18"/>
+    </conflict>
+    <conflict begin="300.60" end="317.30" ego="av102" foe="av103">
+        <minTTC time="302.30" position="5.25,-0.21" type="11" value="4.47" speed="8.17"/>
+        <maxDRAC time="308.60" position="5.25,-0.21" type="11" value="1.54" speed="6.17"/>
+        <PET time="312.60" position="6.27,1.12" type="17" value="1.00" speed="8.30"/>
+    </conflict>
+    <conflict begin="296.00" end="308.90" ego="bg_r_W_in_N_out.8" foe="bg_r_N_in_E_out.8">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="296.40" position="-0.73,4.82" type="10" value="3.18" speed="11.95"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="300.60" end="325.20" ego="av104" foe="bg_r_S_in_W_out.8">
+        <minTTC time="317.40" position="-4.82,-0.73" type="11" value="3.53" speed="3.33"/>
+        <maxDRAC time="317.20" position="-4.82,-0.73" type="11" value="0.41" speed="3.40"/>
+        <PET time="320.26" position="-4.82,-0.73" type="17" value="0.35" speed="8.30"/>
+    </conflict>
+    <conflict begin="330.80" end="340.70" ego="bg_r_E_in_S_out.9" foe="bg_r_S_in_N_out.9">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="331.80" position="1.75,-3.60" type="10" value="3.40" speed="12.57"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="332.30" end="340.70" ego="bg_r_E_in_W_out.9" foe="bg_r_N_in_E_out.9">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="332.30" position="-0.10,3.65" type="10" value="3.03" speed="12.10"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="332.30" end="340.70" ego="bg_r_N_in_E_out.9" foe="bg_r_E_in_W_out.9">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="332.30" position="-0.10,3.65" type="11" value="3.03" speed="12.80"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="329.70" end="340.70" ego="bg_r_N_in_S_out.9" foe="bg_r_W_in_N_out.9">
+        <minTTC time="330.70" position="-5.25,0.18" type="11" value="3.04" speed="14.89"/>
+        <maxDRAC time="330.80" position="-6.24,-1.11" type="10" value="3.76" speed="14.90"/>
+        <PET time="339.16" position="-5.25,0.18" type="17" value="1.63" speed="8.15"/>
+    </conflict>
+    <conflict begin="331.30" end="340.70" ego="bg_r_N_in_S_out.9" foe="bg_r_S_in_W_out.9">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="331.50" position="-5.25,1.87" type="11" value="3.20" speed="14.40"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="330.70" end="340.70" ego="bg_r_S_in_N_out.9" foe="bg_r_W_in_E_out.9">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="331.80" position="1.75,-6.15" type="11" value="3.66" speed="14.02"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="330.80" end="340.70" ego="bg_r_S_in_N_out.9" foe="bg_r_E_in_S_out.9">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="331.80" position="1.75,-3.60" type="11" value="3.40" speed="14.02"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="331.30" end="340.70" ego="bg_r_S_in_W_out.9" foe="bg_r_N_in_S_out.9">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="331.50" position="-5.25,1.87" type="10" value="3.20" speed="13.09"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="331.30" end="340.70" ego="bg_r_S_in_W_out.9" foe="bg_r_W_in_N_out.9">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="331.30" position="-4.82,-0.73" type="10" value="3.21" speed="13.06"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="330.70" end="340.70" ego="bg_r_W_in_E_out.9" foe="bg_r_S_in_N_out.9">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="331.80" position="1.75,-6.15" type="10" value="3.66" speed="12.54"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="329.70" end="340.70" ego="bg_r_W_in_N_out.9" foe="bg_r_N_in_S_out.9">
+        <minTTC time="330.70" position="-5.25,0.18" type="10" value="3.04" speed="15.77"/>
+        <maxDRAC time="330.80" position="-6.24,-1.11" type="11" value="3.76" speed="15.37"/>
+        <PET time="339.16" position="-5.25,0.18" type="17" value="1.63" speed="11.87"/>
+    </conflict>
+    <conflict begin="331.30" end="340.70" ego="bg_r_W_in_N_out.9" foe="bg_r_S_in_W_out.9">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="331.30" position="-4.82,-0.73" type="11" value="3.21" speed="13.14"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
 </SSMLog>

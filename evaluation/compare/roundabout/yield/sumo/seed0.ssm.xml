@@ -1,18 +1,18 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-17T09:43:28.781750+00:00 by Eclipse SUMO libsumo 1.28.0
+<!-- generated on 2026-12-20T01:04:45.461576+00:00 by Eclipse SUMO libsumo 1.28.0
 <libsumoConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/libsumoConfiguration.xsd">
 
     <input>
-        <net-file value="/tmp/wtcmp/networks/roundabout.net.xml"/>
-        <route-files value="/tmp/wtcmp/routes/roundabout.rou.xml,/tmp/mach3-sumo-145wdibl/roundabout.background.rou.xml"/>
+        <net-file value="/work/main/networks/roundabout.net.xml"/>
+        <route-files value="/work/main/routes/roundabout.rou.xml,/tmp/mach3-sumo-1_1xdyg_/roundabout.background.rou.xml"/>
     </input>
 
     <output>
-        <queue-output value="/tmp/wtcmp/evaluation/compare/roundabout/yield/sumo/seed0.queue.xml"/>
+        <queue-output value="/work/main/evaluation/compare/roundabout/yield/sumo/seed0.queue.xml"/>
         <queue-output.aggregation value="60"/>
         <queue-output.percentile value="95"/>
-        <tripinfo-output value="/tmp/wtcmp/evaluation/compare/roundabout/yield/sumo/seed0.tripinfo.xml"/>
+        <tripinfo-output value="/work/main/evaluation/compare/roundabout/yield/sumo/seed0.tripinfo.xml"/>
         <tripinfo-output.write-unfinished value="true"/>
     </output>
 
@@ -37,7 +37,7 @@
         <device.ssm.probability value="1"/>
         <device.ssm.measures value="TTC DRAC PET"/>
         <device.ssm.thresholds value="1.5 3.0 1.5"/>
-        <device.ssm.file value="/tmp/wtcmp/evaluation/compare/roundabout/yield/sumo/seed0.ssm.xml"/>
+        <device.ssm.file value="/work/main/evaluation/compare/roundabout/yield/sumo/seed0.ssm.xml"/>
     </ssm_device>
 
     <random_number>
@@ -48,144 +48,174 @@
 -->
 
 <SSMLog>
-    <conflict begin="33.90" end="63.90" ego="av13" foe="av11">
-        <minTTC time="40.60" position="-38.81,-10.66" type="6" value="1.13" speed="7.50"/>
-        <maxDRAC time="40.40" position="-38.81,-10.66" type="7" value="3.34" speed="7.29"/>
+    <conflict begin="58.80" end="82.90" ego="bg_r_E_in_W_out.1" foe="av14">
+        <minTTC time="64.20" position="-37.13,15.44" type="3" value="0.76" speed="0.96"/>
+        <maxDRAC time="64.10" position="-37.09,15.54" type="3" value="4.39" speed="0.73"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="33.90" end="63.90" ego="av11" foe="av13">
-        <minTTC time="40.60" position="-38.81,-10.66" type="7" value="1.13" speed="8.14"/>
-        <maxDRAC time="40.40" position="-38.81,-10.66" type="6" value="3.34" speed="8.30"/>
+    <conflict begin="58.80" end="82.90" ego="av14" foe="bg_r_E_in_W_out.1">
+        <minTTC time="64.20" position="-37.13,15.44" type="2" value="0.76" speed="7.47"/>
+        <maxDRAC time="64.10" position="-37.09,15.54" type="2" value="4.39" speed="7.75"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="59.80" end="93.20" ego="av22" foe="av17">
-        <minTTC time="65.10" position="68.13,5.25" type="2" value="1.34" speed="7.68"/>
-        <maxDRAC time="65.00" position="68.13,5.25" type="2" value="2.97" speed="8.10"/>
+    <conflict begin="80.40" end="95.20" ego="av21" foe="bg_r_W_in_S_out.2">
+        <minTTC time="82.90" position="-38.81,-10.66" type="6" value="2.01" speed="5.78"/>
+        <maxDRAC time="81.90" position="-38.81,-10.66" type="7" value="3.41" speed="6.29"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="59.80" end="97.80" ego="av17" foe="av22">
-        <minTTC time="65.10" position="68.13,5.25" type="3" value="1.34" speed="0.00"/>
-        <maxDRAC time="65.00" position="68.13,5.25" type="3" value="2.97" speed="0.00"/>
+    <conflict begin="88.50" end="107.60" ego="bg_r_N_in_E_out.1" foe="bg_r_S_in_E_out.2">
+        <minTTC time="93.90" position="37.03,-15.68" type="3" value="1.28" speed="0.00"/>
+        <maxDRAC time="93.90" position="37.03,-15.68" type="3" value="2.17" speed="0.00"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="113.90" end="141.30" ego="av29" foe="bg_r_E_in_N_out.3">
-        <minTTC time="116.40" position="38.81,10.66" type="6" value="2.02" speed="8.25"/>
-        <maxDRAC time="115.80" position="38.81,10.66" type="6" value="3.22" speed="8.22"/>
+    <conflict begin="88.50" end="107.60" ego="bg_r_S_in_E_out.2" foe="bg_r_N_in_E_out.1">
+        <minTTC time="93.90" position="37.03,-15.68" type="2" value="1.28" speed="5.56"/>
+        <maxDRAC time="93.90" position="37.03,-15.68" type="2" value="2.17" speed="5.56"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="113.90" end="141.30" ego="bg_r_E_in_N_out.3" foe="av29">
-        <minTTC time="116.40" position="38.81,10.66" type="7" value="2.02" speed="11.39"/>
-        <maxDRAC time="115.80" position="38.81,10.66" type="7" value="3.22" speed="14.02"/>
+    <conflict begin="80.40" end="95.20" ego="bg_r_W_in_S_out.2" foe="av21">
+        <minTTC time="82.90" position="-38.81,-10.66" type="7" value="2.01" speed="11.06"/>
+        <maxDRAC time="81.90" position="-38.81,-10.66" type="6" value="3.41" speed="15.50"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="68.40" end="153.00" ego="av24" foe="av25">
-        <minTTC time="75.40" position="-5.25,110.54" type="3" value="1.47" speed="0.08"/>
-        <maxDRAC time="75.40" position="-5.25,110.54" type="3" value="2.73" speed="0.08"/>
+    <conflict begin="102.20" end="126.00" ego="bg_r_N_in_S_out.2" foe="bg_r_W_in_S_out.2">
+        <minTTC time="107.30" position="-15.68,-37.03" type="3" value="1.39" speed="0.00"/>
+        <maxDRAC time="107.30" position="-15.68,-37.03" type="3" value="2.07" speed="0.00"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="68.40" end="153.00" ego="av25" foe="av24">
-        <minTTC time="75.40" position="-5.25,110.54" type="2" value="1.47" speed="8.10"/>
-        <maxDRAC time="75.40" position="-5.25,110.54" type="2" value="2.73" speed="8.10"/>
+    <conflict begin="102.20" end="126.00" ego="bg_r_W_in_S_out.2" foe="bg_r_N_in_S_out.2">
+        <minTTC time="107.30" position="-15.68,-37.03" type="2" value="1.39" speed="5.76"/>
+        <maxDRAC time="107.30" position="-15.68,-37.03" type="2" value="2.07" speed="5.76"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="143.30" end="162.30" ego="av41" foe="av26">
-        <minTTC time="151.40" position="-10.41,38.90" type="2" value="0.95" speed="8.18"/>
-        <maxDRAC time="151.40" position="-10.41,38.90" type="2" value="3.86" speed="8.18"/>
+    <conflict begin="147.30" end="177.10" ego="bg_r_E_in_S_out.3" foe="av36">
+        <minTTC time="159.30" position="-14.39,-37.57" type="3" value="1.19" speed="2.34"/>
+        <maxDRAC time="158.70" position="-15.44,-37.13" type="3" value="1.77" speed="0.97"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="70.40" end="168.40" ego="av25" foe="av26">
-        <minTTC time="77.00" position="-5.25,121.77" type="3" value="1.48" speed="0.10"/>
-        <maxDRAC time="77.00" position="-5.25,121.77" type="3" value="2.70" speed="0.10"/>
+    <conflict begin="147.30" end="177.10" ego="av36" foe="bg_r_E_in_S_out.3">
+        <minTTC time="159.30" position="-14.39,-37.57" type="2" value="1.19" speed="5.73"/>
+        <maxDRAC time="158.70" position="-15.44,-37.13" type="2" value="1.77" speed="5.75"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="70.40" end="168.40" ego="av26" foe="av25">
-        <minTTC time="77.00" position="-5.25,121.77" type="2" value="1.48" speed="8.10"/>
-        <maxDRAC time="77.00" position="-5.25,121.77" type="2" value="2.70" speed="8.10"/>
+    <conflict begin="152.80" end="182.70" ego="bg_r_W_in_E_out.4" foe="bg_r_N_in_E_out.4">
+        <minTTC time="168.40" position="37.03,-15.68" type="3" value="1.16" speed="0.00"/>
+        <maxDRAC time="168.40" position="37.03,-15.68" type="3" value="1.92" speed="0.00"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="143.30" end="165.20" ego="av26" foe="av41">
-        <minTTC time="151.40" position="-10.41,38.90" type="3" value="0.95" speed="0.86"/>
-        <maxDRAC time="151.40" position="-10.41,38.90" type="3" value="3.86" speed="0.86"/>
+    <conflict begin="153.40" end="182.70" ego="bg_r_N_in_E_out.4" foe="bg_r_W_in_E_out.4">
+        <minTTC time="168.40" position="37.03,-15.68" type="2" value="1.16" speed="4.46"/>
+        <maxDRAC time="168.40" position="37.03,-15.68" type="2" value="1.92" speed="4.46"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="128.80" end="187.10" ego="av38" foe="av35">
-        <minTTC time="133.90" position="-70.94,-5.25" type="2" value="1.40" speed="7.68"/>
-        <maxDRAC time="133.80" position="-70.94,-5.25" type="2" value="2.84" speed="8.10"/>
+    <conflict begin="198.10" end="215.90" ego="bg_r_S_in_N_out.5" foe="av51">
+        <minTTC time="201.40" position="24.71,31.73" type="3" value="0.95" speed="2.57"/>
+        <maxDRAC time="201.30" position="24.93,31.56" type="3" value="2.72" speed="2.38"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="135.20" end="208.00" ego="av37" foe="av43">
-        <minTTC time="168.60" position="-5.25,68.04" type="3" value="1.41" speed="0.16"/>
-        <maxDRAC time="168.60" position="-5.25,68.04" type="3" value="2.83" speed="0.16"/>
+    <conflict begin="198.10" end="215.90" ego="av51" foe="bg_r_S_in_N_out.5">
+        <minTTC time="201.40" position="24.71,31.73" type="2" value="0.95" speed="7.63"/>
+        <maxDRAC time="201.30" position="24.93,31.56" type="2" value="2.72" speed="7.76"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="135.20" end="208.00" ego="av43" foe="av37">
-        <minTTC time="168.60" position="-5.25,68.04" type="2" value="1.41" speed="8.13"/>
-        <maxDRAC time="168.60" position="-5.25,68.04" type="2" value="2.83" speed="8.13"/>
+    <conflict begin="190.80" end="226.20" ego="bg_r_E_in_W_out.4" foe="av49">
+        <minTTC time="207.00" position="-37.06,15.61" type="3" value="1.21" speed="0.49"/>
+        <maxDRAC time="206.80" position="-37.03,15.68" type="3" value="2.09" speed="0.00"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="128.80" end="189.80" ego="av35" foe="av38">
-        <minTTC time="133.90" position="-70.94,-5.25" type="3" value="1.40" speed="0.00"/>
-        <maxDRAC time="133.80" position="-70.94,-5.25" type="3" value="2.84" speed="0.00"/>
+    <conflict begin="198.30" end="226.20" ego="av49" foe="bg_r_E_in_W_out.4">
+        <minTTC time="207.00" position="-37.06,15.61" type="2" value="1.21" speed="5.12"/>
+        <maxDRAC time="206.80" position="-37.03,15.68" type="2" value="2.09" speed="5.23"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="215.20" end="240.90" ego="av62" foe="av48">
-        <minTTC time="231.40" position="-21.56,33.95" type="2" value="1.26" speed="8.17"/>
-        <maxDRAC time="231.40" position="-21.56,33.95" type="2" value="3.21" speed="8.17"/>
+    <conflict begin="217.60" end="232.70" ego="bg_r_S_in_W_out.5" foe="av62">
+        <minTTC time="223.40" position="-37.03,15.68" type="3" value="0.95" speed="0.00"/>
+        <maxDRAC time="223.40" position="-37.03,15.68" type="3" value="4.05" speed="0.00"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="215.20" end="244.10" ego="av48" foe="av62">
-        <minTTC time="231.40" position="-21.56,33.95" type="3" value="1.26" speed="0.07"/>
-        <maxDRAC time="231.40" position="-21.56,33.95" type="3" value="3.21" speed="0.07"/>
+    <conflict begin="192.30" end="238.30" ego="bg_r_N_in_S_out.5" foe="av50">
+        <minTTC time="221.20" position="-11.71,-38.48" type="3" value="1.42" speed="4.03"/>
+        <maxDRAC time="219.40" position="-15.68,-37.03" type="3" value="1.98" speed="0.00"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="206.00" end="292.40" ego="av63" foe="av61">
-        <minTTC time="212.20" position="117.25,5.25" type="2" value="1.46" speed="8.10"/>
-        <maxDRAC time="212.20" position="117.25,5.25" type="2" value="2.75" speed="8.10"/>
+    <conflict begin="214.20" end="238.30" ego="av50" foe="bg_r_N_in_S_out.5">
+        <minTTC time="221.20" position="-11.71,-38.48" type="2" value="1.42" speed="7.81"/>
+        <maxDRAC time="219.40" position="-15.68,-37.03" type="2" value="1.98" speed="7.81"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="206.00" end="300.00" ego="av61" foe="av63">
-        <minTTC time="212.20" position="117.25,5.25" type="3" value="1.46" speed="0.08"/>
-        <maxDRAC time="212.20" position="117.25,5.25" type="3" value="2.75" speed="0.08"/>
+    <conflict begin="218.00" end="241.50" ego="bg_r_E_in_W_out.5" foe="av61">
+        <minTTC time="232.00" position="-37.03,15.68" type="3" value="1.38" speed="0.00"/>
+        <maxDRAC time="232.00" position="-37.03,15.68" type="3" value="1.82" speed="0.00"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="240.40" end="300.50" ego="av74" foe="av73">
-        <minTTC time="255.10" position="5.25,-110.32" type="2" value="1.50" speed="7.53"/>
-        <maxDRAC time="255.00" position="5.25,-110.34" type="2" value="2.58" speed="7.84"/>
+    <conflict begin="217.60" end="228.50" ego="av62" foe="bg_r_S_in_W_out.5">
+        <minTTC time="223.40" position="-37.03,15.68" type="2" value="0.95" speed="7.71"/>
+        <maxDRAC time="223.40" position="-37.03,15.68" type="2" value="4.05" speed="7.71"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="240.40" end="303.10" ego="av73" foe="av74">
-        <minTTC time="255.10" position="5.25,-110.32" type="3" value="1.50" speed="0.25"/>
-        <maxDRAC time="255.00" position="5.25,-110.34" type="3" value="2.58" speed="0.10"/>
+    <conflict begin="223.40" end="237.10" ego="av61" foe="bg_r_E_in_W_out.5">
+        <minTTC time="232.00" position="-37.03,15.68" type="2" value="1.38" speed="5.05"/>
+        <maxDRAC time="232.00" position="-37.03,15.68" type="2" value="1.82" speed="5.05"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="259.20" end="341.60" ego="bg_r_S_in_E_out.7" foe="av88">
-        <minTTC time="306.80" position="5.25,-65.63" type="3" value="1.23" speed="0.06"/>
-        <maxDRAC time="306.60" position="5.25,-65.64" type="3" value="3.08" speed="0.08"/>
+    <conflict begin="250.80" end="277.90" ego="bg_r_N_in_E_out.6" foe="av71">
+        <minTTC time="259.40" position="37.09,-15.54" type="3" value="0.77" speed="0.74"/>
+        <maxDRAC time="259.30" position="37.06,-15.61" type="3" value="4.49" speed="0.50"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="259.20" end="341.60" ego="av88" foe="bg_r_S_in_E_out.7">
-        <minTTC time="306.80" position="5.25,-65.63" type="2" value="1.23" speed="7.00"/>
-        <maxDRAC time="306.60" position="5.25,-65.64" type="2" value="3.08" speed="7.91"/>
+    <conflict begin="250.80" end="277.90" ego="av71" foe="bg_r_N_in_E_out.6">
+        <minTTC time="259.40" position="37.09,-15.54" type="2" value="0.77" speed="7.50"/>
+        <maxDRAC time="259.30" position="37.06,-15.61" type="2" value="4.49" speed="7.77"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="279.40" end="356.00" ego="av85" foe="av92">
-        <minTTC time="284.30" position="-77.77,-5.25" type="3" value="1.38" speed="0.00"/>
-        <maxDRAC time="284.20" position="-77.77,-5.25" type="3" value="2.89" speed="0.00"/>
+    <conflict begin="273.90" end="285.30" ego="bg_r_E_in_S_out.7" foe="av82">
+        <minTTC time="279.10" position="-17.69,-36.13" type="2" value="1.39" speed="9.86"/>
+        <maxDRAC time="279.10" position="-17.69,-36.13" type="2" value="3.31" speed="9.86"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="279.40" end="356.00" ego="av92" foe="av85">
-        <minTTC time="284.30" position="-77.77,-5.25" type="2" value="1.38" speed="7.68"/>
-        <maxDRAC time="284.20" position="-77.77,-5.25" type="2" value="2.89" speed="8.10"/>
+    <conflict begin="289.00" end="302.20" ego="bg_r_N_in_S_out.7" foe="av85">
+        <minTTC time="293.30" position="-15.79,-36.99" type="3" value="1.32" speed="1.23"/>
+        <maxDRAC time="293.30" position="-15.79,-36.99" type="3" value="2.50" speed="1.23"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="295.20" end="395.20" ego="av98" foe="bg_r_E_in_N_out.8">
-        <minTTC time="391.80" position="50.34,5.25" type="2" value="1.44" speed="6.22"/>
-        <maxDRAC time="391.80" position="50.34,5.25" type="2" value="2.16" speed="6.22"/>
+    <conflict begin="273.90" end="288.10" ego="av82" foe="bg_r_E_in_S_out.7">
+        <minTTC time="279.10" position="-17.69,-36.13" type="3" value="1.39" speed="0.63"/>
+        <maxDRAC time="279.10" position="-17.69,-36.13" type="3" value="3.31" speed="0.63"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
-    <conflict begin="295.20" end="395.20" ego="bg_r_E_in_N_out.8" foe="av98">
-        <minTTC time="391.80" position="50.34,5.25" type="3" value="1.44" speed="0.00"/>
-        <maxDRAC time="391.80" position="50.34,5.25" type="3" value="2.16" speed="0.00"/>
+    <conflict begin="305.10" end="319.50" ego="bg_r_W_in_E_out.7" foe="av95">
+        <minTTC time="310.80" position="34.97,-19.91" type="3" value="1.32" speed="4.55"/>
+        <maxDRAC time="309.40" position="32.33,-23.93" type="3" value="1.81" speed="1.59"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="289.00" end="298.40" ego="av85" foe="bg_r_N_in_S_out.7">
+        <minTTC time="293.30" position="-15.79,-36.99" type="2" value="1.32" speed="7.80"/>
+        <maxDRAC time="293.30" position="-15.79,-36.99" type="2" value="2.50" speed="7.80"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="305.10" end="316.70" ego="av95" foe="bg_r_W_in_E_out.7">
+        <minTTC time="310.80" position="34.97,-19.91" type="2" value="1.32" speed="7.79"/>
+        <maxDRAC time="309.40" position="32.33,-23.93" type="2" value="1.81" speed="7.77"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="316.80" end="346.50" ego="bg_r_S_in_N_out.8" foe="av96">
+        <minTTC time="329.30" position="12.68,38.17" type="3" value="1.21" speed="3.35"/>
+        <maxDRAC time="327.70" position="15.68,37.03" type="3" value="2.06" speed="0.00"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="322.30" end="346.50" ego="av96" foe="bg_r_S_in_N_out.8">
+        <minTTC time="329.30" position="12.68,38.17" type="2" value="1.21" speed="7.78"/>
+        <maxDRAC time="327.70" position="15.68,37.03" type="2" value="2.06" speed="7.81"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="338.50" end="363.10" ego="bg_r_W_in_E_out.9" foe="bg_r_S_in_E_out.9">
+        <minTTC time="344.30" position="37.03,-15.68" type="3" value="1.21" speed="0.00"/>
+        <maxDRAC time="344.30" position="37.03,-15.68" type="3" value="2.17" speed="0.00"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="338.50" end="363.10" ego="bg_r_S_in_E_out.9" foe="bg_r_W_in_E_out.9">
+        <minTTC time="344.30" position="37.03,-15.68" type="2" value="1.21" speed="5.26"/>
+        <maxDRAC time="344.30" position="37.03,-15.68" type="2" value="2.17" speed="5.26"/>
         <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
     </conflict>
 </SSMLog>
