@@ -345,10 +345,11 @@ class CoSimulation(SlotTable):
             self.signals.read(active, ids, speed, s, self.sumo_step_length, self.stop_line)
         else:
             self.stop_line[:] = np.inf  # no light wrote this step's
+        junction = self.network.next_junction(route, s + self.vehicle.rear_to_front)
         if self.keep_priority:
             pose, green = self.background_pose, (self.signals.minor_green[active], self.signals.ahead[active])
-            self.priority.read(active, route, s, speed, self.background, pose, self.stop_line, green)
-        self.keep_clear.read(active, route, s, speed, self.stop_line)
+            self.priority.read(active, route, s, speed, self.background, pose, self.stop_line, junction, green)
+        self.keep_clear.read(active, route, s, speed, self.stop_line, junction[0])
 
     def _enter(self, k: int) -> None:
         """SUMO inserted the AV of slot k: start tracking it from SUMO's pose."""

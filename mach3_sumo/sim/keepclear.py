@@ -65,8 +65,9 @@ class KeepClear:
         """A new AV in slot k: no reading yet."""
         self._must_wait[k] = self._waiting[k] = False
 
-    def read(self, slots: np.ndarray, route: np.ndarray, s: np.ndarray, speed: np.ndarray, stop_line) -> None:
-        """Each active AV (`slots`, with their routes, rear-axle arc lengths [m] and speeds [m/s]) that
+    def read(self, slots, route, s, speed, stop_line, distance: np.ndarray) -> None:
+        """Each active AV (`slots`, with their routes, rear-axle arc lengths [m], speeds [m/s] and the
+        distances from their front bumpers to their next junction [m], `Network.next_junction`) that
         approaches a junction (its front within its comfortable stopping distance + KEEP_CLEAR_LOOKAHEAD)
         whose lane beyond has less room than its length + KEEP_CLEAR_GAP stops at the junction's entry (the
         nearer of it and the line already in `stop_line`). Room: from the lane's start to the rear of its
@@ -76,20 +77,19 @@ class KeepClear:
         its braking distance plus a car's length, goes on (it is already committed)."""
         if not len(slots):
             return
-        network, length = self.network, self.vehicle.length
-        s_front = s + self.vehicle.rear_to_front
-        distance, _ = network.next_junction(route, s_front)
+        length = self.vehicle.length
         braking = speed**2 / (2.0 * COMFORT_DECEL)
         watch = (distance > 0.0) & (distance < braking + KEEP_CLEAR_LOOKAHEAD)
-        exits = self.exit_lane[route, network.lane_on_path(route, s_front)]
-        watch &= exits != ""
         room = np.full(len(slots), np.inf)
-        if watch.any():
-            lanes = set(exits[watch].tolist())
+        rows = np.flatnonzero(watch)
+        if len(rows):
+            on = self.network.lane_on_path(route[rows], s[rows] + self.vehicle.rear_to_front)
+            exits = self.exit_lane[route[rows], on].tolist()
+            lanes = set(exits) - {""}
             asked = lanes | {feeder for lane in lanes for feeder in self.feeders.get(lane, ())}
-            vehicles = self.bridge.lane_vehicles(sorted(asked))
+            vehicles = self.bridge.lane_vehicles(sorted(asked)) if lanes else {}
             free = {lane: self._room(lane, vehicles) for lane in lanes}
-            room[watch] = [free[lane] for lane in exits[watch]]
+            room[rows] = [free.get(lane, np.inf) for lane in exits]
         must = watch & (room < length + KEEP_CLEAR_GAP)
         must &= ~(~self._must_wait[slots] & (distance < braking + length))
         obey = must & ((distance >= braking) | self._waiting[slots])

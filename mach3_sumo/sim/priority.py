@@ -61,6 +61,7 @@ class Priority:
         background: dict[str, tuple[float, float]],
         background_pose: np.ndarray,
         stop_line: np.ndarray,
+        junction: tuple[np.ndarray, np.ndarray],
         minor_green: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> None:
         """Each active AV (`slots`, with their routes, rear-axle arc lengths [m] and speeds [m/s])
@@ -71,9 +72,11 @@ class Priority:
         stop line (the nearer of it and the one already in `stop_line`). An AV that meets the obligation
         too close to stop comfortably, or that has taken a gap and is moving into the junction, goes on. An
         AV that enters while such a vehicle is less than PRIORITY_CONFLICT from the junction counts a
-        priority violation. `minor_green`: per slot of `slots`, whether its next light shows a minor green
-        (SUMO's g) and the distance from its front bumper to that light's line [m]: a link entered on a
-        minor green is a minor link, as at a junction without lights."""
+        priority violation. `junction`: per slot of `slots`, the distance from its front bumper to its next
+        junction [m] and whether it enters it on a minor link (`Network.next_junction`). `minor_green`: per
+        slot of `slots`, whether its next light shows a minor green (SUMO's g) and the distance from its
+        front bumper to that light's line [m]: a link entered on a minor green is a minor link, as at a
+        junction without lights."""
         if not background:  # nobody to give way to (our own protocol without SUMO's drivers): no cost
             self._must_yield[:] = self._yielding[:] = False
             self._junction_distance[:] = 0.0  # no entry counts until a reading with SUMO's drivers
@@ -81,7 +84,7 @@ class Priority:
         if not len(slots):
             return
         s_front = s + self.vehicle.rear_to_front
-        distance, minor = self.network.next_junction(route, s_front)
+        distance, minor = junction
         if minor_green is not None:
             green, light = minor_green
             both = np.isfinite(light) & np.isfinite(distance)  # (no light or no junction ahead: inf)
