@@ -237,3 +237,17 @@ ORPHAN_LIFETIME = 2.0
 """Seconds a worker process may outlive a parent killed outright (SIGKILL): the README's promise is within
 a second (it looks every PARENT_POLL), this allows one more for a loaded machine. A worker that imported
 torch or numba before it looked lived 3-9 s."""
+
+
+def lone_av_up_its_approach(beyond: float = 60.0):
+    """A `Mach3ArrayEnv` with one AV on the intersection (horizon 400), reset with the first seed whose AV
+    starts more than `beyond` m up its path, and its first decision; the caller closes it."""
+    from mach3_sumo.config import Config, SimConfig
+    from mach3_sumo.env.arrays import Mach3ArrayEnv
+
+    env = Mach3ArrayEnv(Config(sim=SimConfig(net="intersection", agents=1, horizon=400)))
+    for seed in range(40):
+        decision = env.reset(seed)
+        if env.sim.s[0] > beyond:
+            break
+    return env, decision

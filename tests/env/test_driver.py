@@ -6,6 +6,7 @@ import collections
 
 import numpy as np
 import pytest
+from conftest import lone_av_up_its_approach
 
 from mach3_sumo.config import Config, PlannerConfig, SimConfig
 from mach3_sumo.env.arrays import Mach3ArrayEnv
@@ -150,13 +151,9 @@ def test_an_av_behind_a_braking_sumo_car_stops_behind_it():
     """A SUMO car 20 m ahead in the AV's lane at 8 m/s brakes to a stop and stays (setSpeed 0: at SUMO's
     own 4.5 m/s^2); the AV (`cruise`: up to v_max, giving way to nobody) keeps a gap it can stop in and
     stops behind it."""
-    env = Mach3ArrayEnv(Config(sim=SimConfig(net="intersection", agents=1, horizon=400)))
+    env, decision = lone_av_up_its_approach()
     sim = env.sim
     try:
-        for seed in range(40):  # an AV far enough up its approach
-            decision = env.reset(seed)
-            if sim.s[0] > 60:
-                break
         api, av = sim.bridge.api, str(sim.vehicle_id[0])
         route = sim.network.routes[sim.route[0]]
         position, lane = api.vehicle.getLanePosition(av), api.vehicle.getLaneIndex(av)

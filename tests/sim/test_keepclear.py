@@ -3,8 +3,8 @@ holds before a junction whose exit lane is full, with real SUMO."""
 
 from __future__ import annotations
 
-from mach3_sumo.config import Config, SimConfig
-from mach3_sumo.env.arrays import Mach3ArrayEnv
+from conftest import lone_av_up_its_approach
+
 from mach3_sumo.episodes import hll_step
 from mach3_sumo.policy.registry import make_policy
 from mach3_sumo.sim.keepclear import exit_lanes, feeder_lanes
@@ -32,13 +32,9 @@ def test_an_av_holds_before_a_junction_whose_exit_lane_is_full_and_goes_once_it_
     """On the intersection, a SUMO car stands 0.5 m into the lane past the junction on the AV's route (no
     room for the AV there); `cruise` (v_max, blind to other rules) stops before the junction's entry, not
     inside it; once the car drives off, the AV enters."""
-    env = Mach3ArrayEnv(Config(sim=SimConfig(net="intersection", agents=1, horizon=400)))
+    env, decision = lone_av_up_its_approach()
     sim = env.sim
     try:
-        for seed in range(40):  # an AV far enough up its approach
-            decision = env.reset(seed)
-            if sim.s[0] > 60:
-                break
         api, network = sim.bridge.api, sim.network
         exit_lane = sim.keep_clear.exit_lane[sim.route[0], 0]
         edge, index = exit_lane.rsplit("_", 1)
