@@ -174,20 +174,20 @@ class YieldHLL:
         return (gap > 0) & (gap < limit[:, None]) & ~np.eye(len(active), dtype=bool)
 
     @staticmethod
-    def _in_the_way(sim: WorldView, active: np.ndarray, inside: np.ndarray) -> np.ndarray:
+    def _in_the_way(sim: WorldView, active: np.ndarray, centre, heading, inside: np.ndarray) -> np.ndarray:
         """(n, n) AV b's way is blocked by AV a (inside a junction, `inside`) at [b, a], as `leads` has its
-        leaders: a's body overlaps b's body moved along b's reference path (keeping its offset) up to
-        IN_THE_WAY_REACH m ahead. Pairs each in the other's way are left out: neither can go first."""
+        leaders: a's body (box `centre` (n, 2) [m], `heading` (n,) [rad]) overlaps b's body moved along b's
+        reference path (keeping its offset) up to IN_THE_WAY_REACH m ahead. Pairs each in the other's way
+        are left out: neither can go first."""
         n, paths, vehicle = len(active), sim.network.paths, sim.vehicle
         ahead = vehicle.rear_to_centre + np.arange(0.0, IN_THE_WAY_REACH + 0.5, 1.0)
         route, s, d = sim.route[active], sim.s[active], sim.d[active]
         arc = np.minimum(s[:, None] + ahead[None], paths.length[route][:, None])
         xy, path_heading = paths.to_cartesian(np.repeat(route, len(ahead)), arc.ravel(), np.repeat(d, len(ahead)))
         half_length, half_width = vehicle.length / 2.0, vehicle.width / 2.0
-        centre = sim.box_centres()[active]
         overlap = boxes_overlap(
             centre[:, None, None],
-            sim.heading[active][:, None, None],
+            heading[:, None, None],
             half_length,
             half_width,
             xy.reshape(1, n, len(ahead), 2),
@@ -266,7 +266,7 @@ class YieldHLL:
         base = key + 1e-6 * rank
         # ... and so does one standing in another's way inside a junction: a left turn that stopped with its
         # nose in the oncoming lane waited for the oncoming AV that waited in front of it (a gridlock)
-        passes = leads[:n, :n] | self._in_the_way(sim, active, key[:n] == 0)
+        passes = leads[:n, :n] | self._in_the_way(sim, active, centre[:n], heading[:n], key[:n] == 0)
         order = base.copy()
         for _ in range(n):
             ahead_of_followers = np.min(np.where(passes, order[:n, None], np.inf), axis=0) - 1e-9

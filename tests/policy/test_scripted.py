@@ -60,9 +60,9 @@ def test_yield_puts_an_av_standing_in_anothers_way_inside_a_junction_first(round
     heading = heading + np.array([0.0, 1.0, 1.0, 1.0, 0.0]) * np.pi / 2
     sim = SimpleNamespace(
         network=network, vehicle=vehicle, route=np.zeros(5, dtype=int), s=s, d=np.zeros(5), heading=heading,
-        box_centres=lambda: centre,
     )  # fmt: skip
-    blocked = YieldHLL._in_the_way(sim, np.arange(5), np.array([True, True, True, False, True]))
+    inside = np.array([True, True, True, False, True])
+    blocked = YieldHLL._in_the_way(sim, np.arange(5), centre, heading, inside)
     assert blocked[0, 1] and not blocked[0, 2] and not blocked[0, 3]
     assert not blocked[1, 0]  # AV 0 is behind AV 1
     assert not blocked[0, 4] and not blocked[4, 0]
