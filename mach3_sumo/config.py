@@ -142,9 +142,9 @@ class PlannerConfig:
     the paper); "off": the paper's MLL, which leaves the others to the HLL. A configuration saved without
     this key (an earlier version's) reads as "off"."""
     interaction_checks: int = 289
-    """Most candidates of one AV checked against the others per plan, cheapest first (289: all of the
-    default lattice); an AV none of whose checked candidates keeps clear brakes. Bounds the planner's work
-    (README, Speed)."""
+    """Most candidates of one AV considered per plan while others are near, cheapest first (289: all of
+    the default lattice); an AV none of whose considered candidates is feasible and keeps clear brakes.
+    Bounds the planner's work (README, Speed)."""
     interaction_margin: float = 0.3
     """[m] added to each half size of the others' predicted boxes."""
     clearance_distance: float = 1.0

@@ -68,11 +68,19 @@ class Road(NamedTuple):
 def feasible(cand, lattice, limits, path, corridor, road, floor, s_stop):
     """Is the candidate feasible? `floor` [m] is the least corner clearance allowed (`clearance_floor`); the
     rear axle may not pass arc length `s_stop` [m] (a stop line ahead; inf without one)."""
+    return within_limits(cand, lattice, limits, path, corridor, s_stop) and on_road(
+        cand, lattice, limits, path, road, floor
+    )
+
+
+@numba.njit(cache=True)
+def within_limits(cand, lattice, limits, path, corridor, s_stop):
+    """The Frenet part of `feasible`: speed, acceleration and curvature within `limits`, the rear axle
+    behind `s_stop` [m] and inside the corridor at every sample after the start (no Cartesian point
+    needed: the cheap refusals, checked before the others and the road edge)."""
     eps = 1e-6
-    end = path_end(path)
     for n in range(1, lattice.horizon + 1):  # the start sample is the AV's current state
-        t = n * lattice.step
-        s, sd, sdd, d, dd, ddd = sample(cand, t)
+        s, sd, sdd, d, dd, ddd = sample(cand, n * lattice.step)
         kappa_ref, _ = path_curvature(path, cand.s0 + s)
         scale = max(1.0 - kappa_ref * d, 0.1)
         speed = np.sqrt((sd * scale) ** 2 + dd * dd)  # Cartesian speed of the rear axle
@@ -89,13 +97,22 @@ def feasible(cand, lattice, limits, path, corridor, road, floor, s_stop):
             if abs(kappa) > limits.max_curvature:
                 return False
         # the rear axle stays on the lanes beside the path, so a lane that is not there cannot be a target and
-        # the car keeps to its side of the road ...
+        # the car keeps to its side of the road
         lo, hi = corridor_at(corridor, cand.s0 + s)
         if d < lo - eps or d > hi + eps:
             return False
-        # ... and the body's four corners, where they really are, on the drivable area (lanes and junctions),
-        # until the front bumper reaches the path's end (the exit lane ends there; the AV has arrived)
-        ahead = cand.s0 + s + limits.rear_to_centre + limits.half_length
+    return True
+
+
+@numba.njit(cache=True)
+def on_road(cand, lattice, limits, path, road, floor):
+    """The Cartesian part of `feasible`: the body's four corners, where they really are, at least `floor`
+    [m] inside the drivable area (lanes and junctions) at every sample after the start, until the front
+    bumper reaches the path's end (the exit lane ends there; the AV has arrived)."""
+    end = path_end(path)
+    for n in range(1, lattice.horizon + 1):
+        t = n * lattice.step
+        ahead = cand.s0 + sample(cand, t)[0] + limits.rear_to_centre + limits.half_length
         if ahead < end and clearance(cand, t, limits, path, road) < floor:
             return False
     return True

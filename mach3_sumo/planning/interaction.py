@@ -92,7 +92,7 @@ class Avoid(NamedTuple):
     reach: float
     """[m] farthest the AV's centre can move over the horizon (max speed x horizon)."""
     checks: int
-    """Most candidates of one AV checked against the others per plan (`[planner] interaction_checks`)."""
+    """Most candidates of one AV considered per plan while others are near (`[planner] interaction_checks`)."""
     alternatives: int
     """Clear candidates checked after the first one (the clearance term's search)."""
     order: np.ndarray
@@ -263,11 +263,11 @@ def within_reach(others, near, x, y, limits, avoid, step):
 
 
 @numba.njit(cache=True)
-def conflict(cand, lattice, limits, path, others, near, reach, avoid):
+def conflict(cand, lattice, limits, path, others, near, reach, avoid, memo):
     """(collides, clearance cost) of a candidate against rows `near` of `others` over the horizon's samples,
-    in `avoid.order`, where `within_reach` (`reach`) lets them meet."""
+    in `avoid.order`, where `within_reach` (`reach`) lets them meet. A collision's sample and index into
+    `near` go into `memo` (2,), for `meets_again`."""
     cost = 0.0
-    radius = np.hypot(limits.half_length, limits.half_width)
     for n in avoid.order:
         if not reach[n].any():
             continue
@@ -275,26 +275,46 @@ def conflict(cand, lattice, limits, path, others, near, reach, avoid):
         for j in range(len(near)):
             if not reach[n, j]:
                 continue
-            k = near[j]
-            far = radius + np.hypot(others.half_length[k], others.half_width[k]) + avoid.margin
-            if np.hypot(others.x[k, n] - x, others.y[k, n] - y) > far + avoid.clearance_distance:
-                continue
-            gap = separation(
-                x,
-                y,
-                cos_h,
-                sin_h,
-                limits.half_length,
-                limits.half_width,
-                others.x[k, n],
-                others.y[k, n],
-                others.cos[k, n],
-                others.sin[k, n],
-                others.half_length[k] + avoid.margin,
-                others.half_width[k] + avoid.margin,
-            )
+            gap = _gap(x, y, cos_h, sin_h, limits, others, near[j], n, avoid)
             if gap <= 0.0:
+                memo[0], memo[1] = n, j
                 return True, np.inf
             if gap < avoid.clearance_distance:
                 cost += avoid.clearance_weight * (avoid.clearance_distance - gap) ** 2
     return False, cost
+
+
+@numba.njit(cache=True)
+def meets_again(cand, lattice, limits, path, others, near, avoid, memo):
+    """Does the candidate collide where the last colliding one did (`memo`: sample, index into `near`; -1:
+    none yet)? Neighbouring candidates mostly meet the same vehicle at the same sample, so this one sample
+    refuses most of them before the whole horizon is checked; a collision here is one `conflict` finds."""
+    n, j = memo[0], memo[1]
+    if n < 0:
+        return False
+    x, y, cos_h, sin_h = body(cand, n * lattice.step, limits, path)
+    return _gap(x, y, cos_h, sin_h, limits, others, near[j], n, avoid) <= 0.0
+
+
+@numba.njit(cache=True)
+def _gap(x, y, cos_h, sin_h, limits, others, k, n, avoid):
+    """Separation [m] of the body at centre (x, y), heading (cos_h, sin_h), from row k's box at sample n
+    inflated by the margin (`separation`); inf where their circles are more than the clearance distance
+    apart (too far to collide or cost)."""
+    far = np.hypot(limits.half_length, limits.half_width) + np.hypot(others.half_length[k], others.half_width[k])
+    if np.hypot(others.x[k, n] - x, others.y[k, n] - y) > far + avoid.margin + avoid.clearance_distance:
+        return np.inf
+    return separation(
+        x,
+        y,
+        cos_h,
+        sin_h,
+        limits.half_length,
+        limits.half_width,
+        others.x[k, n],
+        others.y[k, n],
+        others.cos[k, n],
+        others.sin[k, n],
+        others.half_length[k] + avoid.margin,
+        others.half_width[k] + avoid.margin,
+    )

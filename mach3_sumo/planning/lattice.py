@@ -61,11 +61,12 @@ from .candidates import (
     candidates,
     fill,
 )
-from .feasibility import Limits, Road, body, clearance_floor, feasible
+from .feasibility import Limits, Road, body, clearance_floor, feasible, on_road, within_limits
 from .interaction import (
     Avoid,
     Others,
     conflict,
+    meets_again,
     nearby,
     predict_braking,
     share,
@@ -371,23 +372,31 @@ def _cheapest(cands, lattice, limits, geometry, corridor, road, s_stop, others, 
     cost (-1, inf: none). Checked in order of J, stopping once J alone reaches the best total so far: with
     nobody near, the first feasible one. With others near, at most `avoid.checks` candidates are checked
     against them, and at most `avoid.alternatives` after the first clear one (bounded work per AV: one
-    whose cheapest candidates all meet the others brakes)."""
+    whose cheapest candidates all meet the others brakes). Each candidate meets the vehicle's limits first,
+    then the others, then the road edge: cheapest refusal first (the verdict is the same in any order),
+    after one sample where the last one collided (`meets_again`)."""
     floor = clearance_floor(candidate(cands, 0), limits, geometry, road)
     best, best_total = -1, np.inf
     checks = clear = 0
+    memo = np.full(2, -1, dtype=np.int64)
     for c in np.argsort(cands.cost, kind="mergesort"):  # stable: ties go to the lower index, as argmin
         if cands.cost[c] >= best_total:
             break
-        cand = candidate(cands, c)
-        extra = 0.0
-        if len(near):  # first, as most candidates that meet the others are feasible: the cheaper refusal
+        if len(near):
             if checks == avoid.checks or clear > avoid.alternatives:
                 break
             checks += 1
-            hit, extra = conflict(cand, lattice, limits, geometry, others, near, reach, avoid)
+        cand = candidate(cands, c)
+        if len(near) and meets_again(cand, lattice, limits, geometry, others, near, avoid, memo):
+            continue
+        if not within_limits(cand, lattice, limits, geometry, corridor, s_stop):
+            continue
+        extra = 0.0
+        if len(near):
+            hit, extra = conflict(cand, lattice, limits, geometry, others, near, reach, avoid, memo)
             if hit:
                 continue
-        if not feasible(cand, lattice, limits, geometry, corridor, road, floor, s_stop):
+        if not on_road(cand, lattice, limits, geometry, road, floor):
             continue
         clear += len(near) > 0
         if cands.cost[c] + extra < best_total:

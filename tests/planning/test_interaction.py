@@ -76,3 +76,55 @@ def test_the_av_that_plans_first_shares_its_plan_and_the_next_keeps_clear(networ
     assert plan.valid[0] and not plan.valid[1] and others.live[0] and not others.live[1]
     alone = planner.plan(path[1:], FrenetState(*(a[1:] for a in state)), np.zeros(1), np.array([8.3]))
     assert alone.valid[0]
+
+
+def exhaustive_choice(planner, path, state, d_f, v_f, others):
+    """The candidate `plan` should choose for AV 0, every candidate checked in full: feasibility by
+    `evaluate_all`, collisions by `conflict` over the whole horizon, the same search rule as `_cheapest`
+    (cost order, the J bound, at most INTERACTION_ALTERNATIVES clear ones after the first)."""
+    from mach3_sumo.planning.candidates import candidate, candidates
+    from mach3_sumo.planning.feasibility import body
+    from mach3_sumo.planning.interaction import conflict, nearby, within_reach
+    from mach3_sumo.planning.lattice import INTERACTION_ALTERNATIVES
+    from mach3_sumo.planning.paths import path_of
+
+    costs, feasible = planner.evaluate_all(path, state, d_f, v_f)
+    lattice, limits, avoid = planner._lattice, planner._limits, planner._avoid
+    cands = candidates(FrenetState(*(np.asarray(a, dtype=float) for a in state)), 0, d_f[0], v_f[0], lattice, np.inf)
+    geometry = path_of(planner._paths, path[0])
+    x, y, cos_h, sin_h = body(candidate(cands, 0), 0.0, limits, geometry)
+    near = nearby(others, -1, x, y, cos_h, sin_h, limits, avoid)
+    reach = within_reach(others, near, x, y, limits, avoid, lattice.step)
+    best, best_total, clear = -1, np.inf, 0
+    for c in np.argsort(costs[0], kind="stable"):
+        if costs[0, c] >= best_total or clear > INTERACTION_ALTERNATIVES:
+            break
+        if not feasible[0, c]:
+            continue
+        fresh = np.full(2, -1)  # no sample remembered: the whole horizon
+        hit, extra = conflict(candidate(cands, c), lattice, limits, geometry, others, near, reach, avoid, fresh)
+        if not hit:
+            clear += 1
+            if costs[0, c] + extra < best_total:
+                best, best_total = int(c), costs[0, c] + extra
+    return best
+
+
+def test_the_early_refusals_choose_what_checking_every_candidate_in_full_chooses(network):
+    """`plan` refuses a candidate at the first limit it breaks, and first tries the sample and vehicle the
+    previous candidate collided with: over 200 random scenes (an AV at 2-8 m/s towards 0-8.3 m/s, a car on
+    any of the junction's paths at 0-6 m/s, the same way or across) it picks the same candidate as the
+    exhaustive check, valid in some scenes and blocked in others."""
+    rng = np.random.default_rng(1)
+    planner, routes = make_planner(network), len(network.routes)
+    chosen = []
+    for _ in range(200):
+        path, state = rng.integers(0, routes, 1), start(rng.uniform(10.0, 40.0), rng.uniform(2.0, 8.0))
+        others = Others.empty(1, 30)
+        car = car_at(network, rng.uniform(10.0, 60.0), rng.uniform(0.0, 6.0), int(rng.integers(0, routes)))
+        put_straight(others, np.array([0]), car, np.array([[2.25, 0.925]]), 0.1)
+        d_f, v_f = np.zeros(1), np.array([rng.uniform(0.0, 8.3)])
+        plan = planner.plan(path, state, d_f, v_f, None, others, np.array([-1]))
+        assert plan.candidate[0] == exhaustive_choice(planner, path, state, d_f, v_f, others)
+        chosen.append(plan.candidate[0])
+    assert -1 in chosen and max(chosen) >= 0
