@@ -1,7 +1,8 @@
 """`bench --part cosim`: primitive steps/s of the co-simulation (our vehicle model, moveToXY, SUMO's step,
 our checks and bookkeeping) with N AVs under the `track` policy, against bare SUMO stepping that replays exactly
 the same SUMO calls (vehicle.add, vehicle.remove, N moveToXY and setPreviousSpeed, simulationStep, the reads)
-recorded from that run, with nothing of ours around them. Target: ratio <= 1.5."""
+recorded from that run, with nothing of ours around them; the rules' reads (lights, right of way, the lanes
+past a junction) go through the bridge's methods, whose SUMO calls they are. Target: ratio <= 1.4."""
 
 from __future__ import annotations
 
@@ -13,6 +14,9 @@ from ..config import SimConfig
 from ..policy.scripted import TrackPolicy
 from ..sim.bridge import MOVE_KEEP_ROUTE, MOVE_MATCH_THRESHOLD, POSE_VARS, SumoBridge
 from ..sim.cosim import CoSimulation
+
+RULE_READS = ("next_signals", "signal_states", "approaches", "lane_vehicles")
+"""The bridge's reads for the lights, the right of way and the lanes past a junction (`RecordingBridge`)."""
 
 
 class RecordingBridge(SumoBridge):
@@ -54,6 +58,24 @@ class RecordingBridge(SumoBridge):
         if self.recording:
             self.log[-1].append(("poses", ()))
         return super().poses()
+
+    def next_signals(self, vehicle_ids):
+        return self._read("next_signals", list(vehicle_ids))
+
+    def signal_states(self, links):
+        return self._read("signal_states", list(links))
+
+    def approaches(self, vehicle_ids):
+        return self._read("approaches", list(vehicle_ids))
+
+    def lane_vehicles(self, lanes):
+        return self._read("lane_vehicles", list(lanes))
+
+    def _read(self, method: str, argument: list):
+        """One of the rules' reads (lights, right of way, the lanes past a junction), logged by its name."""
+        if self.recording:
+            self.log[-1].append((method, (argument,)))
+        return getattr(SumoBridge, method)(self, argument)
 
     def collisions(self):
         if self.recording:
@@ -115,6 +137,8 @@ def replay_bare(sim: CoSimulation, log: list[list[tuple]], seed: int) -> float:
         elif kind == "subscribe":
             vehicle.subscribe(args[0], POSE_VARS)
             vehicle.getLength(args[0]), vehicle.getWidth(args[0])
+        elif kind in RULE_READS:  # through the bridge's own reads: the SUMO calls are the rules' own
+            getattr(SumoBridge, kind)(sim.bridge, *args)
         elif kind == "add":
             vid, route, type_id, lane, pos, speed = args
             add(vid, route, typeID=type_id, departLane=str(lane), departPos=str(pos), departSpeed=str(speed))
@@ -169,5 +193,5 @@ def bench_cosim(net: str = "roundabout", agents: int = 40, steps: int = 1000, re
     with_policy = result["cosim_with_policy_steps_per_s"]
     print(f"  ... plus the track policy:                             {with_policy:8.0f} steps/s")
     print(f"  bare libsumo replay (same writes and reads, SUMO step): {result['bare_steps_per_s']:8.0f} steps/s")
-    print(f"  ratio co-simulation time / bare time: {result['ratio']:.2f} (target <= 1.5)")
+    print(f"  ratio co-simulation time / bare time: {result['ratio']:.2f} (target <= 1.4)")
     return result
