@@ -1,5 +1,6 @@
 """Paired differences of two runs on the same seeds: mean of (A - B) per KPI over the seeds both ran, with its
-95 % t-interval. Each argument is a run folder of `mach3-sumo evaluate` (holding episodes.csv).
+95 % t-interval (`mach3_sumo.results.paired`). Each argument is a run folder of `mach3-sumo evaluate` (holding
+episodes.csv).
 
     .venv/bin/python evaluation/paired.py evaluation/table1-product/roundabout/yield evaluation/table1/roundabout/yield
 """
@@ -10,26 +11,7 @@ import argparse
 import sys
 from pathlib import Path
 
-import pandas as pd
-from scipy import stats
-
-KPIS = ("SR", "OR", "WR", "TR", "CR", "EFF", "RLV", "PV")
-
-
-def paired(a: Path, b: Path, kpis=KPIS) -> pd.DataFrame:
-    """Per KPI: seeds, mean of A - B and the half width of its 95 % t-interval."""
-    first, second = (pd.read_csv(folder / "episodes.csv").set_index("seed") for folder in (a, b))
-    seeds = first.index.intersection(second.index)
-    if len(seeds) < 2:
-        raise SystemExit(f"paired.py: {a} and {b} share {len(seeds)} seed(s); need at least 2")
-    rows = []
-    for kpi in kpis:
-        if kpi not in first or kpi not in second:
-            continue
-        difference = first.loc[seeds, kpi] - second.loc[seeds, kpi]
-        half = stats.t.ppf(0.975, len(seeds) - 1) * difference.std(ddof=1) / len(seeds) ** 0.5
-        rows.append({"kpi": kpi, "seeds": len(seeds), "mean": difference.mean(), "half_width": half})
-    return pd.DataFrame(rows)
+from mach3_sumo.results.paired import paired_difference, per_seed
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -41,7 +23,10 @@ def main(argv: list[str] | None = None) -> int:
         if not (folder / "episodes.csv").is_file():
             print(f"paired.py: {folder}: no episodes.csv (not a run folder)", file=sys.stderr)
             return 2
-    table = paired(args.a, args.b)
+    table = paired_difference(per_seed([args.a]), per_seed([args.b]))
+    if table.empty or table["seeds"].iloc[0] < 2:
+        print(f"paired.py: {args.a} and {args.b} share fewer than 2 seeds", file=sys.stderr)
+        return 2
     for row in table.itertuples():
         print(f"{row.kpi:>4} {row.mean:+8.2f} +- {row.half_width:5.2f}  ({row.seeds} seeds)")
     return 0

@@ -108,19 +108,16 @@ def test_plot_draws_the_curve_of_a_training_log(tmp_path):
     assert (tmp_path / "run" / "curve.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_paired_differences_worked_by_hand(tmp_path):
-    """SR of A 90, 80, 70 and of B 80, 80, 80 on seeds 1-3 (B also ran seed 4): differences 10, 0, -10, mean
-    0, sd 10, t(0.975, 2) = 4.303, half width 4.303 x 10 / sqrt(3) = 24.84."""
+def test_paired_script_prints_the_differences_and_refuses_a_folder_without_episodes(tmp_path, capsys):
+    """evaluation/paired.py over two hand-made run folders (the arithmetic: tests/results/test_paired.py)."""
     import pandas as pd
 
     spec = importlib.util.spec_from_file_location("paired", REPOSITORY / "evaluation" / "paired.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    paired, main = module.paired, module.main
-    for name, seeds, sr in (("a", [1, 2, 3], [90.0, 80.0, 70.0]), ("b", [4, 3, 2, 1], [50.0, 80.0, 80.0, 80.0])):
+    for name, sr in (("a", [90.0, 80.0, 70.0]), ("b", [80.0, 80.0, 80.0])):
         (tmp_path / name).mkdir()
-        pd.DataFrame({"seed": seeds, "SR": sr, "CR": 0.0}).to_csv(tmp_path / name / "episodes.csv", index=False)
-    table = paired(tmp_path / "a", tmp_path / "b").set_index("kpi")
-    assert table.loc["SR", "seeds"] == 3 and table.loc["SR", "mean"] == pytest.approx(0.0)
-    assert table.loc["SR", "half_width"] == pytest.approx(24.84, abs=0.01)
-    assert main([str(tmp_path / "a"), str(tmp_path / "nowhere")]) == 2
+        pd.DataFrame({"seed": [1, 2, 3], "SR": sr, "CR": 0.0}).to_csv(tmp_path / name / "episodes.csv", index=False)
+    assert module.main([str(tmp_path / "a"), str(tmp_path / "b")]) == 0
+    assert "SR    +0.00 +- 24.84  (3 seeds)" in capsys.readouterr().out
+    assert module.main([str(tmp_path / "a"), str(tmp_path / "nowhere")]) == 2

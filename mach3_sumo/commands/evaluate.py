@@ -121,15 +121,15 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if args.sumocfg is not None:
         base = _scenario_config(base, args)
     plans, folders = _plans(args, suite, base)
-    several = len(suite.nets) * len(suite.policies) > 1
+    several = len(folders) > 1
     _check_out(args, several)
     runs, written = [], []
-    for (config, policy_name, policy, checkpoint), (network, _) in zip(plans, folders, strict=True):
-        out = args.out / network / policy_name if several else args.out
+    for (config, policy_name, policy, checkpoint), (network, _, run) in zip(plans, folders, strict=True):
+        out = args.out / network / policy_name / run if several else args.out
         runs.append((network, policy_name, _run(args, config, policy, checkpoint, episodes, seed, out)))
         written.append(out)
     if several:
-        _report_batch(args.out, runs, episodes)
+        _report_batch(args.out, runs, episodes, _paired_to(suite.reference, folders, written))
     else:
         names = ("vehicles.csv", "episodes.csv", "summary.csv", "run.json")
         print(f"wrote {', '.join(str(written[0] / name) for name in names)}")
@@ -149,7 +149,7 @@ def _suite(args: argparse.Namespace):
         return load_suite(args.suite)
     policies = tuple(dict.fromkeys(args.policy or [DEFAULT_POLICY]))
     checkpoints = checkpoint_owner(policies, args.checkpoint, "several: a --suite file's [checkpoints]; ")
-    return Suite(tuple(args.net or [None]), policies, checkpoints=checkpoints)
+    return Suite(tuple(args.net or [None]), policies, checkpoints={p: (c,) for p, c in checkpoints.items()})
 
 
 def _check_options(args: argparse.Namespace) -> None:
@@ -191,32 +191,38 @@ def _scenario_config(base, args: argparse.Namespace):
 
 
 def _plans(args: argparse.Namespace, suite, base) -> tuple[list, list]:
-    """[(config, policy name, policy, checkpoint)] per network and policy, and their [(network, policy)]
-    folder names; everything made (and so checked) before the first episode runs."""
+    """[(config, policy name, policy, checkpoint)] per network, policy and checkpoint (a policy's training
+    runs), and their [(network, policy, run)] folder names (run: "" for a policy of one checkpoint, else
+    run-1, run-2, ...); everything made (and so checked) before the first episode runs."""
     from ..config import ConfigError
     from ..policy.registry import make_policy
     from ..sim.network import network_name, resolve_net
 
-    plans = []
-    several = len(suite.nets) * len(suite.policies) > 1
+    plans, folders = [], []
+    several = len(suite.nets) * len(suite.policies) > 1 or any(len(c) > 1 for c in suite.checkpoints.values())
     for net in suite.nets:
         config = base if net is None else dataclasses.replace(base, sim=dataclasses.replace(base.sim, net=net))
         config = config.validate()
         resolve_net(config.sim.net)
         for policy_name in suite.policies:
-            checkpoint = suite.checkpoints.get(policy_name) or shipped(policy_name, config.sim.net)
-            plan_config = config
-            if args.sumo_output is not None:
-                folder = args.sumo_output / network_name(config.sim.net) / policy_name if several else args.sumo_output
-                plan_config = dataclasses.replace(
-                    config, sim=dataclasses.replace(config.sim, sumo_output=str(output_folder(folder)))
-                )
-            plans.append((plan_config, policy_name, make_policy(policy_name, checkpoint), checkpoint))
-    folders = [(network_name(config.sim.net), name) for config, name, _, _ in plans]
+            checkpoints = suite.checkpoints.get(policy_name) or (shipped(policy_name, config.sim.net),)
+            for k, checkpoint in enumerate(checkpoints):
+                run = f"run-{k + 1}" if len(checkpoints) > 1 else ""
+                plan_config = config
+                if args.sumo_output is not None:
+                    folder = args.sumo_output / network_name(config.sim.net) / policy_name / run
+                    plan_config = _with_sumo_output(config, folder if several else args.sumo_output)
+                plans.append((plan_config, policy_name, make_policy(policy_name, checkpoint), checkpoint))
+                folders.append((network_name(config.sim.net), policy_name, run))
     if len(set(folders)) != len(folders):
         twice = next(f for f in folders if folders.count(f) > 1)
         raise ConfigError(f"--net: two networks named {twice[0]!r}; give each its own file name")
     return plans, folders
+
+
+def _with_sumo_output(config, folder: Path):
+    """`config` writing SUMO's own outputs into `folder` (made if missing)."""
+    return dataclasses.replace(config, sim=dataclasses.replace(config.sim, sumo_output=str(output_folder(folder))))
 
 
 def _check_out(args: argparse.Namespace, several: bool) -> None:
@@ -255,14 +261,35 @@ def _run(args: argparse.Namespace, config, policy, checkpoint, episodes: int, se
     return summary
 
 
-def _report_batch(out: Path, runs: list, episodes: int) -> None:
-    """The comparison of a batch's runs as out/summary.csv, table.md, table.tex, and printed."""
+def _paired_to(reference: str | None, folders: list, written: list):
+    """(reference, {network: {policy: [its run folders]}}) of a batch with a reference policy, else None."""
+    if reference is None:
+        return None
+    grouped: dict = {}
+    for (network, policy, _), out in zip(folders, written, strict=True):
+        grouped.setdefault(network, {}).setdefault(policy, []).append(out)
+    return reference, grouped
+
+
+def _report_batch(out: Path, runs: list, episodes: int, paired) -> None:
+    """The comparison of a batch's runs as out/summary.csv, table.md, table.tex, and printed; with a
+    reference policy (`paired`, from `_paired_to`) also out/paired.csv and its block in table.md."""
+    from ..io import atomic_write_text
+    from ..results.paired import paired_markdown, paired_table
     from ..results.tables import comparison, latex, markdown
 
-    table = comparison(runs)
-    write_tables(out, table, markdown(table, episodes), latex(table))
-    print(markdown(table, episodes))
+    grouped: dict[tuple[str, str], list] = {}  # a policy's training runs: one row
+    for network, policy, summary in runs:
+        grouped.setdefault((network, policy), []).append(summary)
+    table = comparison([(network, policy, summaries) for (network, policy), summaries in grouped.items()])
+    text = markdown(table, episodes)
+    if paired:
+        differences = paired_table(*paired)
+        atomic_write_text(out / "paired.csv", differences.to_csv(index=False))
+        text += "\n" + paired_markdown(differences)
+    write_tables(out, table, text, latex(table))
+    print(text)
     print(
         f"wrote {len(runs)} runs under {out}/<network>/<policy>/ and the comparison in "
-        f"{out}/summary.csv, table.md, table.tex"
+        f"{out}/summary.csv, table.md, table.tex" + (", paired.csv" if paired else "")
     )

@@ -30,6 +30,13 @@ def register(commands) -> None:
     )
     parser.add_argument("--seed", type=integer, default=0, help="seed of the networks and exploration [default: 0]")
     parser.add_argument(
+        "--runs",
+        type=positive_int,
+        default=1,
+        help="independent training runs, one after the other, seeds --seed, --seed + 1, ..., into --out/run-1, "
+        "run-2, ... (1: into --out itself) [default: 1]",
+    )
+    parser.add_argument(
         "--out", type=folder, help="folder for checkpoint.pt, replay.npz, train.csv [default: training/runs/METHOD-NET]"
     )
     parser.add_argument(
@@ -84,15 +91,19 @@ def cmd_train(args: argparse.Namespace) -> int:
     net = config.sim.net[: -len(".net.xml")] if config.sim.net.endswith(".net.xml") else config.sim.net
     out = args.out or Path("training") / "runs" / f"{config.learner.method}-{Path(net).name}"
     schedule = Schedule(eval_every=args.eval_every, eval_episodes=args.eval_episodes)
-    trainer = Trainer(config, out, args.seed, schedule, workers, args.ray, progress=not args.quiet)
-    log = trainer.run(args.steps, mode(args), refill=args.refill)
-    last = log.iloc[-1]
-    print(
-        f"{config.learner.method} on {net}: {int(last['steps'])} steps, {int(last['intervals'])} planning "
-        f"intervals, {int(last['transitions'])} agent transitions, {int(last['updates'])} updates in "
-        f"{last['wall_s']:.0f} s; recent SR {last['recent_SR']:.1f} %, CR {last['recent_CR']:.1f} %"
-    )
-    print(f"wrote {out / 'checkpoint.pt'}, {out / 'train.csv'}, {out / 'replay.npz'}")
+    for k in range(args.runs):
+        run_out = out / f"run-{k + 1}" if args.runs > 1 else out
+        trainer = Trainer(config, run_out, args.seed + k, schedule, workers, args.ray, progress=not args.quiet)
+        # resuming several runs: those after the first that had not started yet start now
+        unstarted = k > 0 and mode(args) == "resume" and not (run_out / "checkpoint.pt").exists()
+        last = trainer.run(args.steps, "new" if unstarted else mode(args), refill=args.refill).iloc[-1]
+        run = f" (run {k + 1} of {args.runs}, seed {args.seed + k})" if args.runs > 1 else ""
+        print(
+            f"{config.learner.method} on {net}{run}: {int(last['steps'])} steps, {int(last['intervals'])} planning "
+            f"intervals, {int(last['transitions'])} agent transitions, {int(last['updates'])} updates in "
+            f"{last['wall_s']:.0f} s; recent SR {last['recent_SR']:.1f} %, CR {last['recent_CR']:.1f} %"
+        )
+        print(f"wrote {run_out / 'checkpoint.pt'}, {run_out / 'train.csv'}, {run_out / 'replay.npz'}")
     return 0
 
 

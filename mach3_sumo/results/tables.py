@@ -1,6 +1,7 @@
 """Comparison tables of a batch evaluation: one row per (network, policy), rendered as the paper's Table 1.
 
-`comparison` gathers the summaries of several runs into one frame with an avg and a std column per KPI;
+`comparison` gathers the summaries of several runs into one frame with an avg and a std column per KPI (a
+policy with several training runs: the mean over runs of each run's mean, and the std over runs);
 `markdown` and `latex` print it as Table 1 does: one block per network, a row per policy, avg (std) per
 KPI, the best value of each KPI in bold and the second best underlined (higher is better for SR and EFF,
 lower for the rest).
@@ -18,18 +19,23 @@ HIGHER_IS_BETTER = ("SR", "EFF")
 """KPIs where a larger value is better; lower is better for the others."""
 
 
-def comparison(runs: list[tuple[str, str, pd.DataFrame]]) -> pd.DataFrame:
-    """One row per run (network, policy, its `kpi.summarise` table), columns `network`, `policy`, then
-    `<KPI> avg` and `<KPI> std` for each KPI in Table 1 order."""
+def comparison(runs: list[tuple[str, str, pd.DataFrame | list[pd.DataFrame]]]) -> pd.DataFrame:
+    """One row per entry of `runs` (network, policy, its `kpi.summarise` table, or a list of them: the
+    training runs of one learned policy): columns `network`, `policy`, `<KPI> avg` and `<KPI> std` for each
+    KPI in Table 1 order, then `runs`. One summary: its avg and its std over episodes; several: the mean of
+    their avgs and the std over runs (ddof 1)."""
     rows = []
-    for network, policy, summary in runs:
-        by_kpi = summary.set_index("kpi")
+    for network, policy, summaries in runs:
+        by_kpi = [s.set_index("kpi") for s in (summaries if isinstance(summaries, list) else [summaries])]
         row: dict[str, object] = {"network": network, "policy": policy}
         for kpi in KPIS:
-            row[f"{kpi} avg"] = float(by_kpi.loc[kpi, "avg"])
-            row[f"{kpi} std"] = float(by_kpi.loc[kpi, "std"])
+            means = pd.Series([float(s.loc[kpi, "avg"]) for s in by_kpi])
+            row[f"{kpi} avg"] = float(means.mean())
+            row[f"{kpi} std"] = float(by_kpi[0].loc[kpi, "std"]) if len(by_kpi) == 1 else float(means.std(ddof=1))
+        row["runs"] = len(by_kpi)
         rows.append(row)
-    return pd.DataFrame(rows, columns=["network", "policy", *(f"{k} {s}" for k in KPIS for s in ("avg", "std"))])
+    columns = ["network", "policy", *(f"{k} {s}" for k in KPIS for s in ("avg", "std")), "runs"]
+    return pd.DataFrame(rows, columns=columns)
 
 
 def ranks(values: list[float], kpi: str) -> list[int | None]:
@@ -45,7 +51,8 @@ def _cells(table: pd.DataFrame, bold, underline, missing: str) -> dict[str, list
     """Per network, the rows of formatted cells (policy first)."""
     blocks: dict[str, list[list[str]]] = {}
     for network, group in table.groupby("network", sort=False):
-        columns = [[str(p) for p in group["policy"]]]
+        runs = group["runs"] if "runs" in group else [1] * len(group)
+        columns = [[f"{p} ({n} runs)" if n > 1 else str(p) for p, n in zip(group["policy"], runs, strict=True)]]
         for kpi in KPIS:
             avg, std = group[f"{kpi} avg"].tolist(), group[f"{kpi} std"].tolist()
             cells = []
@@ -67,7 +74,9 @@ def markdown(table: pd.DataFrame, episodes: int | None = None) -> str:
     """Table 1 in Markdown: a heading and a table per network; bold best, underlined (`<u>`) second."""
     lines = []
     for network, rows in _cells(table, lambda t: f"**{t}**", lambda t: f"<u>{t}</u>", "–").items():
-        lines.append(f"### {network}" + (f" ({episodes} episodes per policy, avg (std))" if episodes else ""))
+        runs = table["runs"] if "runs" in table else pd.Series([1])
+        several = "; std over runs for a policy of several runs" if (runs > 1).any() else ""
+        lines.append(f"### {network}" + (f" ({episodes} episodes per policy, avg (std){several})" if episodes else ""))
         lines.append("")
         lines.append("| policy | " + " | ".join(f"{k} {_arrow(k)} [{KPI_UNITS[k]}]" for k in KPIS) + " |")
         lines.append("|---|" + "---|" * len(KPIS))

@@ -6,10 +6,13 @@
     episodes = 20                               # seeds seed .. seed + episodes - 1
     seed = 0
     config = "my-config.toml"                   # optional: [sim], [planner], [tracker], [reward] tables
-    [checkpoints]                               # optional: a checkpoint per learned policy
-    mach3 = "../training/checkpoints/mach3-intersection/actor.pt"
+    reference = "yield"                         # optional: paired differences of every other policy to it
+    [checkpoints]                               # optional: a checkpoint per learned policy, or a list of
+    mach3 = "../training/checkpoints/mach3-intersection/actor.pt"   # several training runs' checkpoints
+    hrl-itd3 = ["runs/hrl-1/actor.pt", "runs/hrl-2/actor.pt", "runs/hrl-3/actor.pt"]
 
-`mach3-sumo evaluate --suite FILE` runs every (network, policy) combination.
+`mach3-sumo evaluate --suite FILE` runs every (network, policy) combination, each of a policy's checkpoints
+as a run of its own (POLICY/run-K/ when it has several).
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from pathlib import Path
 
 from ..config import ConfigError
 
-SUITE_KEYS = ("nets", "policies", "episodes", "seed", "config", "checkpoints")
+SUITE_KEYS = ("nets", "policies", "episodes", "seed", "config", "reference", "checkpoints")
 
 
 @dataclass(frozen=True)
@@ -36,8 +39,10 @@ class Suite:
     """Seed of the first episode (None: the command's default)."""
     config: Path | None = None
     """A TOML configuration for every run."""
-    checkpoints: dict[str, Path] = field(default_factory=dict)
-    """Checkpoint per learned policy."""
+    checkpoints: dict[str, tuple[Path, ...]] = field(default_factory=dict)
+    """Checkpoints per learned policy, one per training run."""
+    reference: str | None = None
+    """The policy every other one's paired differences are taken to (None: none)."""
 
 
 def load_suite(path: str | Path) -> Suite:
@@ -76,10 +81,11 @@ def load_suite(path: str | Path) -> Suite:
     def local(value) -> str:  # a .net.xml or other file path: relative to the suite file
         return str(base / value) if value.endswith(".xml") or "/" in value else value
 
-    checkpoints = data.get("checkpoints", {})
-    if not isinstance(checkpoints, dict) or not all(isinstance(v, str) for v in checkpoints.values()):
-        raise ConfigError(f"{where}: [checkpoints] must map policy names to checkpoint files")
+    checkpoints = _checkpoint_lists(data.get("checkpoints", {}), where)
     policies = names("policies")
+    reference = data.get("reference")
+    if reference is not None and reference not in policies:
+        raise ConfigError(f"{where}: reference = {reference!r} is not among the policies")
     stray = sorted(set(checkpoints) - set(policies))
     if stray:
         raise ConfigError(f"{where}: [checkpoints] names {stray[0]!r}, which is not among the policies")
@@ -92,5 +98,19 @@ def load_suite(path: str | Path) -> Suite:
         episodes=whole("episodes", 1),
         seed=whole("seed", 0),
         config=base / config if config else None,
-        checkpoints={policy: base / file for policy, file in checkpoints.items()},
+        checkpoints={policy: tuple(base / file for file in files) for policy, files in checkpoints.items()},
+        reference=reference,
     )
+
+
+def _checkpoint_lists(table, where: str) -> dict[str, list[str]]:
+    """[checkpoints] as {policy: [file, ...]} (a single file is a list of one); ConfigError otherwise."""
+    wrong = ConfigError(f"{where}: [checkpoints] must map policy names to a checkpoint file or a list of them")
+    if not isinstance(table, dict):
+        raise wrong
+    lists = {policy: [files] if isinstance(files, str) else files for policy, files in table.items()}
+    if not all(isinstance(v, list) and v and all(isinstance(f, str) and f for f in v) for v in lists.values()):
+        raise wrong
+    if any(len(set(files)) != len(files) for files in lists.values()):
+        raise ConfigError(f"{where}: [checkpoints] names one checkpoint twice for a policy")
+    return lists

@@ -302,3 +302,23 @@ def test_train_without_a_config_trains_the_shipped_recipe_and_says_so(capsys):
     assert (shipped.learner.guide, shipped.learner.guide_weight, shipped.learner.actor_lr) == ("yield", 2.0, 1e-4)
     paper = _config(build_parser().parse_args(["train", "--net", "intersection", "--config", str(PAPER_RECIPE)]))
     assert paper.learner == Config().learner
+
+
+def test_several_runs_train_with_their_own_seeds_and_resume_where_they_stopped(tmp_path):
+    """`--runs 2`: run-1 and run-2 with seeds 0 and 1 (other weights); with run-2 gone, as if the session
+    ended before it began, `--resume --runs 2` leaves run-1 as it was and trains run-2 from the start."""
+    out = tmp_path / "runs"
+    train(tmp_path, out, "--steps", "80", "--runs", "2")
+    first, second = (torch.load(out / f"run-{k}" / "checkpoint.pt", weights_only=False) for k in (1, 2))
+    assert (first["training"]["seed"], second["training"]["seed"]) == (0, 1)
+    name = next(iter(first["learner"]["actor"]))
+    assert not torch.equal(first["learner"]["actor"][name], second["learner"]["actor"][name])
+    before = (out / "run-1" / "checkpoint.pt").read_bytes()
+    for part in sorted((out / "run-2").rglob("*"), reverse=True):
+        part.unlink() if part.is_file() else part.rmdir()
+    (out / "run-2").rmdir()
+    result = train(tmp_path, out, "--steps", "80", "--runs", "2", "--resume")
+    assert "run 2 of 2, seed 1" in result.stdout
+    assert (out / "run-1" / "checkpoint.pt").read_bytes() == before
+    again = torch.load(out / "run-2" / "checkpoint.pt", weights_only=False)
+    torch.testing.assert_close(again["learner"]["actor"], second["learner"]["actor"])

@@ -46,7 +46,8 @@ def test_several_networks_and_policies_give_a_folder_each_and_one_comparison(tmp
     assert list(zip(table["network"], table["policy"], strict=True)) == [
         ("intersection", "track"), ("intersection", "cruise"), ("roundabout", "track"), ("roundabout", "cruise"),
     ]  # fmt: skip
-    assert list(table.columns) == ["network", "policy", *(f"{k} {s}" for k in KPIS for s in ("avg", "std"))]
+    kpi_columns = [f"{k} {s}" for k in KPIS for s in ("avg", "std")]
+    assert list(table.columns) == ["network", "policy", *kpi_columns, "runs"] and (table["runs"] == 1).all()
     for row in table.itertuples(index=False):
         own = pd.read_csv(out / row.network / row.policy / "summary.csv").set_index("kpi")
         episodes = pd.read_csv(out / row.network / row.policy / "episodes.csv")
@@ -126,6 +127,35 @@ def test_a_suite_file_runs_its_combinations(tmp_path):
     table = pd.read_csv(tmp_path / "o" / "summary.csv")
     assert list(table["policy"]) == ["track", "cruise"]
     assert pd.read_csv(tmp_path / "o" / "intersection" / "cruise" / "episodes.csv")["seed"].tolist() == [2]
+
+
+def test_a_policy_of_several_runs_gets_the_mean_over_runs_and_paired_differences_to_the_reference(tmp_path):
+    """The shipped intersection `mach3` checkpoint twice (two "runs" of the same weights, so the std over
+    runs is 0 and their mean is either run's) and `yield` as the reference, 2 episodes: mach3/run-1 and
+    run-2 each hold a run; the comparison row has runs 2; paired.csv holds mach3 minus yield per KPI, as
+    worked out from the two episodes.csv files."""
+    first = Path(__file__).resolve().parents[2] / "training" / "checkpoints" / "mach3-intersection" / "checkpoint.pt"
+    second = tmp_path / "copy" / first.name
+    second.parent.mkdir()
+    second.write_bytes(first.read_bytes())
+    suite = tmp_path / "suite.toml"
+    suite.write_text(
+        f'nets = ["intersection"]\npolicies = ["yield", "mach3"]\nepisodes = 2\nseed = 5\nreference = "yield"\n'
+        f'[checkpoints]\nmach3 = ["{first}", "{second}"]\n'
+    )
+    out = tmp_path / "o"
+    result = cli("evaluate", "--suite", str(suite), "--out", str(out), *SMALL)
+    assert result.returncode == 0, result.stderr
+    runs = [pd.read_csv(out / "intersection" / "mach3" / run / "episodes.csv") for run in ("run-1", "run-2")]
+    assert runs[0]["SR"].tolist() == runs[1]["SR"].tolist()
+    row = pd.read_csv(out / "summary.csv").set_index("policy").loc["mach3"]
+    assert row["runs"] == 2 and row["SR std"] == 0.0 and row["SR avg"] == pytest.approx(runs[0]["SR"].mean())
+    reference = pd.read_csv(out / "intersection" / "yield" / "episodes.csv").set_index("seed")
+    paired = pd.read_csv(out / "paired.csv").set_index("kpi")
+    difference = runs[0].set_index("seed")["SR"] - reference["SR"]
+    assert paired.loc["SR", "mean"] == pytest.approx(difference.mean()) and paired.loc["SR", "seeds"] == 2
+    assert "paired differences to yield" in (out / "table.md").read_text()
+    assert "mach3 (2 runs)" in (out / "table.md").read_text()
 
 
 def test_bad_batch_input_is_one_line(tmp_path):

@@ -19,7 +19,18 @@ def test_a_suite_names_networks_policies_seeds_and_checkpoints(tmp_path):
     assert suite.policies == ("yield", "mach3")
     assert (suite.episodes, suite.seed) == (3, 7)
     assert suite.config == tmp_path / "c.toml"
-    assert suite.checkpoints == {"mach3": tmp_path / "ckpt" / "actor.pt"}
+    assert suite.checkpoints == {"mach3": (tmp_path / "ckpt" / "actor.pt",)} and suite.reference is None
+
+
+def test_a_suite_names_several_runs_of_a_policy_and_a_reference(tmp_path):
+    path = tmp_path / "suite.toml"
+    path.write_text(
+        'nets = ["roundabout"]\npolicies = ["yield", "mach3"]\nreference = "yield"\n'
+        '[checkpoints]\nmach3 = ["r1/actor.pt", "r2/actor.pt", "r3/actor.pt"]\n'
+    )
+    suite = load_suite(path)
+    assert suite.checkpoints == {"mach3": tuple(tmp_path / f"r{k}" / "actor.pt" for k in (1, 2, 3))}
+    assert suite.reference == "yield"
 
 
 @pytest.mark.parametrize(
@@ -33,6 +44,11 @@ def test_a_suite_names_networks_policies_seeds_and_checkpoints(tmp_path):
         ('nets = ["roundabout"]\npolicies = ["yield"]\nagents = 4\n', "unknown key 'agents'"),
         ('nets = ["roundabout"]\npolicies = ["yield"]\n[checkpoints]\nmach3 = "a.pt"\n', "not among the policies"),
         ("nets = [roundabout\n", "not valid TOML"),
+        ('nets = ["roundabout"]\npolicies = ["yield"]\nreference = "cruise"\n', "reference = 'cruise' is not among"),
+        ('nets = ["roundabout"]\npolicies = ["mach3"]\n[checkpoints]\nmach3 = []\n', "a checkpoint file or a list"),
+        ('nets = ["roundabout"]\npolicies = ["mach3"]\n[checkpoints]\nmach3 = ["a.pt", 3]\n', "or a list of them"),
+        ('nets = ["roundabout"]\npolicies = ["mach3"]\n[checkpoints]\nmach3 = ["a", "a"]\n', "checkpoint twice"),
+        ('nets = ["roundabout"]\npolicies = ["mach3"]\ncheckpoints = 3\n', "must map policy names"),
     ],
 )
 def test_a_bad_suite_file_is_named_with_what_is_wrong(tmp_path, text, fragment):
