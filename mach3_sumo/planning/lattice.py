@@ -370,8 +370,8 @@ def _plan_batch(paths, road, path, state, d_f, v_f, lattice, limits, s_stop, sto
 def _cheapest(cands, lattice, limits, geometry, corridor, road, s_stop, others, near, reach, avoid):
     """The feasible candidate clear of rows `near` of `others` with the least J plus clearance term, and that
     cost (-1, inf: none). Checked in order of J, stopping once J alone reaches the best total so far: with
-    nobody near, the first feasible one. With others near, at most `avoid.checks` candidates are checked
-    against them, and at most `avoid.alternatives` after the first clear one (bounded work per AV: one
+    nobody near, the first feasible one. With others near, at most `avoid.checks` candidates are
+    considered, and at most `avoid.alternatives` after the first clear one (bounded work per AV: one
     whose cheapest candidates all meet the others brakes). Each candidate meets the vehicle's limits first,
     then the others, then the road edge: cheapest refusal first (the verdict is the same in any order),
     after one sample where the last one collided (`meets_again`)."""
