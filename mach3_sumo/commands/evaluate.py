@@ -123,16 +123,16 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     plans, folders = _plans(args, suite, base)
     several = len(folders) > 1
     _check_out(args, several)
-    runs, written = [], []
+    runs: dict[tuple[str, str], list] = {}  # (network, policy) -> [(summary, folder)], one per checkpoint
     for (config, policy_name, policy, checkpoint), (network, _, run) in zip(plans, folders, strict=True):
         out = args.out / network / policy_name / run if several else args.out
-        runs.append((network, policy_name, _run(args, config, policy, checkpoint, episodes, seed, out)))
-        written.append(out)
+        summary = _run(args, config, policy, checkpoint, episodes, seed, out)
+        runs.setdefault((network, policy_name), []).append((summary, out))
     if several:
-        _report_batch(args.out, runs, episodes, _paired_to(suite.reference, folders, written))
+        _report_batch(args.out, runs, episodes, suite.reference)
     else:
         names = ("vehicles.csv", "episodes.csv", "summary.csv", "run.json")
-        print(f"wrote {', '.join(str(written[0] / name) for name in names)}")
+        print(f"wrote {', '.join(str(args.out / name) for name in names)}")
     return 0
 
 
@@ -261,35 +261,26 @@ def _run(args: argparse.Namespace, config, policy, checkpoint, episodes: int, se
     return summary
 
 
-def _paired_to(reference: str | None, folders: list, written: list):
-    """(reference, {network: {policy: [its run folders]}}) of a batch with a reference policy, else None."""
-    if reference is None:
-        return None
-    grouped: dict = {}
-    for (network, policy, _), out in zip(folders, written, strict=True):
-        grouped.setdefault(network, {}).setdefault(policy, []).append(out)
-    return reference, grouped
-
-
-def _report_batch(out: Path, runs: list, episodes: int, paired) -> None:
-    """The comparison of a batch's runs as out/summary.csv, table.md, table.tex, and printed; with a
-    reference policy (`paired`, from `_paired_to`) also out/paired.csv and its block in table.md."""
+def _report_batch(out: Path, runs: dict, episodes: int, reference: str | None) -> None:
+    """The comparison of a batch's runs ({(network, policy): [(summary, folder)]}, a policy's training runs
+    making one row) as out/summary.csv, table.md, table.tex, and printed; with a `reference` policy also
+    out/paired.csv and its block in table.md."""
     from ..io import atomic_write_text
     from ..results.paired import paired_markdown, paired_table
     from ..results.tables import comparison, latex, markdown
 
-    grouped: dict[tuple[str, str], list] = {}  # a policy's training runs: one row
-    for network, policy, summary in runs:
-        grouped.setdefault((network, policy), []).append(summary)
-    table = comparison([(network, policy, summaries) for (network, policy), summaries in grouped.items()])
+    table = comparison([(network, policy, [s for s, _ in done]) for (network, policy), done in runs.items()])
     text = markdown(table, episodes)
-    if paired:
-        differences = paired_table(*paired)
+    if reference is not None:
+        folders: dict[str, dict[str, list[Path]]] = {}
+        for (network, policy), done in runs.items():
+            folders.setdefault(network, {})[policy] = [folder for _, folder in done]
+        differences = paired_table(reference, folders)
         atomic_write_text(out / "paired.csv", differences.to_csv(index=False))
         text += "\n" + paired_markdown(differences)
     write_tables(out, table, text, latex(table))
     print(text)
     print(
-        f"wrote {len(runs)} runs under {out}/<network>/<policy>/ and the comparison in "
-        f"{out}/summary.csv, table.md, table.tex" + (", paired.csv" if paired else "")
+        f"wrote {sum(map(len, runs.values()))} runs under {out}/<network>/<policy>/ and the comparison in "
+        f"{out}/summary.csv, table.md, table.tex" + (", paired.csv" if reference is not None else "")
     )

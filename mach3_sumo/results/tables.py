@@ -51,8 +51,8 @@ def _cells(table: pd.DataFrame, bold, underline, missing: str) -> dict[str, list
     """Per network, the rows of formatted cells (policy first)."""
     blocks: dict[str, list[list[str]]] = {}
     for network, group in table.groupby("network", sort=False):
-        runs = group["runs"] if "runs" in group else [1] * len(group)
-        columns = [[f"{p} ({n} runs)" if n > 1 else str(p) for p, n in zip(group["policy"], runs, strict=True)]]
+        names = zip(group["policy"], group["runs"], strict=True)
+        columns = [[f"{p} ({n} runs)" if n > 1 else str(p) for p, n in names]]
         for kpi in KPIS:
             avg, std = group[f"{kpi} avg"].tolist(), group[f"{kpi} std"].tolist()
             cells = []
@@ -73,9 +73,8 @@ def _arrow(kpi: str) -> str:
 def markdown(table: pd.DataFrame, episodes: int | None = None) -> str:
     """Table 1 in Markdown: a heading and a table per network; bold best, underlined (`<u>`) second."""
     lines = []
+    several = "; std over runs for a policy of several runs" if (table["runs"] > 1).any() else ""
     for network, rows in _cells(table, lambda t: f"**{t}**", lambda t: f"<u>{t}</u>", "–").items():
-        runs = table["runs"] if "runs" in table else pd.Series([1])
-        several = "; std over runs for a policy of several runs" if (runs > 1).any() else ""
         lines.append(f"### {network}" + (f" ({episodes} episodes per policy, avg (std){several})" if episodes else ""))
         lines.append("")
         lines.append("| policy | " + " | ".join(f"{k} {_arrow(k)} [{KPI_UNITS[k]}]" for k in KPIS) + " |")
