@@ -50,12 +50,16 @@ class GraphAttention(nn.Module):
         self.last_attention: torch.Tensor | None = None
         """(B, heads, N, N) attention of the last forward pass (for tests and inspection)."""
 
-    def forward(self, h: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    def forward(self, h: torch.Tensor, mask: torch.Tensor, nodes: torch.Tensor | None = None) -> torch.Tensor:
+        """h (B, N, F), mask (B, N) -> h' (B, N, F); with `nodes` (B,) long, only node nodes[b]'s h' of
+        graph b, (B, F): the same numbers, without the other rows' attention."""
         batch, n, width = h.shape
         wh = self.W(h).view(batch, n, self.heads, width).transpose(1, 2)  # (B, H, N, F)
         source = (wh * self.q_source[None, :, None, :]).sum(-1)  # (B, H, N)
         target = (wh * self.q_target[None, :, None, :]).sum(-1)
-        scores = self.leaky(source[..., :, None] + target[..., None, :])  # (B, H, N, N): row m, column n
+        if nodes is not None:
+            source = source[torch.arange(batch), :, nodes][..., None]  # (B, H, 1): the chosen rows only
+        scores = self.leaky(source[..., :, None] + target[..., None, :])  # (B, H, M, N): row m, column n
         columns = mask[:, None, None, :]
         scores = scores.masked_fill(~columns, float("-inf"))
         # an interval without any agent would give rows of -inf only, and NaN: give them a harmless
@@ -64,7 +68,9 @@ class GraphAttention(nn.Module):
         scores = torch.where(empty_row, torch.zeros_like(scores), scores)
         attention = torch.softmax(scores, dim=-1)
         self.last_attention = attention.detach()
-        out = torch.relu((attention @ wh).mean(1))  # (B, N, F)
+        out = torch.relu((attention @ wh).mean(1))  # (B, M, F)
+        if nodes is not None:
+            return out[:, 0] * mask[torch.arange(batch), nodes][..., None]
         return out * mask[..., None]
 
 
@@ -86,14 +92,37 @@ class GlobalCritic(nn.Module):
         self, observation: torch.Tensor, actions: torch.Tensor, state: torch.Tensor, mask: torch.Tensor
     ) -> torch.Tensor:
         """observation (B, N, 93), actions (B, N, 2), state (B, N, 9), mask (B, N) bool -> (B, N)."""
-        h = self.node(torch.cat([state / self.state_scale, actions], dim=-1)) * mask[..., None]
+        h = self._nodes(actions, state, mask)
         if self.pooling == "gat":
             for layer in self.layers:
                 h = layer(h, mask)
         else:
-            count = mask.sum(-1, keepdim=True).clamp(min=1)[..., None]
-            h = (h.sum(1, keepdim=True) / count).expand_as(h) * mask[..., None]
+            h = self._mean(h, mask)
         return self.head(torch.cat([h, self.own(observation)], dim=-1)).squeeze(-1)
+
+    def node_value(
+        self, own: torch.Tensor, actions: torch.Tensor, state: torch.Tensor, mask: torch.Tensor, nodes: torch.Tensor
+    ) -> torch.Tensor:
+        """Q^G of node nodes[b] of each graph b alone, (B,): `forward(...)[b, nodes[b]]` with `own` (B, 93)
+        that node's observation, without the head and the last layer's attention for the other nodes (the
+        actor's loss needs one node per graph)."""
+        h = self._nodes(actions, state, mask)
+        index = torch.arange(len(nodes))
+        if self.pooling == "gat":
+            h = self.layers[1](self.layers[0](h, mask), mask, nodes)
+        else:
+            h = self._mean(h, mask)[index, nodes]
+        return self.head(torch.cat([h, self.own(own)], dim=-1)).squeeze(-1)
+
+    def _nodes(self, actions: torch.Tensor, state: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """h^(0) = MLP(s_m || u_m), zero on masked-out slots."""
+        return self.node(torch.cat([state / self.state_scale, actions], dim=-1)) * mask[..., None]
+
+    @staticmethod
+    def _mean(h: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """The no-GAT ablation: every node gets the masked mean of h^(0)."""
+        count = mask.sum(-1, keepdim=True).clamp(min=1)[..., None]
+        return (h.sum(1, keepdim=True) / count).expand_as(h) * mask[..., None]
 
 
 @torch.no_grad()

@@ -53,9 +53,9 @@ class Mach3Learner:
         self.actor_target = copy.deepcopy(self.actor)
         self.local_target = copy.deepcopy(self.local)
         self.global_target = copy.deepcopy(self.global_)
-        self.actor_optimizer = torch.optim.Adam(self.actor.parameters(), lr=config.actor_lr)
+        self.actor_optimizer = torch.optim.Adam(self.actor.parameters(), lr=config.actor_lr, fused=True)
         critics = list(self.local.parameters()) + (list(self.global_.parameters()) if self.uses_global else [])
-        self.critic_optimizer = torch.optim.Adam(critics, lr=config.critic_lr)
+        self.critic_optimizer = torch.optim.Adam(critics, lr=config.critic_lr, fused=True)
         self.updates = 0
 
     # -- acting ---------------------------------------------------------------------------------------
@@ -146,16 +146,23 @@ class Mach3Learner:
         if self.config.omega_g > 0 and self.uses_global:
             actions = t["action"][rows].clone()
             actions[index, agents] = u
-            q = self.global_[0](observation, actions, t["state"][rows], t["mask"][rows])
-            value = value + self.config.omega_g * q[index, agents]
+            q = self.global_[0].node_value(own, actions, t["state"][rows], t["mask"][rows], agents)
+            value = value + self.config.omega_g * q
         return value
 
     def _actor_step(self, t: dict, rng: np.random.Generator) -> torch.Tensor:
         rows, agents = np.nonzero(t["mask"].numpy())
         pick = rng.integers(0, len(rows), min(self.config.actor_pairs, len(rows)))
-        loss = self.actor_loss(t, (torch.as_tensor(rows[pick]), torch.as_tensor(agents[pick])))
-        self.actor_optimizer.zero_grad()
-        loss.backward()
+        critics = [*self.local.parameters(), *self.global_.parameters()]
+        for p in critics:  # the actor's step needs no critic gradients: skip their weight products
+            p.requires_grad_(False)
+        try:
+            loss = self.actor_loss(t, (torch.as_tensor(rows[pick]), torch.as_tensor(agents[pick])))
+            self.actor_optimizer.zero_grad()
+            loss.backward()
+        finally:
+            for p in critics:
+                p.requires_grad_(True)
         self.actor_optimizer.step()
         return loss.detach()
 

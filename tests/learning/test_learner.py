@@ -62,6 +62,29 @@ def test_a_graph_without_agents_is_finite():
     assert torch.isfinite(critic(t["observation"], t["action"], t["state"], t["mask"])).all()
 
 
+@pytest.mark.parametrize("pooling", ["gat", "mean"])
+def test_one_node_per_graph_gives_the_full_passes_values_and_gradients(pooling):
+    critic = GlobalCritic(hidden=32, heads=3, pooling=pooling)
+    data = batch(b=4, n=7, active=5)
+    t = {k: torch.as_tensor(v) for k, v in data._asdict().items()}
+    nodes = torch.tensor([0, 4, 2, 4])
+    index = torch.arange(4)
+    u = torch.rand(4, 2, requires_grad=True)
+
+    def with_u():
+        actions = t["action"].clone()
+        actions[index, nodes] = u
+        return actions
+
+    full = critic(t["observation"], with_u(), t["state"], t["mask"])[index, nodes]
+    (grad_full,) = torch.autograd.grad(full.sum(), u)
+    one = critic.node_value(t["observation"][index, nodes], with_u(), t["state"], t["mask"], nodes)
+    (grad_one,) = torch.autograd.grad(one.sum(), u)
+    torch.testing.assert_close(one, full)
+    torch.testing.assert_close(grad_one, grad_full)
+    assert grad_one.abs().sum() > 0
+
+
 def test_polyak_update():
     a, b = torch.nn.Linear(2, 2), torch.nn.Linear(2, 2)
     expected = [0.9 * q.detach() + 0.1 * p.detach() for p, q in zip(a.parameters(), b.parameters(), strict=True)]
