@@ -347,8 +347,10 @@ def test_pyproject_declares_what_the_code_needs():
 def test_train_benchmark_prints_its_figures():
     result = cli("bench", "--part", "train", "--net", "intersection", "--agents", "4", "--train-episodes", "2")
     assert result.returncode == 0, result.stderr
-    assert "planning intervals/s" in result.stdout and "updates/s" in result.stdout
-    assert "--workers 1 / --workers 0" in result.stdout
+    assert "planning intervals/s" in result.stdout and "ms per critic update" in result.stdout
+    for setting in ("today: guided.toml, --workers 0", "guided.toml, --workers 1", "new: guided-fast.toml"):
+        assert setting in result.stdout
+    assert "(1.00x today)" in result.stdout
 
 
 def test_attach_benchmark_times_the_same_scenario_embedded_and_over_traci():
@@ -371,6 +373,8 @@ def test_an_empty_out_a_port_out_of_range_and_a_checkpoint_folder_are_one_line(t
          "--port: must be a TCP port, 1-65535, not 0"),
         (("evaluate", "--policy", "mach3", "--checkpoint", str(tmp_path), "--out", str(tmp_path / "e")),
          f"--checkpoint: {tmp_path}: is a folder, not a checkpoint file"),
+        (("bench", "--part", "train", "--train-episodes", "1"),
+         "--train-episodes: must be 0 or at least 2 (a warm-up, then learning), not 1"),
     ]  # fmt: skip
     for args, message in cases:
         result = cli(*args, cwd=tmp_path)

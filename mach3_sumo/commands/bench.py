@@ -35,8 +35,9 @@ def register(commands) -> None:
     parser.add_argument(
         "--train-episodes",
         type=integer,
-        default=3,
-        help="--part train: episodes of `train` end to end with --workers 0 and 1 (0: skip) [default: 3]",
+        default=5,
+        help="--part train: episodes of `train` end to end per setting, the first a warm-up (0: skip, else at "
+        "least 2) [default: 5]",
     )
 
 
@@ -53,10 +54,12 @@ def cmd_bench(args: argparse.Namespace) -> int:
         bench_stack(args.net, args.agents, args.steps, _hll(args), args.out)
         bench_interaction(args.net, args.agents, args.steps, _hll(args))
     if args.part in ("train", "all"):
-        if args.train_episodes < 0:
+        if args.train_episodes < 0 or args.train_episodes == 1:
             from ..config import ConfigError
 
-            raise ConfigError(f"--train-episodes: must be >= 0, not {args.train_episodes}")
+            raise ConfigError(
+                f"--train-episodes: must be 0 or at least 2 (a warm-up, then learning), not {args.train_episodes}"
+            )
         bench_train(args.net, args.agents, episodes=args.train_episodes)
     if args.part in ("attach", "all"):
         bench_attach(args.net, args.steps)

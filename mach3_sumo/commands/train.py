@@ -8,6 +8,8 @@ from pathlib import Path
 
 from .common import add_scenario_options, build_config, folder, integer, mode, positive_int, scenario_overrides
 
+DEFAULT_WORKERS = 1
+"""`--workers` of a new run: on two cores one rollout process collects while the learner learns."""
 SHIPPED_RECIPE = "guided.toml"
 """The recipe every shipped checkpoint was trained with (in training/configs/): `train`'s default without
 --config. The paper's own recipe (the defaults of mach3_sumo.config) is training/configs/paper.toml."""
@@ -60,9 +62,9 @@ def _add_worker_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--workers",
         type=integer,
-        default=0,
         help="rollout processes collecting whole episodes (one SUMO each) while the learner learns; 0: "
-        "collection and learning take turns in this process [default: 0]",
+        f"collection and learning take turns in this process [default: {DEFAULT_WORKERS}, 0 with --gui; with "
+        "--resume the run's own]",
     )
     parser.add_argument(
         "--ray",
@@ -87,15 +89,16 @@ def cmd_train(args: argparse.Namespace) -> int:
     from ..learning.train import Schedule, Trainer
 
     config = _config(args)
-    workers = _workers(args)
+    _check(args)
     net = config.sim.net[: -len(".net.xml")] if config.sim.net.endswith(".net.xml") else config.sim.net
     out = args.out or Path("training") / "runs" / f"{config.learner.method}-{Path(net).name}"
     schedule = Schedule(eval_every=args.eval_every, eval_episodes=args.eval_episodes)
     for k in range(args.runs):
         run_out = out / f"run-{k + 1}" if args.runs > 1 else out
-        trainer = Trainer(config, run_out, args.seed + k, schedule, workers, args.ray, progress=not args.quiet)
         # resuming several runs: those after the first that had not started yet start now
         unstarted = k > 0 and mode(args) == "resume" and not (run_out / "checkpoint.pt").exists()
+        workers = _workers(args, None if unstarted else run_out)
+        trainer = Trainer(config, run_out, args.seed + k, schedule, workers, args.ray, progress=not args.quiet)
         last = trainer.run(args.steps, "new" if unstarted else mode(args), refill=args.refill).iloc[-1]
         run = f" (run {k + 1} of {args.runs}, seed {args.seed + k})" if args.runs > 1 else ""
         print(
@@ -124,17 +127,28 @@ def _config(args: argparse.Namespace):
     return config
 
 
-def _workers(args: argparse.Namespace) -> int:
-    """Rollout workers (at least one with --ray), the options checked; ConfigError otherwise."""
+def _check(args: argparse.Namespace) -> None:
+    """The options that go together; ConfigError otherwise."""
     from ..config import ConfigError
 
     if args.refill and not args.resume:
         raise ConfigError("--refill: only with --resume")
     if args.eval_every < 0:
         raise ConfigError(f"--eval-every: must be >= 0 steps, not {args.eval_every}")
-    if args.workers < 0:
+    if args.workers is not None and args.workers < 0:
         raise ConfigError(f"--workers: must be >= 0, not {args.workers}")
-    workers = max(1, args.workers) if args.ray else args.workers
-    if args.gui and workers:
+    if args.gui and (args.workers or args.ray):
         raise ConfigError("--gui: not with --workers or --ray (the episodes run in other processes)")
-    return workers
+
+
+def _workers(args: argparse.Namespace, resumed: Path | None) -> int:
+    """Rollout workers of a run: --workers (at least one with --ray), else those of the run in `resumed`
+    (with --resume), else DEFAULT_WORKERS (0 with --gui)."""
+    workers = args.workers
+    if workers is None and args.resume and resumed is not None and (resumed / "checkpoint.pt").is_file():
+        from ..policy.actor import load
+
+        workers = load(resumed / "checkpoint.pt").get("training", {}).get("workers", 0)
+    if workers is None:
+        workers = 0 if args.gui else DEFAULT_WORKERS
+    return max(1, workers) if args.ray else workers

@@ -35,8 +35,9 @@ def train(tmp_path, out, *args):
 
 
 def test_train_resume_and_evaluate(tmp_path):
-    train(tmp_path, tmp_path / "whole", "--steps", "320")
-    train(tmp_path, tmp_path / "parts", "--steps", "160")
+    """`--workers 0`: collection and learning take turns in one process."""
+    train(tmp_path, tmp_path / "whole", "--steps", "320", "--workers", "0")
+    train(tmp_path, tmp_path / "parts", "--steps", "160", "--workers", "0")
     refused = cli(
         "train", "--config", str(tmp_path / "tiny.toml"), "--quiet", "--steps", "320", "--out", str(tmp_path / "parts")
     )
@@ -91,10 +92,10 @@ def test_rollout_workers_give_the_learner_their_episodes_and_a_resume_goes_on_ex
     assert part["in_flight"][0]["actor"] is not None  # sent out after the warm-up (20 intervals: episode 0)
     other = cli(
         "train", "--config", str(tmp_path / "tiny.toml"), "--quiet", "--eval-every", "0", "--steps", "320",
-        "--out", str(tmp_path / "parts"), "--resume",
+        "--out", str(tmp_path / "parts"), "--resume", "--workers", "0",
     )  # fmt: skip
     assert other.returncode == 2 and "--workers 1" in other.stderr and len(other.stderr.strip().splitlines()) == 1
-    train(tmp_path, tmp_path / "parts", "--steps", "320", "--workers", "1", "--resume")
+    train(tmp_path, tmp_path / "parts", "--steps", "320", "--resume")  # without --workers: the run's own
     whole = torch.load(tmp_path / "whole" / "checkpoint.pt", weights_only=False)
     parts = torch.load(tmp_path / "parts" / "checkpoint.pt", weights_only=False)
     for key in ("steps", "intervals", "updates", "episodes"):
@@ -216,6 +217,8 @@ def test_a_guided_warm_up_drives_with_the_guide_and_stores_its_macro_actions(tmp
         "1",
         "--steps",
         "160",
+        "--workers",
+        "0",  # here the actor drives the episode after the warm-up's (a worker gets it before the warm-up ends)
         "--out",
         str(tmp_path / "g"),
     )
