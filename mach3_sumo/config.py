@@ -510,6 +510,11 @@ class LearnerConfig:
     guide_filter: bool = False
     """Clone the guide only where the critics rate its macro-action above the actor's (off by default:
     README, Deviations from the paper)."""
+    shield: bool = False
+    """The guide (`yield`) overrides the actor where it holds its AV back (queueing behind a vehicle, giving
+    way at a junction, stopping for a light): there the AV takes the guide's macro-actions, in training and
+    in `evaluate`; elsewhere the actor's. A shield (Alshiekh et al. 2018, "Safe reinforcement learning via
+    shielding"): the actor decides how to drive where the rule lets it go. Not in the paper."""
     clone_steps: int = 0
     """Pre-training at the end of the warm-up, before the actor drives: behaviour-cloning steps of the actor
     on the guide's macro-actions, each on every agent of `clone_intervals` sampled intervals (needs a
@@ -566,6 +571,7 @@ class LearnerConfig:
                     self.guide_weight == 0 or self.guide != "none",
                     "learner.guide_weight > 0 needs a learner.guide (yield or cruise)",
                 ),
+                (not self.shield or self.guide == "yield", 'learner.shield needs learner.guide = "yield"'),
                 (
                     self.clone_steps >= 0 and (self.clone_steps == 0 or self.guide != "none"),
                     "learner.clone_steps must be >= 0 and needs a learner.guide (yield or cruise)",

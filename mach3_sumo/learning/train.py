@@ -34,9 +34,8 @@ from ..config import Config, ConfigError, with_defaults
 from ..env.arrays import TRAIN_SEED_START, VALIDATION_SEED_START, Mach3ArrayEnv
 from ..episodes import run_hll_episode
 from ..io import atomic_write_text
-from ..policy.actor import PortableActor
 from ..policy.actor import load as load_checkpoint
-from ..policy.learned import with_fallbacks
+from ..policy.learned import ActorHLL
 from ..results.folder import check_out_dir
 from ..results.kpi import episode_kpis
 from . import checkpoint
@@ -126,19 +125,6 @@ class Schedule:
         if self.log_every < 1 or self.checkpoint_every < 1 or self.eval_every < 0:
             raise ConfigError("train: log_every and checkpoint_every must be >= 1 step, eval_every >= 0")
         return self
-
-
-class _ActorHLL:
-    """The learner's current actor as an HLL for the periodic evaluation, acting as `evaluate` acts with
-    best.pt (`PortableActor`), so that a validation SR is the one `evaluate` gives on those seeds."""
-
-    name = "actor"
-
-    def __init__(self, learner: Mach3Learner):
-        self.actor = PortableActor(learner.actor)
-
-    def macro_actions(self, observation, previous, world):
-        return with_fallbacks(self.actor(observation), world.speed[world.slots], world.vehicle.max_speed)
 
 
 class Trainer:
@@ -288,7 +274,9 @@ class Trainer:
             decision = env.reset(TRAIN_SEED_START + counters.episodes)
             while not decision.done:
                 actor = self.learner.act if counters.intervals >= learner_config.warmup_intervals else None
-                u, guide_action = choose(env, decision, self.guide, actor, learner_config.exploration_noise, self.rng)
+                u, guide_action = choose(
+                    env, decision, self.guide, actor, learner_config.exploration_noise, self.rng, learner_config.shield
+                )
                 before = env.sim.step_count
                 interval, next_decision = env.step(u)
                 taken = env.sim.step_count - before
@@ -370,7 +358,9 @@ class Trainer:
         row = _log_row(self.state, self.started, self.losses)
         if self.state.next_eval is not None and counters.steps >= self.state.next_eval:
             self.state.next_eval += schedule.eval_every
-            row.update(_evaluate(self.env, _ActorHLL(self.learner), schedule.eval_episodes))
+            row.update(
+                _evaluate(self.env, ActorHLL(self.learner.actor, self.config.learner.shield), schedule.eval_episodes)
+            )
             if row["eval_SR"] > self.state.best_eval_SR:
                 # the best actor so far by the periodic evaluation (a few seeds: a noisy pick), kept alone
                 # (what ships: `evaluate` reads it)
@@ -441,7 +431,7 @@ def _log_row(state: TrainingState, started: float, losses) -> dict:
     }
 
 
-def _evaluate(env: Mach3ArrayEnv, hll: _ActorHLL, episodes: int) -> dict:
+def _evaluate(env: Mach3ArrayEnv, hll: ActorHLL, episodes: int) -> dict:
     """The actor on the validation seeds VALIDATION_SEED_START .. + episodes - 1, drained as `evaluate` does:
     mean SR and CR."""
     kpis = [

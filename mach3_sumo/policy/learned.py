@@ -8,7 +8,7 @@ import numpy as np
 
 from ..config import ConfigError
 from .actor import Actor, PortableActor, load
-from .scripted import SPEED_STEP
+from .scripted import SPEED_STEP, YieldHLL
 
 
 def with_fallbacks(u: np.ndarray, speed: np.ndarray, max_speed: float) -> np.ndarray:
@@ -29,8 +29,38 @@ def with_fallbacks(u: np.ndarray, speed: np.ndarray, max_speed: float) -> np.nda
     return np.stack([u, near, keep_lane, hold], axis=1)
 
 
-class LearnedHLL:
-    """Macro-actions pi(o) of a trained actor (deterministic, no exploration noise).
+def shielded(holds: np.ndarray, ruled: np.ndarray, alternatives: np.ndarray) -> np.ndarray:
+    """The shield (`LearnerConfig.shield`): the rule's macro-actions `ruled` (M, K, 2) for the AVs it holds
+    back (`holds` (M,) bool), the actor's `alternatives` (M, K, 2) for the others."""
+    return np.where(holds[:, None, None], ruled, alternatives)
+
+
+class ActorHLL:
+    """An actor as an HLL: its macro-actions through `PortableActor` (the same numbers on any x86-64 CPU)
+    with `with_fallbacks`, and, with `shield`, `yield`'s where it holds an AV back (`shielded`).
+
+    Args:
+        actor: the actor network.
+        shield: `LearnerConfig.shield` of the recipe it was trained with.
+    """
+
+    name = "actor"
+
+    def __init__(self, actor: Actor, shield: bool = False):
+        self.actor = PortableActor(actor)
+        self.shield = YieldHLL() if shield else None
+
+    def macro_actions(self, observation: np.ndarray, previous: np.ndarray, world) -> np.ndarray:
+        """(M, 4, 2) macro-actions in [0, 1]^2 for the M deciding AVs: the actor's, then its fallbacks."""
+        alternatives = with_fallbacks(self.actor(observation), world.speed[world.slots], world.vehicle.max_speed)
+        if self.shield is None:
+            return alternatives
+        return shielded(*self.shield.decide(world), alternatives)
+
+
+class LearnedHLL(ActorHLL):
+    """The actor of a checkpoint written by `mach3-sumo train`, deciding from observations (deterministic,
+    no exploration noise), shielded where its recipe was.
 
     Args:
         checkpoint: a file written by `mach3-sumo train`.
@@ -43,13 +73,8 @@ class LearnedHLL:
             raise ConfigError(f"--checkpoint: {checkpoint} holds a {data['method']} policy, not {name}")
         self.checkpoint = Path(checkpoint)
         self.description = {k: v for k, v in data.items() if k not in ("learner", "training")}
-        self.name = name or data["method"]
-        actor = Actor(data["config"]["learner"]["hidden"])
+        learner = data["config"]["learner"]
+        actor = Actor(learner["hidden"])
         actor.load_state_dict(data["learner"]["actor"])
-        self.actor = PortableActor(actor)
-
-    def macro_actions(self, observation: np.ndarray, previous: np.ndarray, world) -> np.ndarray:
-        """(M, 4, 2) macro-actions in [0, 1]^2 for the M deciding AVs: the actor's, then its fallbacks
-        (`with_fallbacks`)."""
-        u = self.actor(observation)
-        return with_fallbacks(u, world.speed[world.slots], world.vehicle.max_speed)
+        super().__init__(actor, learner.get("shield", False))  # a checkpoint older than the shield has none
+        self.name = name or data["method"]

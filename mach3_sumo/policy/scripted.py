@@ -217,6 +217,11 @@ class YieldHLL:
         return straight, np.concatenate([along.reshape(n, len(times), 2), straight[n:]])
 
     def macro_actions(self, observation: np.ndarray, previous: np.ndarray, world: WorldView) -> np.ndarray:
+        return self.decide(world)[1]
+
+    def decide(self, world: WorldView) -> tuple[np.ndarray, np.ndarray]:
+        """For the deciding AVs of `world`: which it holds back (M,) bool (queueing, giving way, or stopping
+        for a light) and its macro-actions (M, 4, 2), alternatives in order of preference."""
         sim, slots = world, world.slots
         active = np.flatnonzero(sim.active)
         centres = sim.box_centres()
@@ -299,4 +304,5 @@ class YieldHLL:
         speed_now = sim.speed[slots]
         go = keep_lane(sim, [speed_now + SPEED_STEP, speed_now, speed_now - SPEED_STEP, 0.0 * speed_now])
         stop = keep_lane(sim, [0.0 * speed_now, speed_now - SPEED_STEP, speed_now, speed_now])
-        return np.where((blocked | give_way)[:, None, None], stop, go)
+        holds = blocked | give_way
+        return holds, np.where(holds[:, None, None], stop, go)

@@ -20,6 +20,7 @@ TINY = TINY_TRAINING
 
 
 PAPER_RECIPE = Path(__file__).resolve().parents[2] / "training" / "configs" / "paper.toml"
+SHIPPED = Path(__file__).resolve().parents[2] / "training" / "checkpoints"
 
 
 def cli(*args: str) -> subprocess.CompletedProcess:
@@ -325,3 +326,17 @@ def test_several_runs_train_with_their_own_seeds_and_resume_where_they_stopped(t
     assert (out / "run-1" / "checkpoint.pt").read_bytes() == before
     again = torch.load(out / "run-2" / "checkpoint.pt", weights_only=False)
     torch.testing.assert_close(again["learner"]["actor"], second["learner"]["actor"])
+
+
+def test_a_shielded_recipe_ships_its_shield(tmp_path):
+    """`shield = true` is in the checkpoint's configuration, so `evaluate` drives the actor with it; a
+    checkpoint from before the shield drives without."""
+    from mach3_sumo.policy.learned import LearnedHLL
+
+    config = tmp_path / "tiny.toml"
+    config.write_text(TINY + 'guide = "yield"\nshield = true\n')
+    result = cli("train", "--config", str(config), "--quiet", "--eval-every", "0", "--steps", "160",
+                 "--workers", "0", "--out", str(tmp_path / "s"))  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    assert LearnedHLL(tmp_path / "s" / "checkpoint.pt").shield is not None
+    assert LearnedHLL(SHIPPED / "mach3-intersection" / "checkpoint.pt").shield is None
