@@ -63,8 +63,8 @@ def bench_train(
         learner_s = update_s * config.learner.updates_per_interval
         c = config.learner
         print(
-            f"  {recipe} (hidden {c.hidden}, {c.updates_per_interval:g} critic updates per interval, batches of "
-            f"{c.batch_intervals} intervals): {1e3 * update_s:.1f} ms per critic update (actor every "
+            f"  {recipe} (hidden {c.hidden}, {c.updates_per_interval:g} critic updates per planning interval, "
+            f"batches of {c.batch_intervals} intervals): {1e3 * update_s:.1f} ms per critic update (actor every "
             f"{c.policy_delay}), {1e3 * learner_s:.1f} ms of learning per collected interval: "
             f"{100 * learner_s / (learner_s + per_interval):.0f} % of a training interval in one process"
         )
