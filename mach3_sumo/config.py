@@ -507,6 +507,10 @@ class LearnerConfig:
     rate its macro-action higher than the actor's (the Q-filter of Nair et al. 2018, with `guide_filter`;
     without it, everywhere, as TD3+BC's w = 1 / 2.5), so the actor stays near the guide and leaves it
     where the critics have learned better."""
+    guide_anneal_updates: int = 0
+    """Critic updates over which the guide term's weight falls linearly from `guide_weight` to zero, counted
+    from the first update (the critics' pre-training included); 0: it stays at `guide_weight`. So the
+    actor leaves its teacher once the critics know better (not in the paper)."""
     guide_filter: bool = False
     """Clone the guide only where the critics rate its macro-action above the actor's (off by default:
     README, Deviations from the paper)."""
@@ -567,6 +571,7 @@ class LearnerConfig:
                 (min(self.policy_noise, self.noise_clip, self.exploration_noise) >= 0, "learner: noises must be >= 0"),
                 (self.guide in GUIDES, f"learner.guide must be one of {', '.join(GUIDES)}, not {self.guide!r}"),
                 (_finite(self.guide_weight) and self.guide_weight >= 0, "learner.guide_weight must be >= 0"),
+                (self.guide_anneal_updates >= 0, "learner.guide_anneal_updates must be >= 0"),
                 (
                     self.guide_weight == 0 or self.guide != "none",
                     "learner.guide_weight > 0 needs a learner.guide (yield or cruise)",

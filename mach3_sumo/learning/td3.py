@@ -121,7 +121,7 @@ class Mach3Learner:
     def actor_loss(self, t: dict, pairs: tuple[torch.Tensor, torch.Tensor]) -> torch.Tensor:
         """Eq. 3 on (interval, agent) pairs: only agent i's macro-action is the policy's in its graph. With
         `guide_weight` w > 0: -J / mean|J| + w mean[f ||pi - u_guide||^2] instead, f = 1 or, with
-        `guide_filter`, 1{J(u_guide) > J(pi)} (`LearnerConfig.guide_weight`)."""
+        `guide_filter`, 1{J(u_guide) > J(pi)}, and w annealed by `guide_share` (`LearnerConfig.guide_weight`)."""
         rows, agents = pairs
         u = self.actor(t["observation"][rows, agents])
         guide = t["guide_action"][rows, agents]
@@ -129,11 +129,18 @@ class Mach3Learner:
         weight = self.config.guide_weight
         if weight <= 0:
             return -objective.mean()
+        weight *= self.guide_share()
         imitation = ((u - guide) ** 2).sum(-1)
         if self.config.guide_filter:
             with torch.no_grad():
                 imitation = imitation * (self.objective(t, pairs, guide) > objective).float()  # the Q-filter
         return -objective.mean() / objective.abs().mean().detach().clamp(min=1e-6) + weight * imitation.mean()
+
+    def guide_share(self) -> float:
+        """The share of `guide_weight` the guide term has now: 1, or falling linearly to 0 over
+        `guide_anneal_updates` critic updates."""
+        anneal = self.config.guide_anneal_updates
+        return max(0.0, 1.0 - self.updates / anneal) if anneal else 1.0
 
     def objective(self, t: dict, pairs: tuple[torch.Tensor, torch.Tensor], u: torch.Tensor) -> torch.Tensor:
         """J_i = Q^I_1(o_i, u_i) + omega_G Q^G_1(o_i, (u_i, U without i), S) for (interval, agent) pairs, each

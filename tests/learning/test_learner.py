@@ -178,6 +178,25 @@ def test_guide_term_imitates_the_guide_only_where_the_critic_rates_it_higher():
     torch.testing.assert_close(learner.actor_loss(t, pairs), -j_pi.mean())
 
 
+def test_the_guide_term_fades_over_the_anneal_updates():
+    """guide_weight 2 annealed over 100 updates: after 25 the imitation weighs 2 * 0.75 = 1.5, after 100
+    and beyond nothing, the scaled eq. 3 staying as it was."""
+    config = dataclasses.replace(SMALL, method="hrl-itd3", guide="yield", guide_weight=2.0, guide_anneal_updates=100)
+    learner = Mach3Learner(config)
+    learner.local[0] = _BowlCritic([0.5, 0.2])
+    data = batch(b=2, n=3, active=3)
+    t = {k: torch.as_tensor(v) for k, v in data._asdict().items()}
+    pairs = (torch.tensor([0, 1]), torch.tensor([1, 2]))
+    with torch.no_grad():
+        pi = learner.actor(t["observation"][pairs[0], pairs[1]])
+    j_pi = -((pi - torch.tensor([0.5, 0.2])) ** 2).sum(-1)
+    imitation = ((pi - t["guide_action"][pairs[0], pairs[1]]) ** 2).sum(-1).mean()
+    for updates, weight in ((0, 2.0), (25, 1.5), (100, 0.0), (250, 0.0)):
+        learner.updates = updates
+        expected = -j_pi.mean() / j_pi.abs().mean() + weight * imitation
+        torch.testing.assert_close(learner.actor_loss(t, pairs), expected)
+
+
 def test_guide_weight_needs_a_guide():
     from mach3_sumo.config import ConfigError
 
