@@ -54,7 +54,14 @@ def register(commands) -> None:
     parser.add_argument(
         "--horizon", type=positive_int, default=3000, help="arrivals for this many 0.1 s steps, then drain [3000]"
     )
-    parser.add_argument("--episodes", type=positive_int, default=3, help="episodes (seeds) per layout [default: 3]")
+    parser.add_argument(
+        "--episodes",
+        type=episodes_or_auto,
+        default=3,
+        help="episodes (seeds) per layout, or auto: as many as the 95 %% interval of each layout's control delay "
+        "needs to come within 10 %% of its mean (at least 10, at most 25, the same seeds for every layout) "
+        "[default: 3]",
+    )
     parser.add_argument("--seed", type=integer, default=0, help="seed of the first episode [default: 0]")
     parser.add_argument("--workers", type=positive_int, default=1, help="processes, one SUMO each [default: 1]")
     parser.add_argument("--config", type=Path, help="TOML file with [sim], [planner], [tracker], [reward] tables")
@@ -63,37 +70,82 @@ def register(commands) -> None:
     add_again_options(parser, "continue an interrupted comparison in --out")
 
 
+def episodes_or_auto(text: str) -> int | str:
+    """--episodes: a count of at least 1, or `auto`."""
+    return "auto" if text == "auto" else positive_int(text)
+
+
 def cmd_compare(args: argparse.Namespace) -> int:
-    """Check every layout and policy, run each, then write the comparison and the conflict maps."""
+    """Check every layout and policy, run each (with --episodes auto, one more seed for all of them until
+    each layout's control delay is precise enough), then write the comparison and the conflict maps."""
     import pandas as pd
 
     from ..io import atomic_write_text
-    from ..runs.compare import compare_markdown, comparison_plot
+    from ..runs.compare import compare_markdown, comparison_plot, layout_differences
 
     plans = _plans(args)
+    episodes, delays = _simulate(args, plans)
     rows, approach_tables, networks = [], [], {}
-    for name, policy_name, config, policy, checkpoint in plans:
-        row, approaches = _run(args, name, policy_name, config, policy, checkpoint, networks)
+    for name, policy_name, config, _, _ in plans:
+        row, approaches = _report(args, name, policy_name, config, networks, episodes)
         rows.append(row)
         approach_tables.append(approaches)
     table = pd.DataFrame(rows)
     per_approach = pd.concat(approach_tables, ignore_index=True)[
         ["network", "policy", "approach", "vehicles", "throughput_veh_h", "control_delay_s", "LOS", "queue_p95_m"]
     ]
+    differences = layout_differences(delays)
     atomic_write_text(args.out / "compare.csv", table.to_csv(index=False))
     atomic_write_text(args.out / "approaches.csv", per_approach.to_csv(index=False))
+    atomic_write_text(args.out / "differences.csv", differences.to_csv(index=False))
     rates = "/".join(f"{r:g}" for r in args.demand)
     text = compare_markdown(
         table,
         per_approach,
         f"Demand {rates} veh/h per approach, {100 * args.av_share:g} % AVs, arrivals for {args.horizon / 10:g} s, "
-        f"{args.episodes} episodes (seeds {args.seed}-{args.seed + args.episodes - 1}).",
+        f"{_episodes_said(args, episodes, delays)} (seeds {args.seed}-{args.seed + episodes - 1}).",
+        differences,
     )
     atomic_write_text(args.out / "compare.md", text)
     comparison_plot(table, args.out / "compare.png")
     print(text)
-    print(f"wrote {args.out}/compare.csv, approaches.csv, compare.md, compare.png, conflicts-*.png")
+    print(f"wrote {args.out}/compare.csv, approaches.csv, differences.csv, compare.md, compare.png, conflicts-*.png")
     return 0
+
+
+def _simulate(args: argparse.Namespace, plans: list) -> tuple[int, dict]:
+    """Run every plan's episodes: --episodes of them, or (auto) MIN_REPLICATIONS and then one more seed for
+    every plan until each plan's per-episode control delay is `precise_enough` or MAX_REPLICATIONS ran.
+    The episode count and each plan's per-episode control delays."""
+    from ..results.replications import MAX_REPLICATIONS, MIN_REPLICATIONS, precise_enough
+    from ..runs.compare import delay_per_episode
+
+    auto = args.episodes == "auto"
+    episodes, how = (MIN_REPLICATIONS if auto else args.episodes), mode(args)
+    while True:
+        delays = {}
+        for name, policy_name, config, policy, checkpoint in plans:
+            _evaluate(args, name, policy_name, config, policy, checkpoint, episodes, how)
+            seeds = range(args.seed, args.seed + episodes)
+            delays[(name, policy_name)] = delay_per_episode(Path(config.sim.sumo_output), seeds)
+        if not auto or episodes >= MAX_REPLICATIONS or all(precise_enough(d.dropna()) for d in delays.values()):
+            return episodes, delays
+        episodes, how = episodes + 1, "resume"  # the episodes run so far stay; one more seed for every plan
+
+
+def _episodes_said(args: argparse.Namespace, episodes: int, delays: dict) -> str:
+    """How many episodes ran, and with --episodes auto why they stopped there."""
+    from ..results.replications import precise_enough
+
+    if args.episodes != "auto":
+        return f"{episodes} episodes"
+    short = [f"{name} / {policy}" for (name, policy), d in delays.items() if not precise_enough(d.dropna())]
+    reason = (
+        "each layout's control delay known within 10 % (95 % interval)"
+        if not short
+        else f"the most --episodes auto runs; not within 10 % there: {', '.join(short)}"
+    )
+    return f"{episodes} episodes (--episodes auto: {reason})"
 
 
 def _plans(args: argparse.Namespace) -> list:
@@ -101,9 +153,10 @@ def _plans(args: argparse.Namespace) -> list:
     from ..config import ConfigError
     from ..policy.registry import make_policy
     from ..results.folder import check_out_dir, holds_results
+    from ..results.replications import MAX_REPLICATIONS
     from ..sim.network import network_name, resolve_net
 
-    check_seeds(args.seed, args.episodes)
+    check_seeds(args.seed, MAX_REPLICATIONS if args.episodes == "auto" else args.episodes)
     names = tuple(dict.fromkeys(args.policy or [DEFAULT_POLICY]))
     checkpoints = checkpoint_owner(names, args.checkpoint)
     net_names = [network_name(resolve_net(net)) for net in args.net]
@@ -128,34 +181,43 @@ def _plans(args: argparse.Namespace) -> list:
     return plans
 
 
-def _run(args: argparse.Namespace, name: str, policy_name: str, config, policy, checkpoint, networks: dict):
-    """The episodes of one layout and policy, its conflict map drawn; its row of compare.csv and its
-    per-approach table. `networks` caches the layouts read."""
-    from ..runs.compare import conflict_map, layout_report
+def _evaluate(args: argparse.Namespace, name, policy_name, config, policy, checkpoint, episodes: int, how: str):
+    """The first `episodes` episodes of one layout and policy into its folder (`how`: new, overwrite or
+    resume, which runs only those not yet finished)."""
     from ..runs.evaluate import evaluate
+
+    evaluate(
+        config,
+        policy,
+        episodes,
+        args.seed,
+        args.out / name / policy_name,
+        progress=not args.quiet,
+        mode=how,
+        policy_file=policy_file(checkpoint),
+        workers=args.workers,
+    )
+
+
+def _report(args: argparse.Namespace, name: str, policy_name: str, config, networks: dict, episodes: int):
+    """One layout and policy's row of compare.csv and its per-approach table, its conflict map drawn, from
+    the tables and SUMO's outputs of its run. `networks` caches the layouts read."""
+    import pandas as pd
+
+    from ..runs.compare import conflict_map, layout_report
     from ..sim.network import Network, resolve_net
     from ..sim.traffic import AV_TYPE
 
     folder = args.out / name / policy_name
-    summary = evaluate(
-        config,
-        policy,
-        args.episodes,
-        args.seed,
-        folder,
-        progress=not args.quiet,
-        mode=mode(args),
-        policy_file=policy_file(checkpoint),
-        workers=args.workers,
-    )
     if name not in networks:
         networks[name] = Network(resolve_net(config.sim.net))
     network = networks[name]
     measures, approaches, events = layout_report(
         folder, Path(config.sim.sumo_output), network, AV_TYPE, config.sim.vehicle.max_speed, config.sim.step_length
     )
+    summary = pd.read_csv(folder / "summary.csv")
     kpis = dict(zip(summary["kpi"], summary["avg"], strict=True))
-    row = {"network": name, "policy": policy_name, **kpis, **measures}
+    row = {"network": name, "policy": policy_name, "episodes": episodes, **kpis, **measures}
     conflict_map(events, network, args.out / f"conflicts-{name}-{policy_name}.png", f"{policy_name} on {name}: "
-                 f"where AVs collided and SUMO's SSM device saw conflicts ({args.episodes} episodes)")  # fmt: skip
+                 f"where AVs collided and SUMO's SSM device saw conflicts ({episodes} episodes)")  # fmt: skip
     return row, approaches.assign(network=name, policy=policy_name)

@@ -7,7 +7,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pandas as pd
-from scipy import stats
+
+from .replications import half_width
 
 PAIRED_KPIS = ("SR", "OR", "WR", "TR", "CR", "EFF", "RLV", "PV", "UR")
 """The KPIs differences are taken of (rates in %, EFF, and the per-episode counts RLV and PV)."""
@@ -31,9 +32,9 @@ def paired_difference(first: pd.DataFrame, second: pd.DataFrame) -> pd.DataFrame
     rows = []
     for kpi in (k for k in PAIRED_KPIS if k in first and k in second):
         difference = first.loc[seeds, kpi] - second.loc[seeds, kpi]
-        n = len(seeds)
-        half = stats.t.ppf(0.975, n - 1) * difference.std(ddof=1) / n**0.5 if n >= 2 else float("nan")
-        rows.append({"kpi": kpi, "seeds": n, "mean": float(difference.mean()), "half_width": float(half)})
+        rows.append(
+            {"kpi": kpi, "seeds": len(seeds), "mean": float(difference.mean()), "half_width": half_width(difference)}
+        )
     return pd.DataFrame(rows, columns=["kpi", "seeds", "mean", "half_width"])
 
 

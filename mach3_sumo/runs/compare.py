@@ -26,6 +26,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..results.replications import half_width
+
 LOS_UNSIGNALISED = ((10.0, "A"), (15.0, "B"), (25.0, "C"), (35.0, "D"), (50.0, "E"))
 """HCM level of service by mean control delay [s] at unsignalised junctions and roundabouts (F above 50 s)."""
 LOS_SIGNALISED = ((10.0, "A"), (20.0, "B"), (35.0, "C"), (55.0, "D"), (80.0, "E"))
@@ -128,6 +130,7 @@ def layout_report(
     signalised = network.signalised
     finished = trips[trips["finished"]]
     control_delay = finished["time_loss"] + finished["depart_delay"]
+    per_episode = control_delay.groupby(finished["seed"]).mean()
     approaches = []
     for approach in sorted(set(trips["approach"])):
         rows = finished["approach"] == approach
@@ -152,6 +155,7 @@ def layout_report(
         "AV throughput [AV/h]": float(len(succeeded) / hours),
         "AV delay [s]": float(np.mean(av_delay)) if len(av_delay) else float("nan"),
         "control delay [s]": float(control_delay.mean()) if len(control_delay) else float("nan"),
+        "control delay +- [s]": half_width(per_episode),
         "worst approach LOS": level_of_service(worst, signalised),
         "human travel time [s]": float(humans["duration"].mean()) if len(humans) else float("nan"),
         "human time loss [s]": float(humans["time_loss"].mean()) if len(humans) else float("nan"),
@@ -169,6 +173,41 @@ def layout_report(
     return summary, pd.DataFrame(approaches), events
 
 
+def delay_per_episode(sumo_dir: Path, seeds) -> pd.Series:
+    """Mean control delay [s] of the trips finished in each seed's episode (indexed by seed): the measure
+    `--episodes auto` and the layouts' paired differences go by."""
+    delays = {}
+    for seed in seeds:
+        trips = read_tripinfo(Path(sumo_dir) / f"seed{seed}.tripinfo.xml")
+        finished = trips[trips["finished"]]
+        delays[seed] = float((finished["time_loss"] + finished["depart_delay"]).mean())
+    return pd.Series(delays, dtype=float)
+
+
+def layout_differences(delays: dict[tuple[str, str], pd.Series]) -> pd.DataFrame:
+    """Per policy, each layout's control delay minus the first layout's, seed by seed over the seeds both
+    ran ({(layout, policy): `delay_per_episode`}): mean and 95 % half-width of the paired difference [s]."""
+    rows = []
+    layouts = list(dict.fromkeys(layout for layout, _ in delays))
+    for policy in dict.fromkeys(policy for _, policy in delays):
+        first = delays[(layouts[0], policy)]
+        for layout in layouts[1:]:
+            other = delays[(layout, policy)]
+            seeds = first.index.intersection(other.index)
+            difference = (other[seeds] - first[seeds]).dropna()
+            rows.append(
+                {
+                    "policy": policy,
+                    "layout": layout,
+                    "minus": layouts[0],
+                    "seeds": len(difference),
+                    "control delay difference [s]": float(difference.mean()),
+                    "+- [s]": half_width(difference),
+                }
+            )
+    return pd.DataFrame(rows, columns=["policy", "layout", "minus", "seeds", "control delay difference [s]", "+- [s]"])
+
+
 def markdown_table(table: pd.DataFrame) -> str:
     """A table as Markdown, numbers with two decimals."""
 
@@ -181,17 +220,29 @@ def markdown_table(table: pd.DataFrame) -> str:
 
 
 SUMMARY_COLUMNS = ["network", "policy", "SR", "CR", "TR", "AV throughput [AV/h]", "AV delay [s]",
-                   "control delay [s]", "worst approach LOS", "human time loss [s]", "SSM conflicts [1/h]"]  # fmt: skip
+                   "control delay [s]", "control delay +- [s]", "worst approach LOS", "human time loss [s]",
+                   "SSM conflicts [1/h]"]  # fmt: skip
 """The columns of the comparison's Markdown summary."""
 
 
-def compare_markdown(table: pd.DataFrame, per_approach: pd.DataFrame, header: str) -> str:
-    """The comparison as Markdown: what was run, the summary per layout and policy, the approaches."""
+def compare_markdown(
+    table: pd.DataFrame, per_approach: pd.DataFrame, header: str, differences: pd.DataFrame | None = None
+) -> str:
+    """The comparison as Markdown: what was run, the summary per layout and policy (control delay with the
+    half-width of its 95 % interval over the episodes), the layouts' paired differences, the approaches."""
+    paired = []
+    if differences is not None and len(differences):
+        paired = [
+            "Control delay, each layout minus the first on the same seeds (mean of the per-episode differences, "
+            "+- the half-width of its 95 % t-interval):",
+            markdown_table(differences),
+        ]
     return (
         "\n\n".join(
             [
                 header,
                 markdown_table(table[SUMMARY_COLUMNS]),
+                *paired,
                 "Per approach (control delay = SUMO's timeLoss + departDelay of finished trips; HCM level of service; "
                 "95th-percentile queue from SUMO's queue output):",
                 markdown_table(per_approach),

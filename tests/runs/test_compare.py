@@ -1,15 +1,18 @@
 """`mach3-sumo compare`: levels of service and control delay against values worked out by hand, a staged
-near-miss against SUMO's own SSM output, and two tiny layouts side by side through the CLI."""
+near-miss against SUMO's own SSM output, two tiny layouts side by side through the CLI (their paired
+difference by hand), and `--episodes auto`'s stopping rule."""
 
 from __future__ import annotations
 
 import subprocess
 import sys
 
+import numpy as np
 import pandas as pd
 import pytest
 
-from mach3_sumo.runs.compare import layout_report, level_of_service, read_conflicts
+from mach3_sumo.results.replications import precise_enough
+from mach3_sumo.runs.compare import layout_report, level_of_service, read_conflicts, read_tripinfo
 from mach3_sumo.sim.bridge import sumo_binary
 from mach3_sumo.sim.network import Network, resolve_net
 
@@ -110,7 +113,7 @@ def test_compare_two_tiny_layouts(tmp_path):
     layout = tmp_path / "cross-b.net.xml"
     layout.write_bytes(resolve_net("intersection").read_bytes())
     out = tmp_path / "cmp"
-    args = ["--demand", "1200", "--av-share", "0.5", "--horizon", "300", "--episodes", "1", "--quiet"]
+    args = ["--demand", "1200", "--av-share", "0.5", "--horizon", "300", "--episodes", "2", "--quiet"]
     result = subprocess.run(
         [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", str(layout), "--net", "roundabout", *args]
         + ["--out", str(out)],
@@ -128,6 +131,23 @@ def test_compare_two_tiny_layouts(tmp_path):
     for name in ("compare.png", "conflicts-cross-b-yield.png", "conflicts-roundabout-yield.png"):
         assert (out / name).read_bytes()[:4] == b"\x89PNG"
     assert "Per approach" in (out / "compare.md").read_text()
+
+    # the roundabout minus the cross on the same two seeds, seed by seed from SUMO's tripinfo
+    def delays(layout):
+        means = []
+        for seed in (0, 1):
+            trips = read_tripinfo(out / layout / "yield" / "sumo" / f"seed{seed}.tripinfo.xml")
+            done = trips[trips["finished"]]
+            means.append((done["time_loss"] + done["depart_delay"]).mean())
+        return np.array(means)
+
+    difference = delays("roundabout") - delays("cross-b")
+    paired = pd.read_csv(out / "differences.csv").iloc[0]
+    assert (paired["layout"], paired["minus"], paired["seeds"]) == ("roundabout", "cross-b", 2)
+    assert paired["control delay difference [s]"] == pytest.approx(difference.mean())
+    # n = 2: s = |d0 - d1| / sqrt(2), half-width t(0.975, 1) s / sqrt(2) = 12.7062 |d0 - d1| / 2
+    assert paired["+- [s]"] == pytest.approx(12.7062 * abs(difference[0] - difference[1]) / 2, rel=1e-4)
+    assert (table["episodes"] == 2).all() and table["control delay +- [s]"].notna().all()
     again = subprocess.run(
         [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", str(layout), "--net", "roundabout", *args]
         + ["--out", str(out)],
@@ -135,3 +155,29 @@ def test_compare_two_tiny_layouts(tmp_path):
         text=True,
     )
     assert again.returncode == 2 and "--overwrite" in again.stderr and len(again.stderr.strip().splitlines()) == 1
+
+
+def test_episodes_auto_runs_seeds_until_the_control_delay_is_known_within_ten_percent(tmp_path):
+    """One layout, --episodes auto: at least 10 seeds; stopping before 25 means the 95 % half-width of the
+    per-episode control delay (read back from SUMO's tripinfo) lies within 10 % of its mean, and one seed
+    fewer did not."""
+    out = tmp_path / "auto"
+    result = subprocess.run(
+        [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", "intersection", "--demand", "900",
+         "--av-share", "0.3", "--horizon", "200", "--episodes", "auto", "--quiet", "--out", str(out)],
+        capture_output=True, text=True,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    episodes = int(pd.read_csv(out / "compare.csv")["episodes"].iloc[0])
+    assert 10 <= episodes <= 25
+    assert len(pd.read_csv(out / "intersection" / "yield" / "episodes.csv")) == episodes
+    delays = []
+    for seed in range(episodes):
+        trips = read_tripinfo(out / "intersection" / "yield" / "sumo" / f"seed{seed}.tripinfo.xml")
+        done = trips[trips["finished"]]
+        delays.append((done["time_loss"] + done["depart_delay"]).mean())
+    if episodes < 25:
+        assert precise_enough(delays) and (episodes == 10 or not precise_enough(delays[:-1]))
+        assert "known within 10 %" in (out / "compare.md").read_text()
+    else:
+        assert "not within 10 % there: intersection / yield" in (out / "compare.md").read_text()
