@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import re
 import shutil
 import signal
 import subprocess
@@ -251,3 +252,38 @@ def lone_av_up_its_approach(beyond: float = 60.0):
         if env.sim.s[0] > beyond:
             break
     return env, decision
+
+
+_PAGE_PROBE = """<!doctype html><html><body><iframe id="page" src="{src}" width="1280" height="1000"></iframe>
+<script>
+document.getElementById("page").addEventListener("load", () => {{
+  const doc = document.getElementById("page").contentDocument;
+  const images = [...doc.images];
+  document.body.dataset.images = images.filter(i => i.complete && i.naturalWidth > 0).length + "/" + images.length;
+  document.body.dataset.tables = doc.querySelectorAll("table").length;
+}});
+</script></body></html>
+"""
+
+
+def open_in_chromium(page: Path, screenshot: Path) -> dict[str, str]:
+    """Load the HTML file `page` in Debian's Chromium, headless (scripts/setup.sh installs it): what loaded,
+    {"images": "LOADED/ALL", "tables": "N"}, read from a probe page that frames it; and a screenshot of
+    `page` itself into `screenshot`."""
+    chromium = shutil.which("chromium")
+    assert chromium, "no chromium on PATH: scripts/setup.sh installs Debian's chromium package"
+    flags = [chromium, "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files"]
+    probe = page.parent / f".probe-{page.name}"
+    probe.write_text(_PAGE_PROBE.format(src=page.name))
+    try:
+        dom = subprocess.run(
+            [*flags, "--virtual-time-budget=10000", "--dump-dom", probe.resolve().as_uri()],
+            capture_output=True, text=True, timeout=120, check=True,
+        ).stdout  # fmt: skip
+    finally:
+        probe.unlink()
+    subprocess.run(
+        [*flags, f"--screenshot={screenshot}", "--window-size=1280,2400", page.resolve().as_uri()],
+        capture_output=True, timeout=120, check=True,
+    )  # fmt: skip
+    return dict(re.findall(r'data-(images|tables)="([^"]*)"', dom))

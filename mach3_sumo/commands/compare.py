@@ -82,6 +82,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
     from ..io import atomic_write_text
     from ..runs.compare import compare_markdown, comparison_plot, layout_differences
+    from ..runs.report import compare_html
 
     plans = _plans(args)
     episodes, delays = _simulate(args, plans)
@@ -108,8 +109,22 @@ def cmd_compare(args: argparse.Namespace) -> int:
     )
     atomic_write_text(args.out / "compare.md", text)
     comparison_plot(table, args.out / "compare.png")
+    images = [args.out / "compare.png"] + [args.out / f"conflicts-{name}-{policy}.png" for name, policy, *_ in plans]
+    page = compare_html(
+        f"Layouts compared: {', '.join(dict.fromkeys(name for name, *_ in plans))}",
+        text.split("\n", 1)[0],
+        table,
+        per_approach,
+        differences,
+        images,
+        ["compare.csv", "approaches.csv", "differences.csv"],
+    )
+    atomic_write_text(args.out / "compare.html", page)
     print(text)
-    print(f"wrote {args.out}/compare.csv, approaches.csv, differences.csv, compare.md, compare.png, conflicts-*.png")
+    print(
+        f"wrote {args.out}/compare.csv, approaches.csv, differences.csv, compare.md, compare.png, "
+        "conflicts-*.png, compare.html"
+    )
     return 0
 
 

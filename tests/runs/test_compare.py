@@ -4,12 +4,14 @@ difference by hand), and `--episodes auto`'s stopping rule."""
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import open_in_chromium
 
 from mach3_sumo.results.replications import precise_enough
 from mach3_sumo.runs.compare import layout_report, level_of_service, read_conflicts, read_tripinfo
@@ -148,6 +150,12 @@ def test_compare_two_tiny_layouts(tmp_path):
     # n = 2: s = |d0 - d1| / sqrt(2), half-width t(0.975, 1) s / sqrt(2) = 12.7062 |d0 - d1| / 2
     assert paired["+- [s]"] == pytest.approx(12.7062 * abs(difference[0] - difference[1]) / 2, rel=1e-4)
     assert (table["episodes"] == 2).all() and table["control delay +- [s]"].notna().all()
+    # compare.html, self-contained, in a real headless browser: every table and image shows
+    page = (out / "compare.html").read_text()
+    assert not re.search(r'(src|href)="(https?:)?//', page)  # nothing fetched from elsewhere
+    loaded = open_in_chromium(out / "compare.html", out / "compare-screenshot.png")
+    assert loaded == {"images": "3/3", "tables": "3"}, loaded  # summary, differences, approaches; 3 plots
+    assert (out / "compare-screenshot.png").read_bytes()[:4] == b"\x89PNG"
     again = subprocess.run(
         [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", str(layout), "--net", "roundabout", *args]
         + ["--out", str(out)],
