@@ -155,18 +155,23 @@ class _BowlCritic(torch.nn.Module):
         return -((action - self.best) ** 2).sum(-1)
 
 
+def _bowl_learner(config: LearnerConfig):
+    """A learner of `config` whose Q^I_1 is the bowl around u* = (0.5, 0.2), two (interval, agent) pairs of
+    a small batch, the actor's macro-actions pi for them and J(pi) = -||pi - u*||^2."""
+    learner = Mach3Learner(config)
+    learner.local[0] = _BowlCritic([0.5, 0.2])
+    t = {k: torch.as_tensor(v) for k, v in batch(b=2, n=3, active=3)._asdict().items()}
+    pairs = (torch.tensor([0, 1]), torch.tensor([1, 2]))
+    with torch.no_grad():
+        pi = learner.actor(t["observation"][pairs[0], pairs[1]])
+    return learner, t, pairs, pi, -((pi - torch.tensor([0.5, 0.2])) ** 2).sum(-1)
+
+
 def test_guide_term_imitates_the_guide_only_where_the_critic_rates_it_higher():
     """hrl-itd3 (J = Q^I_1) with a bowl critic around u* = (0.5, 0.2). Loss by hand:
     -mean J / mean|J| + w mean[1{J(u_g) > J(pi)} ||pi - u_g||^2]."""
     config = dataclasses.replace(SMALL, method="hrl-itd3", guide="yield", guide_weight=2.0, guide_filter=True)
-    learner = Mach3Learner(config)
-    learner.local[0] = _BowlCritic([0.5, 0.2])
-    data = batch(b=2, n=3, active=3)
-    t = {k: torch.as_tensor(v) for k, v in data._asdict().items()}
-    pairs = (torch.tensor([0, 1]), torch.tensor([1, 2]))
-    with torch.no_grad():
-        pi = learner.actor(t["observation"][pairs[0], pairs[1]])
-    j_pi = -((pi - torch.tensor([0.5, 0.2])) ** 2).sum(-1)
+    learner, t, pairs, pi, j_pi = _bowl_learner(config)
     # pair 0: the guide sits on u* (rated higher: imitated); pair 1: the guide far off (rated lower: not)
     t["guide_action"][0, 1] = torch.tensor([0.5, 0.2])
     t["guide_action"][1, 2] = torch.tensor([0.5, 0.2]) + (pi[1] - torch.tensor([0.5, 0.2])) * 3.0
@@ -182,14 +187,7 @@ def test_the_guide_term_fades_over_the_anneal_updates():
     """guide_weight 2 annealed over 100 updates: after 25 the imitation weighs 2 * 0.75 = 1.5, after 100
     and beyond nothing, the scaled eq. 3 staying as it was."""
     config = dataclasses.replace(SMALL, method="hrl-itd3", guide="yield", guide_weight=2.0, guide_anneal_updates=100)
-    learner = Mach3Learner(config)
-    learner.local[0] = _BowlCritic([0.5, 0.2])
-    data = batch(b=2, n=3, active=3)
-    t = {k: torch.as_tensor(v) for k, v in data._asdict().items()}
-    pairs = (torch.tensor([0, 1]), torch.tensor([1, 2]))
-    with torch.no_grad():
-        pi = learner.actor(t["observation"][pairs[0], pairs[1]])
-    j_pi = -((pi - torch.tensor([0.5, 0.2])) ** 2).sum(-1)
+    learner, t, pairs, pi, j_pi = _bowl_learner(config)
     imitation = ((pi - t["guide_action"][pairs[0], pairs[1]]) ** 2).sum(-1).mean()
     for updates, weight in ((0, 2.0), (25, 1.5), (100, 0.0), (250, 0.0)):
         learner.updates = updates
