@@ -88,6 +88,19 @@ def demand(text: str) -> tuple[float, ...]:
     return tuple(value * x / sum(parts) for x in parts)
 
 
+def demands(text: str) -> tuple[tuple[float, ...], ...]:
+    """`compare --demand`: one `demand` (`2400:0.4,0.2,0.2,0.2` or `600`), or a comma list of veh/h on
+    every approach (`300,600,900`: a sweep)."""
+    if ":" in text:
+        return (demand(text),)
+    return tuple((rate(part),) for part in text.split(","))
+
+
+def shares(text: str) -> tuple[float, ...]:
+    """`compare --av-share`: a fraction in [0, 1], or a comma list of them (a sweep)."""
+    return tuple(share(part) for part in text.split(","))
+
+
 def share(text: str) -> float:
     """A fraction in [0, 1]."""
     value = number(text)

@@ -13,14 +13,14 @@ from .common import (
     build_config,
     check_seeds,
     checkpoint_owner,
-    demand,
+    demands,
     folder,
     integer,
     mode,
     output_folder,
     policy_file,
     positive_int,
-    share,
+    shares,
     shipped,
 )
 
@@ -42,14 +42,18 @@ def register(commands) -> None:
     parser.add_argument("--checkpoint", type=Path, help="weights of the one learned policy given")
     parser.add_argument(
         "--demand",
-        type=demand,
-        default=(600.0,),
+        type=demands,
+        default=((600.0,),),
         metavar="VEH_PER_HOUR[:SHARES]",
         help="veh/h on every approach, or in all with per-approach shares (approaches in entry-edge id order), "
-        "AVs and SUMO's drivers together [default: 600]",
+        "AVs and SUMO's drivers together; a comma list of veh/h (300,600,900) sweeps them [default: 600]",
     )
     parser.add_argument(
-        "--av-share", type=share, default=0.5, dest="av_share", help="share of the demand that are AVs [default: 0.5]"
+        "--av-share",
+        type=shares,
+        default=(0.5,),
+        dest="av_share",
+        help="share of the demand that are AVs; a comma list (0,0.25,0.5,1) sweeps them [default: 0.5]",
     )
     parser.add_argument(
         "--horizon", type=positive_int, default=3000, help="arrivals for this many 0.1 s steps, then drain [3000]"
@@ -76,8 +80,41 @@ def episodes_or_auto(text: str) -> int | str:
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
+    """The comparison at the one demand and AV share given, or (comma lists) a sweep: the comparison at each
+    demand and share in a folder of its own, then the sweep's table and heat maps."""
+    import pandas as pd
+
+    from ..config import ConfigError
+    from ..io import atomic_write_text
+    from ..runs.compare import markdown_table, sweep_heatmaps
+
+    points = [(rates, share) for rates in args.demand for share in args.av_share]
+    if len(points) == 1:
+        _compare(argparse.Namespace(**{**vars(args), "demand": points[0][0], "av_share": points[0][1]}))
+        return 0
+    if args.episodes == "auto":
+        raise ConfigError("--episodes auto: not in a sweep (several --demand or --av-share values); give a number")
+    tables = []
+    for rates, share in points:
+        demand_text = "/".join(f"{r:g}" for r in rates)
+        out = args.out / f"demand-{demand_text.replace('/', '-')}-avs-{share:g}"
+        point = argparse.Namespace(**{**vars(args), "demand": rates, "av_share": share, "out": out})
+        tables.append(_compare(point).assign(demand=demand_text, av_share=share))
+    sweep = pd.concat(tables, ignore_index=True)
+    columns = ["network", "policy", "demand", "av_share", "SR", "CR", "control delay [s]", "control delay +- [s]",
+               "worst approach LOS", "SSM conflicts [1/h]"]  # fmt: skip
+    atomic_write_text(args.out / "sweep.csv", sweep.to_csv(index=False))
+    atomic_write_text(args.out / "sweep.md", markdown_table(sweep[columns]) + "\n")
+    sweep_heatmaps(sweep, args.out / "sweep.png")
+    print(markdown_table(sweep[columns]))
+    print(f"wrote {args.out}/sweep.csv, sweep.md, sweep.png and a comparison per point in {args.out}/demand-*")
+    return 0
+
+
+def _compare(args: argparse.Namespace):
     """Check every layout and policy, run each (with --episodes auto, one more seed for all of them until
-    each layout's control delay is precise enough), then write the comparison and the conflict maps."""
+    each layout's control delay is precise enough), then write the comparison, its page and the conflict
+    maps into --out; the comparison table."""
     import pandas as pd
 
     from ..io import atomic_write_text
@@ -125,7 +162,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
         f"wrote {args.out}/compare.csv, approaches.csv, differences.csv, compare.md, compare.png, "
         "conflicts-*.png, compare.html"
     )
-    return 0
+    return table
 
 
 def _simulate(args: argparse.Namespace, plans: list) -> tuple[int, dict]:

@@ -319,3 +319,35 @@ def comparison_plot(table: pd.DataFrame, out: Path) -> None:
     figure.suptitle("layouts under the same demand (bars: mean over the episodes)")
     figure.tight_layout()
     atomic_write_bytes(out, figure_png(figure, dpi=100))
+
+
+def sweep_heatmaps(sweep: pd.DataFrame, out: Path) -> None:
+    """A sweep's heat maps into the PNG `out`: per layout and policy (a column each), the junction's
+    control delay [s] and SSM conflicts [1/h] against AV share (x) and demand (y), values written in."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from ..io import atomic_write_bytes, figure_png
+
+    cases = list(dict.fromkeys(zip(sweep["network"], sweep["policy"], strict=True)))
+    demands, av_shares = list(dict.fromkeys(sweep["demand"])), sorted(set(sweep["av_share"]))
+    measures = [("control delay [s]", "control delay [s]"), ("SSM conflicts [1/h]", "SSM conflicts [1/h]")]
+    figure, axes = plt.subplots(2, len(cases), figsize=(4.2 * len(cases), 7), squeeze=False)
+    for column, (network, policy) in enumerate(cases):
+        rows = sweep[(sweep["network"] == network) & (sweep["policy"] == policy)]
+        for row, (measure, label) in enumerate(measures):
+            grid = rows.pivot_table(index="demand", columns="av_share", values=measure).reindex(demands)[av_shares]
+            axis = axes[row, column]
+            image = axis.imshow(grid.to_numpy(dtype=float), cmap="viridis", aspect="auto", origin="lower")
+            for (i, j), value in np.ndenumerate(grid.to_numpy(dtype=float)):
+                axis.text(j, i, f"{value:.1f}", ha="center", va="center", color="white", fontsize=8)
+            axis.set_xticks(range(len(av_shares)), [f"{s:g}" for s in av_shares])
+            axis.set_yticks(range(len(demands)), demands)
+            axis.set_xlabel("AV share")
+            axis.set_ylabel("demand [veh/h per approach]")
+            axis.set_title(f"{policy} on {network}: {label}", fontsize=9)
+            figure.colorbar(image, ax=axis)
+    figure.tight_layout()
+    atomic_write_bytes(out, figure_png(figure, dpi=100))

@@ -189,3 +189,24 @@ def test_episodes_auto_runs_seeds_until_the_control_delay_is_known_within_ten_pe
         assert "known within 10 %" in (out / "compare.md").read_text()
     else:
         assert "not within 10 % there: intersection / yield" in (out / "compare.md").read_text()
+
+
+def test_a_sweep_runs_the_comparison_at_every_demand_and_av_share(tmp_path):
+    """--demand 600,1200 --av-share 0.25,0.5: four comparisons, each in its own folder, gathered in
+    sweep.csv (the points' own rows) with a heat map; --episodes auto is refused in a sweep."""
+    out = tmp_path / "sweep"
+    base = [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", "intersection", "--demand", "600,1200",
+            "--av-share", "0.25,0.5", "--horizon", "150", "--quiet", "--out", str(out)]  # fmt: skip
+    result = subprocess.run([*base, "--episodes", "1"], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    sweep = pd.read_csv(out / "sweep.csv")
+    points = list(zip(sweep["demand"], sweep["av_share"], strict=True))
+    assert points == [(600, 0.25), (600, 0.5), (1200, 0.25), (1200, 0.5)]
+    for row in sweep.itertuples():
+        point = pd.read_csv(out / f"demand-{row.demand}-avs-{row.av_share:g}" / "compare.csv").iloc[0]
+        assert point["control delay [s]"] == pytest.approx(sweep.loc[row.Index, "control delay [s]"])
+        assert point["SR"] == sweep.loc[row.Index, "SR"]
+    assert (out / "sweep.png").read_bytes()[:4] == b"\x89PNG" and "control delay" in (out / "sweep.md").read_text()
+    refused = subprocess.run([*base, "--episodes", "auto", "--overwrite"], capture_output=True, text=True)
+    assert refused.returncode == 2 and "--episodes auto: not in a sweep" in refused.stderr
+    assert len(refused.stderr.strip().splitlines()) == 1
