@@ -123,23 +123,30 @@ def _compare(args: argparse.Namespace):
 
     plans = _plans(args)
     episodes, delays = _simulate(args, plans)
-    rows, approach_tables, networks = [], [], {}
+    rows, approach_tables, movement_tables, networks = [], [], [], {}
     for name, policy_name, config, _, _ in plans:
-        row, approaches = _report(args, name, policy_name, config, networks, episodes)
+        row, approaches, movements = _report(args, name, policy_name, config, networks, episodes)
         rows.append(row)
         approach_tables.append(approaches)
+        movement_tables.append(movements)
     table = pd.DataFrame(rows)
     per_approach = pd.concat(approach_tables, ignore_index=True)[
-        ["network", "policy", "approach", "vehicles", "throughput_veh_h", "control_delay_s", "LOS", "queue_p95_m"]
+        ["network", "policy", "approach", "direction", "vehicles", "throughput_veh_h", "control_delay_s", "LOS",
+         "queue_p95_m"]
+    ]  # fmt: skip
+    per_movement = pd.concat(movement_tables, ignore_index=True)[
+        ["network", "policy", "approach", "direction", "movement", "vehicles", "control_delay_s", "LOS"]
     ]
     differences = layout_differences(delays)
     atomic_write_text(args.out / "compare.csv", table.to_csv(index=False))
     atomic_write_text(args.out / "approaches.csv", per_approach.to_csv(index=False))
+    atomic_write_text(args.out / "movements.csv", per_movement.to_csv(index=False))
     atomic_write_text(args.out / "differences.csv", differences.to_csv(index=False))
     rates = "/".join(f"{r:g}" for r in args.demand)
     text = compare_markdown(
         table,
         per_approach,
+        per_movement,
         f"Demand {rates} veh/h per approach, {100 * args.av_share:g} % AVs, arrivals for {args.horizon / 10:g} s, "
         f"{_episodes_said(args, episodes, delays)} (seeds {args.seed}-{args.seed + episodes - 1}).",
         differences,
@@ -152,14 +159,15 @@ def _compare(args: argparse.Namespace):
         text.split("\n", 1)[0],
         table,
         per_approach,
+        per_movement,
         differences,
         images,
-        ["compare.csv", "approaches.csv", "differences.csv"],
+        ["compare.csv", "approaches.csv", "movements.csv", "differences.csv"],
     )
     atomic_write_text(args.out / "compare.html", page)
     print(text)
     print(
-        f"wrote {args.out}/compare.csv, approaches.csv, differences.csv, compare.md, compare.png, "
+        f"wrote {args.out}/compare.csv, approaches.csv, movements.csv, differences.csv, compare.md, compare.png, "
         "conflicts-*.png, compare.html"
     )
     return table
@@ -264,7 +272,7 @@ def _report(args: argparse.Namespace, name: str, policy_name: str, config, netwo
     if name not in networks:
         networks[name] = Network(resolve_net(config.sim.net))
     network = networks[name]
-    measures, approaches, events = layout_report(
+    measures, approaches, movements, events = layout_report(
         folder, Path(config.sim.sumo_output), network, AV_TYPE, config.sim.vehicle.max_speed, config.sim.step_length
     )
     summary = pd.read_csv(folder / "summary.csv")
@@ -272,4 +280,4 @@ def _report(args: argparse.Namespace, name: str, policy_name: str, config, netwo
     row = {"network": name, "policy": policy_name, "episodes": episodes, **kpis, **measures}
     conflict_map(events, network, args.out / f"conflicts-{name}-{policy_name}.png", f"{policy_name} on {name}: "
                  f"where AVs collided and SUMO's SSM device saw conflicts ({episodes} episodes)")  # fmt: skip
-    return row, approaches.assign(network=name, policy=policy_name)
+    return row, approaches.assign(network=name, policy=policy_name), movements.assign(network=name, policy=policy_name)

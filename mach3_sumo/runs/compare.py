@@ -27,6 +27,7 @@ import numpy as np
 import pandas as pd
 
 from ..results.replications import half_width
+from ..sim.movements import approach_direction, movement
 
 LOS_UNSIGNALISED = ((10.0, "A"), (15.0, "B"), (25.0, "C"), (35.0, "D"), (50.0, "E"))
 """HCM level of service by mean control delay [s] at unsignalised junctions and roundabouts (F above 50 s)."""
@@ -48,8 +49,9 @@ def level_of_service(delay: float, signalised: bool = False) -> str:
 
 
 def read_tripinfo(path: str | Path) -> pd.DataFrame:
-    """SUMO's tripinfo file -> one row per vehicle: id, vtype, approach (the edge it departed on), depart,
-    arrival (-1 unfinished), duration, time_loss, waiting_time, depart_delay [s], finished."""
+    """SUMO's tripinfo file -> one row per vehicle: id, vtype, approach (the edge it departed on), exit (the
+    edge it arrived on, '' unfinished), depart, arrival (-1 unfinished), duration, time_loss, waiting_time,
+    depart_delay [s], finished."""
     rows = []
     for trip in ET.parse(path).getroot().iter("tripinfo"):
         arrival = float(trip.get("arrival"))
@@ -58,6 +60,7 @@ def read_tripinfo(path: str | Path) -> pd.DataFrame:
                 "id": trip.get("id"),
                 "vtype": trip.get("vType"),
                 "approach": trip.get("departLane").rsplit("_", 1)[0],
+                "exit": (trip.get("arrivalLane") or "").rsplit("_", 1)[0],
                 "depart": float(trip.get("depart")),
                 "arrival": arrival,
                 "duration": float(trip.get("duration")),
@@ -71,7 +74,8 @@ def read_tripinfo(path: str | Path) -> pd.DataFrame:
 
 
 _TRIP_COLUMNS = [
-    "id", "vtype", "approach", "depart", "arrival", "duration", "time_loss", "waiting_time", "depart_delay", "finished"
+    "id", "vtype", "approach", "exit", "depart", "arrival", "duration", "time_loss", "waiting_time", "depart_delay",
+    "finished",
 ]  # fmt: skip
 
 
@@ -119,7 +123,8 @@ def layout_report(
     run_dir: Path, sumo_dir: Path, network, av_type: str, max_speed: float, step_length: float
 ) -> tuple[dict[str, float], pd.DataFrame, pd.DataFrame]:
     """The engineering measures of one (layout, policy) run from its tables (`run_dir`) and SUMO's outputs
-    (`sumo_dir`): (summary measures, per-approach table, every AV end and SSM conflict with position)."""
+    (`sumo_dir`): (summary measures, per-approach table, per-movement table, every AV end and SSM conflict
+    with position)."""
     episodes = pd.read_csv(run_dir / "episodes.csv")
     vehicles = pd.read_csv(run_dir / "vehicles.csv")
     hours = episodes["steps"].sum() * step_length / 3600.0
@@ -139,6 +144,7 @@ def layout_report(
         approaches.append(
             {
                 "approach": approach,
+                "direction": _direction(network, approach),
                 "vehicles": int((trips["approach"] == approach).sum()),
                 "throughput_veh_h": float(rows.sum() / hours),
                 "control_delay_s": delay,
@@ -146,6 +152,7 @@ def layout_report(
                 "queue_p95_m": float(queue.max()) if len(queue) else 0.0,
             }
         )
+    movements = movement_table(finished, control_delay, network)
     succeeded = vehicles[vehicles["outcome"] == "success"]
     length = network.paths.length[[network.route_index[r] for r in succeeded["route"]]]
     av_delay = succeeded["steps"].to_numpy() * step_length - length / max_speed
@@ -170,7 +177,43 @@ def layout_report(
         ],
         ignore_index=True,
     )
-    return summary, pd.DataFrame(approaches), events
+    return summary, pd.DataFrame(approaches), movements, events
+
+
+def movement_table(finished: pd.DataFrame, control_delay: pd.Series, network) -> pd.DataFrame:
+    """Per approach and turning movement (`sim.movements`) of the finished trips: vehicles, mean control
+    delay [s] and its level of service."""
+    turns = [_movement(network, a, e) for a, e in zip(finished["approach"], finished["exit"], strict=True)]
+    rows = []
+    for (approach, turn), delays in control_delay.groupby([finished["approach"].to_numpy(), np.array(turns)]):
+        delay = float(delays.mean())
+        rows.append(
+            {
+                "approach": approach,
+                "direction": _direction(network, approach),
+                "movement": turn,
+                "vehicles": len(delays),
+                "control_delay_s": delay,
+                "LOS": level_of_service(delay, network.signalised),
+            }
+        )
+    return pd.DataFrame(rows, columns=["approach", "direction", "movement", "vehicles", "control_delay_s", "LOS"])
+
+
+def _direction(network, edge: str) -> str:
+    """The compass point an entry edge comes from, '' for an edge the network does not have."""
+    try:
+        return approach_direction(network.net, edge)
+    except KeyError:
+        return ""
+
+
+def _movement(network, entry: str, exit_edge: str) -> str:
+    """The turning movement of a trip, '' where an edge is unknown."""
+    try:
+        return movement(network.net, entry, exit_edge)
+    except KeyError:
+        return ""
 
 
 def delay_per_episode(sumo_dir: Path, seeds) -> pd.Series:
@@ -226,10 +269,15 @@ SUMMARY_COLUMNS = ["network", "policy", "SR", "CR", "TR", "AV throughput [AV/h]"
 
 
 def compare_markdown(
-    table: pd.DataFrame, per_approach: pd.DataFrame, header: str, differences: pd.DataFrame | None = None
+    table: pd.DataFrame,
+    per_approach: pd.DataFrame,
+    per_movement: pd.DataFrame,
+    header: str,
+    differences: pd.DataFrame | None = None,
 ) -> str:
     """The comparison as Markdown: what was run, the summary per layout and policy (control delay with the
-    half-width of its 95 % interval over the episodes), the layouts' paired differences, the approaches."""
+    half-width of its 95 % interval over the episodes), the layouts' paired differences, the approaches and
+    their turning movements."""
     paired = []
     if differences is not None and len(differences):
         paired = [
@@ -246,6 +294,8 @@ def compare_markdown(
                 "Per approach (control delay = SUMO's timeLoss + departDelay of finished trips; HCM level of service; "
                 "95th-percentile queue from SUMO's queue output):",
                 markdown_table(per_approach),
+                "Per approach and turning movement (finished trips):",
+                markdown_table(per_movement),
             ]
         )
         + "\n"

@@ -37,13 +37,14 @@ def compare_html(
     header: str,
     table: pd.DataFrame,
     per_approach: pd.DataFrame,
+    per_movement: pd.DataFrame,
     differences: pd.DataFrame,
     images: list[Path],
     csvs: list[str],
 ) -> str:
     """The page: `header` (what ran), the method, the summary (`SUMMARY_COLUMNS` of `table`), the
-    paired differences, the approaches, the PNG files `images` inlined as data URIs (captioned by their
-    names), and links to the CSV files `csvs` (names beside the page)."""
+    paired differences, the approaches and their movements, the PNG files `images` inlined as data URIs
+    (captioned by their names), and links to the CSV files `csvs` (names beside the page)."""
     parts = [
         f"<h1>{html.escape(title)}</h1>",
         f"<p>{html.escape(header)}</p>",
@@ -53,7 +54,8 @@ def compare_html(
     ]
     if len(differences):
         parts += ["<h2>Differences to the first layout (paired, same seeds)</h2>", _table(differences)]
-    parts += ["<h2>Per approach</h2>", _table(per_approach), "<h2>Plots</h2>"]
+    parts += ["<h2>Per approach</h2>", _table(per_approach)]
+    parts += ["<h2>Per approach and turning movement</h2>", _table(per_movement), "<h2>Plots</h2>"]
     for image in images:
         data = base64.b64encode(Path(image).read_bytes()).decode()
         name = html.escape(Path(image).name)

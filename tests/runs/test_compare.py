@@ -25,25 +25,26 @@ def test_levels_of_service_follow_the_hcm_thresholds():
     assert level_of_service(float("nan")) == ""
 
 
-def _trip(vid, vtype, lane, arrival, time_loss, depart_delay, duration=60.0, waiting=0.0):
+def _trip(vid, vtype, lane, arrival, time_loss, depart_delay, duration=60.0, waiting=0.0, arrival_lane=""):
     return (
-        f'<tripinfo id="{vid}" depart="1.00" departLane="{lane}" arrival="{arrival:.2f}" duration="{duration:.2f}" '
+        f'<tripinfo id="{vid}" depart="1.00" departLane="{lane}" arrivalLane="{arrival_lane}" arrival="{arrival:.2f}" '
+        f'duration="{duration:.2f}" '
         f'timeLoss="{time_loss:.2f}" waitingTime="{waiting:.2f}" departDelay="{depart_delay:.2f}" vType="{vtype}"/>'
     )
 
 
 def test_control_delay_throughput_and_los_per_approach_by_hand(tmp_path):
-    """One hour of simulated time (36,000 steps). E_in: two finished cars with timeLoss + departDelay 8 + 1
-    and 12 + 1 s -> 11 s, LOS B, 2 veh/h; N_in: one AV with 30 + 0 s -> D (an unfinished car there is left
-    out of the delay but counted as a vehicle); the AV took 400 steps = 40 s for a route of length L at
-    v_max -> delay 40 - L / v_max."""
+    """One hour of simulated time (36,000 steps). E_in (from the east): two finished cars with timeLoss +
+    departDelay 8 + 1 (through) and 12 + 1 s (right) -> 11 s, LOS B, 2 veh/h; N_in: one AV with 30 + 0 s
+    -> D (an unfinished car there is left out of the delay but counted as a vehicle); the AV took 400 steps
+    = 40 s for a route of length L at v_max -> delay 40 - L / v_max."""
     network = Network(resolve_net("intersection"))
     route = next(r for r in network.routes if r.entry == "N_in")
     sumo = tmp_path / "sumo"
     sumo.mkdir()
     trips = [
-        _trip("h1", "human", "E_in_0", 61, 8, 1, duration=50, waiting=2),
-        _trip("h2", "human", "E_in_1", 71, 12, 1, duration=70, waiting=4),
+        _trip("h1", "human", "E_in_0", 61, 8, 1, duration=50, waiting=2, arrival_lane="W_out_0"),
+        _trip("h2", "human", "E_in_1", 71, 12, 1, duration=70, waiting=4, arrival_lane="N_out_0"),
         _trip("av0", "av", f"{route.entry}_0", 41, 30, 0, duration=40),
         _trip("h3", "human", f"{route.entry}_1", -1, 5, 0),
     ]
@@ -68,7 +69,7 @@ def test_control_delay_throughput_and_los_per_approach_by_hand(tmp_path):
         }
     ).to_csv(run / "vehicles.csv", index=False)
     assert route.entry == "N_in"
-    summary, approaches, events = layout_report(run, sumo, network, "av", 10.0, 0.1)
+    summary, approaches, movements, events = layout_report(run, sumo, network, "av", 10.0, 0.1)
     table = approaches.set_index("approach")
     assert table.loc["E_in", "control_delay_s"] == pytest.approx(11.0)
     assert table.loc["E_in", "LOS"] == "B" and table.loc["E_in", "throughput_veh_h"] == pytest.approx(2.0)
@@ -80,6 +81,11 @@ def test_control_delay_throughput_and_los_per_approach_by_hand(tmp_path):
     assert summary["AV throughput [AV/h]"] == pytest.approx(1.0)
     assert summary["control delay [s]"] == pytest.approx((9 + 13 + 30) / 3)
     assert summary["worst approach LOS"] == "D"
+    # per movement: from the east (E_in), h1 straight through to W_out (9 s, A), h2 right to N_out (13 s, B)
+    turns = movements.set_index(["approach", "movement"])
+    assert turns.loc[("E_in", "through"), "control_delay_s"] == pytest.approx(9.0)
+    assert turns.loc[("E_in", "right"), ["vehicles", "LOS"]].tolist() == [1, "B"]
+    assert set(movements["direction"]) == {"E", "N"} and table.loc["E_in", "direction"] == "E"
     assert summary["human travel time [s]"] == pytest.approx(60.0)  # finished SUMO drivers only
     assert summary["human waiting time [s]"] == pytest.approx(3.0)
     assert summary["SSM conflicts [1/h]"] == 0.0 and len(events) == 0
@@ -154,7 +160,7 @@ def test_compare_two_tiny_layouts(tmp_path):
     page = (out / "compare.html").read_text()
     assert not re.search(r'(src|href)="(https?:)?//', page)  # nothing fetched from elsewhere
     loaded = open_in_chromium(out / "compare.html", out / "compare-screenshot.png")
-    assert loaded == {"images": "3/3", "tables": "3"}, loaded  # summary, differences, approaches; 3 plots
+    assert loaded == {"images": "3/3", "tables": "4"}, loaded  # summary, differences, approaches, movements
     assert (out / "compare-screenshot.png").read_bytes()[:4] == b"\x89PNG"
     again = subprocess.run(
         [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", str(layout), "--net", "roundabout", *args]
