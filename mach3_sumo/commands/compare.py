@@ -88,18 +88,23 @@ def cmd_compare(args: argparse.Namespace) -> int:
     from ..io import atomic_write_text
     from ..runs.compare import markdown_table, sweep_heatmaps
 
-    points = [(rates, share) for rates in args.demand for share in args.av_share]
-    if len(points) == 1:
-        _compare(argparse.Namespace(**{**vars(args), "demand": points[0][0], "av_share": points[0][1]}))
+    pairs = [(rates, share) for rates in args.demand for share in args.av_share]
+    if len(pairs) == 1:
+        point = argparse.Namespace(**{**vars(args), "demand": pairs[0][0], "av_share": pairs[0][1]})
+        _compare(point, _plans(point))
         return 0
     if args.episodes == "auto":
         raise ConfigError("--episodes auto: not in a sweep (several --demand or --av-share values); give a number")
-    tables = []
-    for rates, share in points:
+    points = []
+    for rates, share in pairs:
         demand_text = "/".join(f"{r:g}" for r in rates)
         out = args.out / f"demand-{demand_text.replace('/', '-')}-avs-{share:g}"
-        point = argparse.Namespace(**{**vars(args), "demand": rates, "av_share": share, "out": out})
-        tables.append(_compare(point).assign(demand=demand_text, av_share=share))
+        points.append(argparse.Namespace(**{**vars(args), "demand": rates, "av_share": share, "out": out}))
+    plans = [_plans(point) for point in points]  # every point checked before the first runs
+    tables = [
+        _compare(point, point_plans).assign(demand="/".join(f"{r:g}" for r in point.demand), av_share=point.av_share)
+        for point, point_plans in zip(points, plans, strict=True)
+    ]
     sweep = pd.concat(tables, ignore_index=True)
     columns = ["network", "policy", "demand", "av_share", "SR", "CR", "control delay [s]", "control delay +- [s]",
                "worst approach LOS", "SSM conflicts [1/h]"]  # fmt: skip
@@ -111,17 +116,16 @@ def cmd_compare(args: argparse.Namespace) -> int:
     return 0
 
 
-def _compare(args: argparse.Namespace):
-    """Check every layout and policy, run each (with --episodes auto, one more seed for all of them until
-    each layout's control delay is precise enough), then write the comparison, its page and the conflict
-    maps into --out; the comparison table."""
+def _compare(args: argparse.Namespace, plans: list):
+    """Run every layout and policy of `plans` (`_plans`; with --episodes auto, one more seed for all of them
+    until each layout's control delay is precise enough), then write the comparison, its page and the
+    conflict maps into --out; the comparison table."""
     import pandas as pd
 
     from ..io import atomic_write_text
     from ..runs.compare import compare_markdown, comparison_plot, layout_differences
     from ..runs.report import compare_html
 
-    plans = _plans(args)
     episodes, delays = _simulate(args, plans)
     rows, approach_tables, movement_tables, networks = [], [], [], {}
     for name, policy_name, config, _, _ in plans:
