@@ -358,9 +358,10 @@ class Trainer:
         row = _log_row(self.state, self.started, self.losses)
         if self.state.next_eval is not None and counters.steps >= self.state.next_eval:
             self.state.next_eval += schedule.eval_every
-            row.update(
-                _evaluate(self.env, ActorHLL(self.learner.actor, self.config.learner.shield), schedule.eval_episodes)
-            )
+            # the actor as `evaluate` drives best.pt (portable forward pass, shield), so that a validation SR is
+            # the one `evaluate` gives on those seeds
+            hll = ActorHLL(self.learner.actor, self.config.learner.shield)
+            row.update(_evaluate(self.env, hll, schedule.eval_episodes))
             if row["eval_SR"] > self.state.best_eval_SR:
                 # the best actor so far by the periodic evaluation (a few seeds: a noisy pick), kept alone
                 # (what ships: `evaluate` reads it)
