@@ -337,8 +337,9 @@ def conflict_map(events: pd.DataFrame, network, out: Path, title: str) -> None:
 
 
 def comparison_plot(table: pd.DataFrame, out: Path) -> None:
-    """Bars per measure (SR, CR, AV throughput, AV delay, human time loss, SSM conflicts), one group per
-    layout and one bar per policy, into the PNG `out`."""
+    """Bars per measure (SR, CR, AV throughput, AV delay, control delay with its 95 % interval as error
+    bars, human time loss, SSM conflicts), one group per layout and one bar per policy, into the PNG
+    `out`."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -351,16 +352,21 @@ def comparison_plot(table: pd.DataFrame, out: Path) -> None:
         ("CR", "CR [%]"),
         ("AV throughput [AV/h]", "AV throughput [AV/h]"),
         ("AV delay [s]", "AV delay vs free flow [s]"),
+        ("control delay [s]", "control delay [s] (95 % interval)"),
         ("human time loss [s]", "SUMO drivers' time loss [s]"),
         ("SSM conflicts [1/h]", "SSM conflicts [1/h]"),
     ]
     layouts, policies = list(dict.fromkeys(table["network"])), list(dict.fromkeys(table["policy"]))
-    figure, axes = plt.subplots(2, 3, figsize=(13, 7))
+    figure, axes = plt.subplots(2, 4, figsize=(17, 7))
+    axes[-1, -1].set_visible(False)
     width = 0.8 / len(policies)
-    for axis, (column, label) in zip(axes.ravel(), measures, strict=True):
+    for axis, (column, label) in zip(axes.ravel(), measures, strict=False):
+        named = column.replace(" [", " +- [")  # the column of its interval's half-width, where one exists
+        interval = named if named != column and named in table else None
         for j, policy in enumerate(policies):
             rows = table[table["policy"] == policy].set_index("network").reindex(layouts)
-            axis.bar(np.arange(len(layouts)) + j * width, rows[column], width, label=policy)
+            error = rows[interval] if interval else None
+            axis.bar(np.arange(len(layouts)) + j * width, rows[column], width, yerr=error, capsize=3, label=policy)
         axis.set_xticks(np.arange(len(layouts)) + width * (len(policies) - 1) / 2, layouts, fontsize=8)
         axis.set_ylabel(label)
         axis.set_ylim(bottom=0)
