@@ -53,7 +53,7 @@ def register(commands) -> None:
         type=shares,
         default=(0.5,),
         dest="av_share",
-        help="share of the demand that are AVs; a comma list (0,0.25,0.5,1) sweeps them [default: 0.5]",
+        help="share of the demand that are AVs; a comma list (0.25,0.5,1) sweeps them [default: 0.5]",
     )
     parser.add_argument(
         "--horizon", type=positive_int, default=3000, help="arrivals for this many 0.1 s steps, then drain [3000]"

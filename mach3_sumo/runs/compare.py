@@ -394,7 +394,9 @@ def sweep_heatmaps(sweep: pd.DataFrame, out: Path) -> None:
     for column, (network, policy) in enumerate(cases):
         rows = sweep[(sweep["network"] == network) & (sweep["policy"] == policy)]
         for row, (measure, label) in enumerate(measures):
-            grid = rows.pivot_table(index="demand", columns="av_share", values=measure).reindex(demands)[av_shares]
+            # a point that measured nothing (no trip finished) stays in the grid, blank
+            grid = rows.pivot_table(index="demand", columns="av_share", values=measure, dropna=False)
+            grid = grid.reindex(index=demands, columns=av_shares)
             axis = axes[row, column]
             image = axis.imshow(grid.to_numpy(dtype=float), cmap="viridis", aspect="auto", origin="lower")
             for (i, j), value in np.ndenumerate(grid.to_numpy(dtype=float)):
