@@ -519,6 +519,11 @@ class LearnerConfig:
     way at a junction, stopping for a light): there the AV takes the guide's macro-actions, in training and
     in `evaluate`; elsewhere the actor's. A shield (Alshiekh et al. 2018, "Safe reinforcement learning via
     shielding"): the actor decides how to drive where the rule lets it go. Not in the paper."""
+    shield_approach: float = -1.0
+    """With `shield`, the guide also drives every AV at most this long [s] from the next junction's entry on
+    its route (distance / max(speed, 1 m/s)) or inside a junction: 0 those inside, < 0 none. Where the actor
+    chose how to cross, two AVs that stopped in each other's way jammed the intersection (README, Deviations
+    from the paper). Not in the paper."""
     clone_steps: int = 0
     """Pre-training at the end of the warm-up, before the actor drives: behaviour-cloning steps of the actor
     on the guide's macro-actions, each on every agent of `clone_intervals` sampled intervals (needs a
@@ -577,6 +582,10 @@ class LearnerConfig:
                     "learner.guide_weight > 0 needs a learner.guide (yield or cruise)",
                 ),
                 (not self.shield or self.guide == "yield", 'learner.shield needs learner.guide = "yield"'),
+                (
+                    _finite(self.shield_approach) and (self.shield or self.shield_approach < 0),
+                    "learner.shield_approach must be a number and needs learner.shield = true",
+                ),
                 (
                     self.clone_steps >= 0 and (self.clone_steps == 0 or self.guide != "none"),
                     "learner.clone_steps must be >= 0 and needs a learner.guide (yield or cruise)",

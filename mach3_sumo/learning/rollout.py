@@ -25,7 +25,7 @@ from ..config import Config, ConfigError
 from ..env.arrays import TRAIN_SEED_START, Decision, Interval, Mach3ArrayEnv
 from ..episodes import MAX_ATTEMPTS, hll_choice, scatter
 from ..policy.actor import Actor
-from ..policy.learned import shielded, with_fallbacks
+from ..policy.learned import Shield, shielded, with_fallbacks
 from ..policy.scripted import CruiseHLL, YieldHLL
 from ..workers.processes import watched
 
@@ -69,18 +69,18 @@ def choose(
     actor: Callable[[np.ndarray], np.ndarray] | None,
     noise: float,
     rng: np.random.Generator,
-    shield: bool = False,
+    shield: Shield | None = None,
 ) -> tuple[np.ndarray, np.ndarray | None]:
     """The joint macro-action (N, 2) for a decision and the guide's (the alternative the planner takes, or
     None without a guide). `actor` None: the warm-up drives (the guide, else uniform random macro-actions);
     else the actor's output plus Gaussian `noise`, with the fallbacks every learned HLL has, and with
-    `shield` the guide's macro-actions where it holds an AV back (`LearnerConfig.shield`)."""
+    a `shield` the guide's macro-actions where the shield takes over (`LearnerConfig.shield`)."""
     slots = np.flatnonzero(decision.mask)
     guide_action = holds = None
     if guide is not None:  # (M, K, 2): alternatives in order of preference; the one the planner takes is
         # stored (yield's stop, u_nu = 0, is out of reach at speed: it then slows by 3 m/s)
-        if shield:
-            holds, choice = guide.decide(env.sim.view(slots))
+        if shield is not None:  # the guide is yield (LearnerConfig.validate)
+            holds, choice = shield.decide(env.sim.view(slots))
         else:
             choice = hll_choice(env, guide, decision)[1]
         guide_action = scatter(env.driver.first_valid(slots, choice), env.n_slots, slots)
@@ -94,7 +94,7 @@ def choose(
     if noise > 0:
         explored = np.clip(explored + rng.normal(0.0, noise, explored.shape), 0.0, 1.0)
     alternatives = with_fallbacks(explored, env.sim.speed[slots], env.sim.vehicle.max_speed)
-    if shield:
+    if shield is not None:
         alternatives = shielded(holds, choice, alternatives)
     return scatter(alternatives, env.n_slots, slots), guide_action
 
@@ -112,7 +112,7 @@ class RolloutWorker:
         self.env = training_env(config)
         self.guide = GUIDE_HLLS[config.learner.guide]() if config.learner.guide != "none" else None
         self.actor = Actor(config.learner.hidden)
-        self.shield = config.learner.shield
+        self.shield = Shield.of(dataclasses.asdict(config.learner))
 
     @torch.no_grad()
     def _act(self, observation: np.ndarray) -> np.ndarray:

@@ -35,7 +35,7 @@ from ..env.arrays import TRAIN_SEED_START, VALIDATION_SEED_START, Mach3ArrayEnv
 from ..episodes import run_hll_episode
 from ..io import atomic_write_text
 from ..policy.actor import load as load_checkpoint
-from ..policy.learned import ActorHLL
+from ..policy.learned import ActorHLL, Shield
 from ..results.folder import check_out_dir
 from ..results.kpi import episode_kpis
 from . import checkpoint
@@ -168,6 +168,7 @@ class Trainer:
         try:
             self.learner = Mach3Learner(learner_config, self.seed)
             self.guide = GUIDE_HLLS[learner_config.guide]() if learner_config.guide != "none" else None
+            self.shield = Shield.of(dataclasses.asdict(learner_config))
             self.buffer = IntervalBuffer(learner_config.buffer_intervals, self.env.n_slots)
             self.rng = np.random.default_rng(self.seed)
             self.state, self.rows, self.losses = TrainingState(), [], None
@@ -275,7 +276,7 @@ class Trainer:
             while not decision.done:
                 actor = self.learner.act if counters.intervals >= learner_config.warmup_intervals else None
                 u, guide_action = choose(
-                    env, decision, self.guide, actor, learner_config.exploration_noise, self.rng, learner_config.shield
+                    env, decision, self.guide, actor, learner_config.exploration_noise, self.rng, self.shield
                 )
                 before = env.sim.step_count
                 interval, next_decision = env.step(u)
@@ -360,7 +361,7 @@ class Trainer:
             self.state.next_eval += schedule.eval_every
             # the actor as `evaluate` drives best.pt (portable forward pass, shield), so that a validation SR is
             # the one `evaluate` gives on those seeds
-            hll = ActorHLL(self.learner.actor, self.config.learner.shield)
+            hll = ActorHLL(self.learner.actor, self.shield)
             row.update(_evaluate(self.env, hll, schedule.eval_episodes))
             if row["eval_SR"] > self.state.best_eval_SR:
                 # the best actor so far by the periodic evaluation (a few seeds: a noisy pick), kept alone

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -35,20 +37,48 @@ def shielded(holds: np.ndarray, ruled: np.ndarray, alternatives: np.ndarray) -> 
     return np.where(holds[:, None, None], ruled, alternatives)
 
 
+class Shield:
+    """`yield` overriding an actor (`LearnerConfig.shield`): it says which AVs it takes over, those it holds
+    back (queueing, giving way, stopping for a light) and, with `approach` [s] (`LearnerConfig.shield_approach`)
+    not None, every AV at most that long from the next junction's entry or inside one, and gives its
+    macro-actions for them."""
+
+    def __init__(self, approach: float | None = None):
+        self.rule = YieldHLL()
+        self.approach = approach
+
+    @staticmethod
+    def of(learner: Mapping[str, Any]) -> Shield | None:
+        """The shield of a recipe's `[learner]` table (as `dataclasses.asdict` gives it), None without one;
+        a key missing from an older checkpoint's table reads as off."""
+        if not learner.get("shield", False):
+            return None
+        approach = learner.get("shield_approach", -1.0)
+        return Shield(approach if approach >= 0 else None)
+
+    def decide(self, world) -> tuple[np.ndarray, np.ndarray]:
+        """For the deciding AVs of `world`: which the shield takes over (M,) bool and yield's macro-actions
+        (M, K, 2)."""
+        holds, ruled = self.rule.decide(world)
+        if self.approach is not None:
+            holds = holds | (self.rule.time_to_junction(world, world.slots)[0] <= self.approach)
+        return holds, ruled
+
+
 class ActorHLL:
     """An actor as an HLL: its macro-actions through `PortableActor` (the same numbers on any x86-64 CPU)
-    with `with_fallbacks`, and, with `shield`, `yield`'s where it holds an AV back (`shielded`).
+    with `with_fallbacks`, and, with a `shield`, `yield`'s where the shield takes over (`shielded`).
 
     Args:
         actor: the actor network.
-        shield: `LearnerConfig.shield` of the recipe it was trained with.
+        shield: the shield of the recipe it was trained with (`Shield.of`), or None.
     """
 
     name = "actor"
 
-    def __init__(self, actor: Actor, shield: bool = False):
+    def __init__(self, actor: Actor, shield: Shield | None = None):
         self.actor = PortableActor(actor)
-        self.shield = YieldHLL() if shield else None
+        self.shield = shield
 
     def macro_actions(self, observation: np.ndarray, previous: np.ndarray, world) -> np.ndarray:
         """(M, 4, 2) macro-actions in [0, 1]^2 for the M deciding AVs: the actor's, then its fallbacks."""
@@ -76,5 +106,5 @@ class LearnedHLL(ActorHLL):
         learner = data["config"]["learner"]
         actor = Actor(learner["hidden"])
         actor.load_state_dict(data["learner"]["actor"])
-        super().__init__(actor, learner.get("shield", False))  # a checkpoint older than the shield has none
+        super().__init__(actor, Shield.of(learner))
         self.name = name or data["method"]

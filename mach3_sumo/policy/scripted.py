@@ -143,11 +143,17 @@ class YieldHLL:
         """Added to the junction key of a vehicle approaching on a minor link [s]."""
 
     def _junction_keys(self, sim: WorldView, slots: np.ndarray) -> np.ndarray:
-        """Time [s] to the entry of the next junction on each AV's route (0 inside, inf past the last),
-        `minor_delay` s later for an AV that enters it on a minor link (a roundabout's entry), so the
-        major road goes first, as SUMO's drivers expect."""
+        """`time_to_junction` of each AV, `minor_delay` s later for an AV that enters the junction on a minor
+        link (a roundabout's entry), so the major road goes first, as SUMO's drivers expect."""
+        time, minor = self.time_to_junction(sim, slots)
+        return time + np.where(minor & (time > 0), self.minor_delay, 0.0)
+
+    @staticmethod
+    def time_to_junction(sim: WorldView, slots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Time [s] to the entry of the next junction on each AV's route, distance / max(speed, 1 m/s) (0
+        inside, inf past the last), and whether the AV enters it on a minor link, (len(slots),) each."""
         distance, minor = sim.network.next_junction(sim.route[slots], sim.s[slots] + sim.vehicle.rear_to_front)
-        return distance / np.maximum(sim.speed[slots], 1.0) + np.where(minor & (distance > 0), self.minor_delay, 0.0)
+        return distance / np.maximum(sim.speed[slots], 1.0), minor
 
     @staticmethod
     def _lane_leaders(sim: WorldView, active: np.ndarray, limit: np.ndarray) -> np.ndarray:

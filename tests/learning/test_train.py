@@ -329,14 +329,14 @@ def test_several_runs_train_with_their_own_seeds_and_resume_where_they_stopped(t
 
 
 def test_a_shielded_recipe_ships_its_shield(tmp_path):
-    """`shield = true` is in the checkpoint's configuration, so `evaluate` drives the actor with it; a
-    checkpoint from before the shield drives without."""
+    """`shield` and `shield_approach` are in the checkpoint's configuration, so `evaluate` drives the actor
+    with them; a checkpoint from before the shield drives without."""
     from mach3_sumo.policy.learned import LearnedHLL
 
     config = tmp_path / "tiny.toml"
-    config.write_text(TINY + 'guide = "yield"\nshield = true\n')
+    config.write_text(TINY + 'guide = "yield"\nshield = true\nshield_approach = 3.0\n')
     result = cli("train", "--config", str(config), "--quiet", "--eval-every", "0", "--steps", "160",
                  "--workers", "0", "--out", str(tmp_path / "s"))  # fmt: skip
     assert result.returncode == 0, result.stderr
-    assert LearnedHLL(tmp_path / "s" / "checkpoint.pt").shield is not None
+    assert LearnedHLL(tmp_path / "s" / "checkpoint.pt").shield.approach == 3.0
     assert LearnedHLL(SHIPPED / "mach3-intersection" / "checkpoint.pt").shield is None
