@@ -28,6 +28,13 @@ def _finite(*values: float) -> bool:
     return all(isinstance(v, (int, float)) and math.isfinite(v) for v in values)
 
 
+def _turning_counts_ok(rows) -> bool:
+    return all(
+        len(row) == 3 and isinstance(row[0], str) and isinstance(row[1], str) and _finite(row[2]) and row[2] >= 0
+        for row in rows
+    )
+
+
 @dataclass(frozen=True)
 class VehicleConfig:
     """Geometry and limits of an autonomous vehicle (paper §4, MetaDrive's default car)."""
@@ -305,9 +312,15 @@ class SimConfig:
     demand: tuple[float, ...] = ()
     """Traffic demand as traffic engineers give it: vehicles per hour arriving on each approach (the
     network's entry edges in id order), AVs and SUMO's drivers together; one value for every approach or
-    one per approach. AVs arrive as a seeded Poisson stream of `av_share` of it (entering at the decision
-    steps, when SUMO has room), the rest are SUMO flows; AVs are not re-inserted. Empty (default): the
-    paper's protocol, a constant number of AVs re-inserted as they end."""
+    one per approach. The arrivals until the horizon are one seeded Poisson stream (`sim.arrivals`: the same
+    vehicles on two layouts of one junction), each vehicle an AV with probability `av_share` (entering at
+    the decision steps, when SUMO has room), else one of SUMO's drivers; nobody is re-inserted, and the
+    episode drains until every vehicle has left or the cap, where the AVs still driving are unfinished.
+    Empty (default): the paper's protocol, a constant number of AVs re-inserted as they end."""
+    turning_counts: tuple[tuple[str, str, float], ...] = ()
+    """A demand as a turning-count table instead of `demand`: (approach, movement, veh/h) rows, the approach
+    a compass point (N, NE, E, ... from the entry's bearing) and the movement left, through, right or u
+    (`sim.movements`), so that one table fits two layouts of one junction."""
     av_share: float = 1.0
     """Share of `demand` that are AVs, in [0, 1]; with `sumocfg` (and no `av_type`), the share of the
     scenario's passenger cars that become AVs (drawn per car at departure, seeded)."""
@@ -363,21 +376,24 @@ class SimConfig:
                     _finite(*self.demand) and all(rate >= 0 for rate in self.demand),
                     f"demand = {list(self.demand)} must be finite rates >= 0 veh/h",
                 ),
+                (_turning_counts_ok(self.turning_counts), "turning_counts: rows of (approach, movement, veh/h >= 0)"),
+                (not (self.demand and self.turning_counts), "demand and turning_counts: give one"),
                 (
                     _finite(self.av_share) and 0 <= self.av_share <= 1,
                     f"av_share = {self.av_share} must lie in [0, 1]",
                 ),
                 (
-                    self.av_share == 1.0 or bool(self.demand) or self.sumocfg is not None,
+                    self.av_share == 1.0 or self.has_demand or self.sumocfg is not None,
                     "av_share needs a demand (--demand) or a scenario (--sumocfg)",
                 ),
                 (self.av_type is None or self.sumocfg is not None, "av_type needs a scenario (--sumocfg)"),
                 (
-                    self.sumocfg is None or not (self.demand or self.background or self.background_count),
+                    self.sumocfg is None or not (self.has_demand or self.background or self.background_count),
                     "sumocfg: the scenario's demand is its own (not with demand, background or background_count)",
                 ),
                 (
-                    self.background_count >= 0 and (self.background_count == 0 or not (self.background or self.demand)),
+                    self.background_count >= 0
+                    and (self.background_count == 0 or not (self.background or self.has_demand)),
                     f"background_count = {self.background_count} must be >= 0 and not with background or demand",
                 ),
                 (
@@ -385,7 +401,7 @@ class SimConfig:
                     f"sumo_outputs = {list(self.sumo_outputs)}: each must be one of {', '.join(SUMO_OUTPUTS)}",
                 ),
                 (
-                    not (self.demand and self.background > 0),
+                    not (self.has_demand and self.background > 0),
                     "background and demand: give one (with demand, SUMO's drivers are 1 - av_share of it)",
                 ),
                 (
@@ -411,6 +427,11 @@ class SimConfig:
             ]
         )
         return self
+
+    @property
+    def has_demand(self) -> bool:
+        """Vehicles arrive as a demand (`demand` or `turning_counts`)."""
+        return bool(self.demand or self.turning_counts)
 
     @property
     def episode_cap(self) -> int:

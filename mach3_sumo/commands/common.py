@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 from pathlib import Path
+from typing import NamedTuple
 
 EXIT_USAGE = 2
 DEFAULT_EPISODES = 20
@@ -72,6 +73,14 @@ def positive_float(text: str) -> float:
     return value
 
 
+def non_negative_float(text: str) -> float:
+    """A finite number >= 0."""
+    value = number(text)
+    if not 0 <= value < float("inf"):
+        raise argparse.ArgumentTypeError(f"must be a finite number >= 0, not {text}")
+    return value
+
+
 def demand(text: str) -> tuple[float, ...]:
     """`600` (veh/h on every approach) or `2400:0.4,0.2,0.2,0.2` (veh/h in all, shared out over the
     approaches in id order) -> rates per approach."""
@@ -88,12 +97,63 @@ def demand(text: str) -> tuple[float, ...]:
     return tuple(value * x / sum(parts) for x in parts)
 
 
-def demands(text: str) -> tuple[tuple[float, ...], ...]:
-    """`compare --demand`: one `demand` (`2400:0.4,0.2,0.2,0.2` or `600`), or a comma list of veh/h on
-    every approach (`300,600,900`: a sweep)."""
+class TurningCounts(NamedTuple):
+    """A turning-count table (`compare --demand FILE.csv`): its file and its (approach, movement, veh/h) rows."""
+
+    path: Path
+    rows: tuple[tuple[str, str, float], ...]
+
+
+def demands(text: str) -> tuple[tuple[float, ...] | TurningCounts, ...]:
+    """`compare --demand`: one `demand` (`2400:0.4,0.2,0.2,0.2` or `600`), a turning-count table
+    (`counts.csv`, `turning_counts`), or a comma list of veh/h on every approach (`300,600,900`: a sweep)."""
+    if text.lower().endswith(".csv"):
+        return (turning_counts(Path(text)),)
     if ":" in text:
         return (demand(text),)
     return tuple((rate(part),) for part in text.split(","))
+
+
+def turning_counts(path: Path) -> TurningCounts:
+    """A CSV file with the columns approach,movement,veh_h: a compass point (N, NE, ..., numbered from the
+    second entry sharing one: N2), left/through/right/u, and a rate >= 0 veh/h, one row per movement;
+    ArgumentTypeError naming the file and the line otherwise."""
+    import csv
+
+    from ..sim.arrivals import MOVEMENTS
+    from ..sim.movements import COMPASS
+
+    try:
+        with open(path, newline="") as file:
+            lines = list(csv.reader(file))
+    except OSError as error:
+        raise argparse.ArgumentTypeError(f"{path}: cannot read it ({error.strerror})") from None
+    if not lines or [c.strip() for c in lines[0]] != ["approach", "movement", "veh_h"]:
+        raise argparse.ArgumentTypeError(f"{path}: line 1 must be the header approach,movement,veh_h")
+    rows, seen = [], set()
+    for number, line in enumerate(lines[1:], start=2):
+        cells = [c.strip() for c in line]
+        if not any(cells):
+            continue
+        where = f"{path} line {number} ({','.join(cells)})"
+        if len(cells) != 3:
+            raise argparse.ArgumentTypeError(f"{where}: give approach,movement,veh_h")
+        approach, turn, value = cells
+        if approach.rstrip("0123456789") not in COMPASS:
+            raise argparse.ArgumentTypeError(f"{where}: the approach must be a compass point ({', '.join(COMPASS)})")
+        if turn not in MOVEMENTS:
+            raise argparse.ArgumentTypeError(f"{where}: the movement must be one of {', '.join(MOVEMENTS)}")
+        try:
+            veh_h = rate(value)
+        except argparse.ArgumentTypeError as error:
+            raise argparse.ArgumentTypeError(f"{where}: veh_h {error}") from None
+        if (approach, turn) in seen:
+            raise argparse.ArgumentTypeError(f"{where}: {approach} {turn} is given twice")
+        seen.add((approach, turn))
+        rows.append((approach, turn, veh_h))
+    if not rows or sum(r[2] for r in rows) <= 0:
+        raise argparse.ArgumentTypeError(f"{path}: no movement with a count above 0 veh/h")
+    return TurningCounts(path, tuple(rows))
 
 
 def shares(text: str) -> tuple[float, ...]:

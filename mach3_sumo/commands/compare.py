@@ -9,6 +9,7 @@ from pathlib import Path
 
 from .common import (
     DEFAULT_POLICY,
+    TurningCounts,
     add_again_options,
     build_config,
     check_seeds,
@@ -17,12 +18,18 @@ from .common import (
     folder,
     integer,
     mode,
+    non_negative_float,
     output_folder,
     policy_file,
+    positive_float,
     positive_int,
     shares,
     shipped,
 )
+
+DRAIN_CAP = 600.0
+"""After the analysis period a run goes on until its vehicles have left, for at most this long [s]; those
+still in the network then are unfinished."""
 
 
 def register(commands) -> None:
@@ -44,9 +51,11 @@ def register(commands) -> None:
         "--demand",
         type=demands,
         default=((600.0,),),
-        metavar="VEH_PER_HOUR[:SHARES]",
+        metavar="VEH_PER_HOUR[:SHARES]|COUNTS.csv",
         help="veh/h on every approach, or in all with per-approach shares (approaches in entry-edge id order), "
-        "AVs and SUMO's drivers together; a comma list of veh/h (300,600,900) sweeps them [default: 600]",
+        "or a turning-count table (CSV: approach,movement,veh_h; approach a compass point N, NE, ..., movement "
+        "left/through/right/u), AVs and SUMO's drivers together; a comma list of veh/h (300,600,900) sweeps "
+        "them [default: 600]",
     )
     parser.add_argument(
         "--av-share",
@@ -56,7 +65,17 @@ def register(commands) -> None:
         help="share of the demand that are AVs; a comma list (0.25,0.5,1) sweeps them [default: 0.5]",
     )
     parser.add_argument(
-        "--horizon", type=positive_int, default=3000, help="arrivals for this many 0.1 s steps, then drain [3000]"
+        "--warmup",
+        type=non_negative_float,
+        default=300.0,
+        help="warm-up before the analysis period, not measured [s] [300]",
+    )
+    parser.add_argument(
+        "--period",
+        type=positive_float,
+        default=900.0,
+        help=f"analysis period [s]: its arrivals are measured, and the run goes on until they have left (at most "
+        f"{DRAIN_CAP:g} s more; those still there are unfinished) [900]",
     )
     parser.add_argument(
         "--episodes",
@@ -86,7 +105,8 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
     from ..config import ConfigError
     from ..io import atomic_write_text
-    from ..runs.compare import markdown_table, sweep_heatmaps
+    from ..runs.compare import markdown_table
+    from ..runs.compare_plots import sweep_heatmaps
 
     pairs = [(rates, share) for rates in args.demand for share in args.av_share]
     if len(pairs) == 1:
@@ -97,12 +117,11 @@ def cmd_compare(args: argparse.Namespace) -> int:
         raise ConfigError("--episodes auto: not in a sweep (several --demand or --av-share values); give a number")
     points = []
     for rates, share in pairs:
-        demand_text = "/".join(f"{r:g}" for r in rates)
-        out = args.out / f"demand-{demand_text.replace('/', '-')}-avs-{share:g}"
+        out = args.out / f"demand-{_demand_text(rates).replace('/', '-')}-avs-{share:g}"
         points.append(argparse.Namespace(**{**vars(args), "demand": rates, "av_share": share, "out": out}))
     plans = [_plans(point) for point in points]  # every point checked before the first runs
     tables = [
-        _compare(point, point_plans).assign(demand="/".join(f"{r:g}" for r in point.demand), av_share=point.av_share)
+        _compare(point, point_plans).assign(demand=_demand_text(point.demand), av_share=point.av_share)
         for point, point_plans in zip(points, plans, strict=True)
     ]
     sweep = pd.concat(tables, ignore_index=True)
@@ -123,7 +142,8 @@ def _compare(args: argparse.Namespace, plans: list):
     import pandas as pd
 
     from ..io import atomic_write_text
-    from ..runs.compare import compare_markdown, comparison_plot, layout_differences
+    from ..runs.compare import compare_markdown, layout_differences
+    from ..runs.compare_plots import comparison_plot
     from ..runs.report import compare_html
 
     episodes, delays = _simulate(args, plans)
@@ -134,25 +154,30 @@ def _compare(args: argparse.Namespace, plans: list):
         approach_tables.append(approaches)
         movement_tables.append(movements)
     table = pd.DataFrame(rows)
+    flows = ["vehicles", "demand_veh_h", "served_veh_h", "unserved", "control_delay_s", "LOS"]
     per_approach = pd.concat(approach_tables, ignore_index=True)[
-        ["network", "policy", "approach", "direction", "vehicles", "throughput_veh_h", "control_delay_s", "LOS",
-         "queue_p95_m"]
-    ]  # fmt: skip
+        ["network", "policy", "approach", "direction", *flows, "queue_p95_m"]
+    ]
     per_movement = pd.concat(movement_tables, ignore_index=True)[
-        ["network", "policy", "approach", "direction", "movement", "vehicles", "control_delay_s", "LOS"]
+        ["network", "policy", "approach", "direction", "movement", *flows]
     ]
     differences = layout_differences(delays)
     atomic_write_text(args.out / "compare.csv", table.to_csv(index=False))
     atomic_write_text(args.out / "approaches.csv", per_approach.to_csv(index=False))
     atomic_write_text(args.out / "movements.csv", per_movement.to_csv(index=False))
     atomic_write_text(args.out / "differences.csv", differences.to_csv(index=False))
-    rates = "/".join(f"{r:g}" for r in args.demand)
+    demand = (
+        f"turning counts of {args.demand.path.name}" if isinstance(args.demand, TurningCounts)
+        else f"{_demand_text(args.demand)} veh/h per approach"
+    )  # fmt: skip
     text = compare_markdown(
         table,
         per_approach,
         per_movement,
-        f"Demand {rates} veh/h per approach, {100 * args.av_share:g} % AVs, arrivals for {args.horizon / 10:g} s, "
-        f"{_episodes_said(args, episodes, delays)} (seeds {args.seed}-{args.seed + episodes - 1}).",
+        f"Demand {demand}, {100 * args.av_share:g} % AVs, one stream of arrivals for every layout; a warm-up of "
+        f"{args.warmup:g} s, then the analysis period of {args.period:g} s, whose vehicles are measured (the run "
+        f"went on until they had left, at most {DRAIN_CAP:g} s); {_episodes_said(args, episodes, delays)} "
+        f"(seeds {args.seed}-{args.seed + episodes - 1}).",
         differences,
     )
     atomic_write_text(args.out / "compare.md", text)
@@ -190,8 +215,9 @@ def _simulate(args: argparse.Namespace, plans: list) -> tuple[int, dict]:
         delays = {}
         for name, policy_name, config, policy, checkpoint in plans:
             _evaluate(args, name, policy_name, config, policy, checkpoint, episodes, how)
-            seeds = range(args.seed, args.seed + episodes)
-            delays[(name, policy_name)] = delay_per_episode(Path(config.sim.sumo_output), seeds)
+            delays[(name, policy_name)] = delay_per_episode(
+                args.out / name / policy_name, Path(config.sim.sumo_output), _period(args), config.sim.step_length
+            )
         if not auto or episodes >= MAX_REPLICATIONS or all(precise_enough(d.dropna()) for d in delays.values()):
             return episodes, delays
         episodes, how = episodes + 1, "resume"  # the episodes run so far stay; one more seed for every plan
@@ -226,12 +252,12 @@ def _plans(args: argparse.Namespace) -> list:
     net_names = [network_name(resolve_net(net)) for net in args.net]
     if len(set(net_names)) != len(net_names):
         raise ConfigError("--net: two layouts of the same file name; give each its own name")
+    configs = [_config(args, net) for net in args.net]
     check_out_dir(args.out)
     if mode(args) == "new" and holds_results(args.out):
         raise ConfigError(f"--out {args.out}: holds results already (give --overwrite or --resume)")
     plans = []
-    for net, name in zip(args.net, net_names, strict=True):
-        config = build_config(args.config, net=net, horizon=args.horizon, demand=args.demand, av_share=args.av_share)
+    for config, name in zip(configs, net_names, strict=True):
         for policy_name in names:
             folder = args.out / name / policy_name
             sim = dataclasses.replace(
@@ -239,10 +265,47 @@ def _plans(args: argparse.Namespace) -> list:
                 sumo_output=str(output_folder(folder / "sumo")),
                 sumo_outputs=("tripinfo", "queue", "ssm"),
             )
-            checkpoint = checkpoints.get(policy_name) or shipped(policy_name, net)
+            checkpoint = checkpoints.get(policy_name) or shipped(policy_name, config.sim.net)
             policy = make_policy(policy_name, checkpoint)
             plans.append((name, policy_name, dataclasses.replace(config, sim=sim).validate(), policy, checkpoint))
     return plans
+
+
+def _config(args: argparse.Namespace, net):
+    """The configuration of one layout: arrivals through the warm-up and the analysis period, then up to
+    DRAIN_CAP for them to leave, no AV timing out before that (one still driving then is unfinished); a
+    turning-count table checked against the layout (ConfigError naming the file and line it lacks)."""
+    from ..config import ConfigError
+    from ..sim.arrivals import demand_rates
+    from ..sim.network import Network, resolve_net
+
+    step = build_config(args.config).sim.step_length
+    horizon = round((args.warmup + args.period) / step)
+    cap = horizon + round(DRAIN_CAP / step)
+    counts = args.demand.rows if isinstance(args.demand, TurningCounts) else None
+    if counts is not None:
+        try:
+            demand_rates(Network(resolve_net(net)), (), counts)
+        except ValueError as error:
+            raise ConfigError(f"--demand {args.demand.path}: {error}") from None
+    return build_config(
+        args.config, net=net, horizon=horizon, max_episode_steps=cap, av_max_steps=cap, av_share=args.av_share,
+        demand=None if counts else args.demand, turning_counts=counts,
+    )  # fmt: skip
+
+
+def _period(args: argparse.Namespace):
+    """The analysis period of the options."""
+    from ..runs.trips import Period
+
+    return Period(args.warmup, args.period)
+
+
+def _demand_text(demand) -> str:
+    """A demand as folder names and tables give it: `600`, `1200/600/0/0` or the count table's file stem."""
+    if isinstance(demand, TurningCounts):
+        return demand.path.stem
+    return "/".join(f"{r:g}" for r in demand)
 
 
 def _evaluate(args: argparse.Namespace, name, policy_name, config, policy, checkpoint, episodes: int, how: str):
@@ -268,17 +331,18 @@ def _report(args: argparse.Namespace, name: str, policy_name: str, config, netwo
     the tables and SUMO's outputs of its run. `networks` caches the layouts read."""
     import pandas as pd
 
-    from ..runs.compare import conflict_map, layout_report
+    from ..runs.compare import layout_report
+    from ..runs.compare_plots import conflict_map
     from ..sim.network import Network, resolve_net
-    from ..sim.traffic import AV_TYPE
 
     folder = args.out / name / policy_name
     if name not in networks:
         networks[name] = Network(resolve_net(config.sim.net))
     network = networks[name]
     measures, approaches, movements, events = layout_report(
-        folder, Path(config.sim.sumo_output), network, AV_TYPE, config.sim.vehicle.max_speed, config.sim.step_length
-    )
+        folder, Path(config.sim.sumo_output), network, _period(args), config.sim.vehicle.max_speed,
+        config.sim.step_length,
+    )  # fmt: skip
     summary = pd.read_csv(folder / "summary.csv")
     kpis = dict(zip(summary["kpi"], summary["avg"], strict=True))
     row = {"network": name, "policy": policy_name, "episodes": episodes, **kpis, **measures}

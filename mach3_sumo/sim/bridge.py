@@ -289,13 +289,23 @@ class SumoBridge:
 
     # -- vehicles ---------------------------------------------------------------------------------------
     def add_vehicle(
-        self, vehicle_id: str, route_id: str, type_id: str, lane: int | str, pos: float | str, speed: float | str
+        self,
+        vehicle_id: str,
+        route_id: str,
+        type_id: str,
+        lane: int | str,
+        pos: float | str,
+        speed: float | str,
+        depart: float | None = None,
     ) -> None:
-        """Queue a vehicle for insertion; SUMO inserts it when there is room (it shows in `departed`)."""
+        """Queue a vehicle for insertion now or at `depart` [s]; SUMO inserts it when there is room (it shows
+        in `departed`)."""
+        when = "now" if depart is None else f"{depart:.3f}"
         try:
             self.api.vehicle.add(
-                vehicle_id, route_id, typeID=type_id, departLane=str(lane), departPos=str(pos), departSpeed=str(speed)
-            )
+                vehicle_id, route_id, typeID=type_id, depart=when, departLane=str(lane), departPos=str(pos),
+                departSpeed=str(speed),
+            )  # fmt: skip
         except _SUMO_ERRORS as error:
             raise self._refused(f"to add vehicle {vehicle_id}", error) from None
 

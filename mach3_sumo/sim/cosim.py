@@ -29,21 +29,23 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from ..config import ConfigError, SimConfig
 from ..geometry.collision import strikes, struck_from_behind
+from .arrivals import ARRIVAL_COLUMNS, demand_rates, draw_arrivals, place
 from .bridge import SumoBridge
 from .checks import NO_BACKGROUND, Checks
 from .entry import HUMAN_PREFIX, EntryQueue
 from .keepclear import KeepClear
 from .kernels import CHECK_OUTCOMES, DriveLimits, drive_kernel
 from .network import Network, resolve_net
-from .outputs import output_options
+from .outputs import output_options, write_arrivals
 from .priority import Priority
 from .records import VehicleRecord
 from .signals import Signals
 from .slots import STANDSTILL_SPEED, SlotTable
-from .traffic import Demand, approach_rates, route_files
+from .traffic import Demand, route_files
 from .vehicle import from_sumo_angle, offset_along
 from .view import WorldView
 
@@ -71,16 +73,24 @@ class CoSimulation(SlotTable):
         self.network.check_fits(config.vehicle)
         self.sumo_driven = sumo_driven
         self.demand = Demand(self.network, config.spawn_start, config.spawn_gap, config.vehicle.length)
-        self.av_rates: dict[str, float] = {}
-        """With a `demand`: AVs per hour arriving on each entry edge (else empty: the paper's protocol)."""
+        self.demand_rates: dict[tuple[str, str], float] = {}
+        """With a demand: veh/h per (approach, movement) (`sim.arrivals`; else empty: the paper's protocol)."""
+        self.arrivals = pd.DataFrame(columns=ARRIVAL_COLUMNS)
+        """With a demand: this episode's vehicles (`sim.arrivals.place`), AVs and SUMO's drivers."""
         background = self._size_slots(config)
         super().__init__(self.n_agents, config.vehicle)
         self._workdir = tempfile.TemporaryDirectory(prefix="mach3-sumo-")
         self.route_files = route_files(
-            self.network, self.vehicle, background, Path(self._workdir.name), keep_type=config.background_count > 0
+            self.network,
+            self.vehicle,
+            background,
+            Path(self._workdir.name),
+            keep_type=config.background_count > 0 or config.has_demand,
         )
         self.bridge = bridge or SumoBridge(config.backend, config.gui)
-        self.entry = EntryQueue(self, self.network, self.bridge, config.decision_interval, config.horizon)
+        # with a demand, an AV that arrived before the horizon enters when it finds room, until the cap
+        entry_until = config.episode_cap if config.has_demand else config.horizon
+        self.entry = EntryQueue(self, self.network, self.bridge, config.decision_interval, entry_until)
         self.signals = Signals(self.n_agents, self.bridge)
         self.priority = Priority(self.n_agents, self.network, self.vehicle, self.bridge)
         self.keep_clear = KeepClear(self.n_agents, self.network, self.vehicle, self.bridge)
@@ -119,27 +129,25 @@ class CoSimulation(SlotTable):
         until the next step."""
 
     def _size_slots(self, config: SimConfig) -> float | dict[str, float]:
-        """Set `n_agents` (and `av_rates`) from the scenario, checked against what the entry lanes hold;
+        """Set `n_agents` (and `demand_rates`) from the scenario, checked against what the entry lanes hold;
         return the background traffic [veh/h], for all entries or per entry edge."""
         capacity = self.demand.capacity
-        if config.agents is not None and config.agents > capacity and not config.demand:
+        if config.agents is not None and config.agents > capacity and not config.has_demand:
             raise ConfigError(
                 f"agents = {config.agents} (--agents, or agents in [sim]): the entry lanes of {self.network.name} "
                 f"hold at most {capacity} AVs"
             )
         background: float | dict[str, float] = config.background
-        if config.demand:
+        if config.has_demand:
             try:
-                rates = approach_rates(self.network, config.demand)
+                self.demand_rates = demand_rates(self.network, config.demand, config.turning_counts)
             except ValueError as error:
                 raise ConfigError(str(error)) from None
-            self.av_rates = {entry: config.av_share * rate for entry, rate in rates.items()}
-            background = {entry: (1.0 - config.av_share) * rate for entry, rate in rates.items()}
             # AVs come as they arrive: the slots only bound how many drive (or wait to enter) at once
             self.n_agents = config.agents or capacity
         else:
             self.n_agents = config.agents or min(self.network.default_agents, capacity)
-        if not config.demand and self.n_agents + config.background_count > capacity:
+        if not config.has_demand and self.n_agents + config.background_count > capacity:
             raise ConfigError(
                 f"agents + background_count = {self.n_agents + config.background_count}: the entry lanes of "
                 f"{self.network.name} hold at most {capacity} vehicles"
@@ -178,11 +186,11 @@ class CoSimulation(SlotTable):
             self.network.path, self.route_files, seed, self.config.step_length, output_options(self.config, seed)
         )
         self._clear_episode()
-        if self.av_rates:
+        if self.demand_rates:
             duration = self.config.horizon * self.config.step_length
-            self.entry.arrivals.extend(
-                self.demand.arrivals(self.av_rates, duration, self.config.step_length, self._rng)
-            )
+            self.arrivals = place(draw_arrivals(self.demand_rates, duration, seed), self.network, self.config.av_share)
+            self.entry.schedule(self.arrivals, self.config.step_length)
+            write_arrivals(self.config, seed, self.arrivals)
             self.entry.admit(0)
         else:
             placements = self.demand.reset_placements(self.n_agents + self.config.background_count, self._rng)
@@ -211,13 +219,15 @@ class CoSimulation(SlotTable):
     @property
     def done(self) -> bool:
         """The episode is over: the hard cap is reached, or (cut) the horizon, or (drain) every AV that
-        entered has ended and nobody can enter any more."""
+        entered has ended and nobody can enter any more (with a demand: and SUMO's drivers have left)."""
         config = self.config
         if self.step_count >= config.episode_cap:
             return True
         if self.step_count < config.horizon:
             return False
-        return not self.drain or not (self.active.any() or self.entry.pending)
+        if not self.drain or self.active.any() or self.entry.pending:
+            return not self.drain
+        return not config.has_demand or self.bridge.remaining_vehicles() == 0
 
     @property
     def draining(self) -> bool:
@@ -245,7 +255,8 @@ class CoSimulation(SlotTable):
             self.entry.drop_waiting()
         if self.step_count >= self.config.horizon and self.active.any() and self.done:
             cut = not self.drain and self.step_count < self.config.episode_cap
-            self._end_all("cut" if cut else "timeout")
+            # a demand's vehicles still driving at the cap have not failed: the run stopped (UR)
+            self._end_all("cut" if cut else "unfinished" if self.config.has_demand else "timeout")
         return self._hand_over_finished()
 
     def _hand_over_finished(self) -> list[VehicleRecord]:
@@ -444,7 +455,7 @@ class CoSimulation(SlotTable):
         if in_sumo:
             self.bridge.remove_vehicle(self.vehicle_id[k])
         self.release(k)
-        if not self.av_rates and self.entry.open_after(self.step_count):
+        if not self.demand_rates and self.entry.open_after(self.step_count):
             self.entry.queue(self.demand.reinsertion(self._rng), slot=k)
 
     def _close_record(self, k: int, record: VehicleRecord) -> None:

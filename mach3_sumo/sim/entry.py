@@ -11,6 +11,7 @@ from __future__ import annotations
 import collections
 
 import numpy as np
+import pandas as pd
 
 from .bridge import SumoBridge
 from .network import Network
@@ -41,8 +42,9 @@ class EntryQueue:
         """SUMO-driven cars of `background_count` added so far this episode (their ids count up)."""
         self.pending_route: dict[str, int] = {}
         """Route of each AV that holds a slot and has not entered yet."""
-        self.arrivals: collections.deque[tuple[int, Placement]] = collections.deque()
-        """With a demand: AVs that have not arrived yet, or found no free slot, (arrival step, placement)."""
+        self.arrivals: collections.deque[tuple[int, Placement, str]] = collections.deque()
+        """With a demand: AVs that have not arrived yet, or found no free slot, (arrival step, placement,
+        id)."""
         self.waiting: dict[str, Placement] = {}
         """AVs queued for a slot and not yet inserted by SUMO, with where they enter."""
         self.offered: list[str] = []
@@ -68,13 +70,14 @@ class EntryQueue:
         """AVs may still enter at the first decision step after episode step `step`."""
         return self.entry_at((step // self.decision_interval + 1) * self.decision_interval)
 
-    def queue(self, placement: Placement, slot: int | None = None) -> None:
-        """Queue a new AV for SUMO's insertion at the next decision step; it takes a free slot now (`slot`,
-        else the first) and becomes active once inserted."""
+    def queue(self, placement: Placement, slot: int | None = None, vid: str | None = None) -> None:
+        """Queue a new AV (`vid`, else the next `av<k>`) for SUMO's insertion at the next decision step; it
+        takes a free slot now (`slot`, else the first) and becomes active once inserted."""
         if slot is None:
             slot = int(self.slots.free_slots()[0])
-        vid = f"av{self.next_id}"
-        self.next_id += 1
+        if vid is None:
+            vid = f"av{self.next_id}"
+            self.next_id += 1
         self.slots.claim(slot, vid)
         self.pending_route[vid] = placement.route  # the slot keeps its finished AV's route until insertion
         self.waiting[vid] = placement
@@ -113,12 +116,26 @@ class EntryQueue:
         )
         self.humans += 1
 
+    def schedule(self, arrivals: pd.DataFrame, step_length: float) -> None:
+        """An episode's demand (`sim.arrivals.place`): its AVs arrive at the first step at or after their
+        time [s], SUMO's drivers are handed to SUMO now to depart at theirs (SUMO inserts them when there is
+        room, as its flows would)."""
+        routes = self.network.routes
+        for row in arrivals.itertuples(index=False):
+            if row.kind == "av":
+                placement = Placement(row.route, routes[row.route].entry_lane, "base", "desired")
+                self.arrivals.append((int(np.ceil(row.time_s / step_length - 1e-9)), placement, row.id))
+            else:
+                route = routes[row.route].id
+                self.bridge.add_vehicle(row.id, route, BACKGROUND_TYPE, "best", "base", "max", row.time_s)
+
     def admit(self, step: int) -> None:
         """Queue the AVs of the demand that have arrived by episode step `step`, as far as slots are free
         (the others wait, in arrival order, for a slot)."""
         free = int(np.count_nonzero(self.slots.vehicle_id == ""))
         while self.arrivals and self.arrivals[0][0] <= step and free:
-            self.queue(self.arrivals.popleft()[1])
+            _, placement, vid = self.arrivals.popleft()
+            self.queue(placement, vid=vid)
             free -= 1
 
     def drop_waiting(self) -> None:

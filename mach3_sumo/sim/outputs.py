@@ -4,7 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pandas as pd
+
 from ..config import SimConfig
+from ..io import atomic_write_text
 
 
 def output_options(config: SimConfig, seed: int) -> list[str]:
@@ -27,3 +30,11 @@ def output_options(config: SimConfig, seed: int) -> list[str]:
         options += ["--device.ssm.probability", "1", "--device.ssm.measures", "TTC DRAC PET"]
         options += ["--device.ssm.thresholds", "1.5 3.0 1.5", "--device.ssm.file", str(folder / f"seed{seed}.ssm.xml")]
     return options
+
+
+def write_arrivals(config: SimConfig, seed: int, arrivals: pd.DataFrame) -> None:
+    """A demand's vehicles of episode `seed` (`sim.arrivals.place`) as `seed<K>.arrivals.csv` in
+    `config.sumo_output` (nothing without a folder): what the trips of SUMO's outputs are measured against
+    (each vehicle's arrival time, approach and movement)."""
+    if config.sumo_output is not None:
+        atomic_write_text(Path(config.sumo_output) / f"seed{seed}.arrivals.csv", arrivals.to_csv(index=False))

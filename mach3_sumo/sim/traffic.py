@@ -160,28 +160,6 @@ class Demand:
         placements += [self.reinsertion(rng) for _ in range(count - len(placements))]
         return placements
 
-    def arrivals(
-        self, av_rates: dict[str, float], duration: float, step_length: float, rng: np.random.Generator
-    ) -> list[tuple[int, Placement]]:
-        """AV arrivals of a demand: on each entry a Poisson stream of `av_rates[entry]` [veh/h] over
-        `duration` [s], each AV on a uniformly drawn route of its entry, queued at the start of the entry
-        lane. Returns (primitive step of arrival, placement), in time order (entries in id order on ties)."""
-        by_entry: dict[str, list[int]] = {}
-        for i, route in enumerate(self.network.routes):
-            by_entry.setdefault(route.entry, []).append(i)
-        timetable = []
-        for entry in sorted(by_entry):
-            rate = av_rates.get(entry, 0.0) / 3600.0  # [1/s]
-            if rate <= 0:
-                continue
-            count = rng.poisson(rate * duration)
-            for time in np.sort(rng.uniform(0.0, duration, count)):  # a Poisson process, given its count
-                route = int(rng.choice(by_entry[entry]))
-                step = int(np.ceil(time / step_length))
-                timetable.append((step, Placement(route, self.network.routes[route].entry_lane, "base", "desired")))
-        timetable.sort(key=lambda item: item[0])  # stable: entry order kept within a step
-        return timetable
-
     def reinsertion(self, rng: np.random.Generator) -> Placement:
         """A new AV on a uniformly drawn route, queued at the start of its entry lane."""
         route = int(rng.integers(len(self.network.routes)))

@@ -14,7 +14,9 @@ import pytest
 from conftest import open_in_chromium
 
 from mach3_sumo.results.replications import precise_enough
-from mach3_sumo.runs.compare import layout_report, level_of_service, read_conflicts, read_tripinfo
+from mach3_sumo.runs.compare import layout_report, level_of_service
+from mach3_sumo.runs.trips import Period, read_conflicts, read_tripinfo
+from mach3_sumo.sim.arrivals import ARRIVAL_COLUMNS
 from mach3_sumo.sim.bridge import sumo_binary
 from mach3_sumo.sim.network import Network, resolve_net
 
@@ -25,68 +27,78 @@ def test_levels_of_service_follow_the_hcm_thresholds():
     assert level_of_service(float("nan")) == ""
 
 
-def _trip(vid, vtype, lane, arrival, time_loss, depart_delay, duration=60.0, waiting=0.0, arrival_lane=""):
+def _trip(vid, vtype, lane, depart, arrival, time_loss, duration=60.0, waiting=0.0, arrival_lane=""):
     return (
-        f'<tripinfo id="{vid}" depart="1.00" departLane="{lane}" arrivalLane="{arrival_lane}" arrival="{arrival:.2f}" '
-        f'duration="{duration:.2f}" '
-        f'timeLoss="{time_loss:.2f}" waitingTime="{waiting:.2f}" departDelay="{depart_delay:.2f}" vType="{vtype}"/>'
+        f'<tripinfo id="{vid}" depart="{depart:.2f}" departLane="{lane}" arrivalLane="{arrival_lane}" '
+        f'arrival="{arrival:.2f}" duration="{duration:.2f}" timeLoss="{time_loss:.2f}" waitingTime="{waiting:.2f}" '
+        f'departDelay="0.00" vType="{vtype}"/>'
     )
 
 
-def test_control_delay_throughput_and_los_per_approach_by_hand(tmp_path):
-    """One hour of simulated time (36,000 steps). E_in (from the east): two finished cars with timeLoss +
-    departDelay 8 + 1 (through) and 12 + 1 s (right) -> 11 s, LOS B, 2 veh/h; N_in: one AV with 30 + 0 s
-    -> D (an unfinished car there is left out of the delay but counted as a vehicle); the AV took 400 steps
-    = 40 s for a route of length L at v_max -> delay 40 - L / v_max."""
+def test_period_measures_with_unfinished_and_unserved_trips_by_hand(tmp_path):
+    """A 10 s warm-up, then a 3600 s analysis period (one hour); the run ended at 3700 s. Arrivals (route
+    numbers of the bundled intersection): sumo0 at 5 s and av8 at 2 s are the warm-up's, sumo6 at 3700 s
+    after the period: none of them counts. From the east: sumo1 (through) arrived at 20 s, entered at 21 s,
+    lost 8 s -> 9 s; sumo2 (right) 30 -> 31 s, lost 12 -> 13 s: mean 11 s, LOS B. From the north: av3 (left)
+    arrived at 40 s, entered at the decision step 40.4 s, lost 30 s -> 30.4 s (D); sumo4 (through) entered at
+    50 s and is still driving at the end with 100 s lost so far (unfinished: 100 s); sumo5 (through) arrived
+    at 3000 s and never entered (blocked: 3700 - 3000 = 700 s): the north's through movement 400 s, F, two
+    unserved; the approach (30.4 + 100 + 700) / 3 = 276.8 s, F; the junction (9 + 13 + 30.4 + 100 + 700) / 5
+    = 170.48 s."""
     network = Network(resolve_net("intersection"))
-    route = next(r for r in network.routes if r.entry == "N_in")
     sumo = tmp_path / "sumo"
     sumo.mkdir()
+    arrivals = [  # id, time_s, kind, approach, direction, movement, route
+        ("av8", 2.0, "av", "N_in", "N", "left", 3), ("sumo0", 5.0, "sumo", "E_in", "E", "through", 2),
+        ("sumo1", 20.0, "sumo", "E_in", "E", "through", 2), ("sumo2", 30.0, "sumo", "E_in", "E", "right", 0),
+        ("av3", 40.0, "av", "N_in", "N", "left", 3), ("sumo4", 50.0, "sumo", "N_in", "N", "through", 4),
+        ("sumo5", 3000.0, "sumo", "N_in", "N", "through", 4), ("sumo6", 3700.0, "sumo", "E_in", "E", "left", 1),
+    ]  # fmt: skip
+    pd.DataFrame(arrivals, columns=ARRIVAL_COLUMNS).to_csv(sumo / "seed7.arrivals.csv", index=False)
     trips = [
-        _trip("h1", "human", "E_in_0", 61, 8, 1, duration=50, waiting=2, arrival_lane="W_out_0"),
-        _trip("h2", "human", "E_in_1", 71, 12, 1, duration=70, waiting=4, arrival_lane="N_out_0"),
-        _trip("av0", "av", f"{route.entry}_0", 41, 30, 0, duration=40),
-        _trip("h3", "human", f"{route.entry}_1", -1, 5, 0),
+        _trip("av8", "av", "N_in_1", 2.4, 30.0, 3.0),
+        _trip("sumo0", "human", "E_in_0", 5.0, 40.0, 2.0),
+        _trip("sumo1", "human", "E_in_0", 21.0, 71.0, 8.0, duration=50, waiting=2, arrival_lane="W_out_0"),
+        _trip("sumo2", "human", "E_in_1", 31.0, 101.0, 12.0, duration=70, waiting=4, arrival_lane="N_out_0"),
+        _trip("av3", "av", "N_in_1", 40.4, 80.4, 30.0, duration=40),
+        _trip("sumo4", "human", "N_in_0", 50.0, -1.0, 100.0),
     ]
     (sumo / "seed7.tripinfo.xml").write_text("<tripinfos>" + "".join(trips) + "</tripinfos>")
     (sumo / "seed7.queue.xml").write_text(
-        '<queue-export><interval begin="0" end="60"><edge id="E_in" percentileQueueLengthInMeters="12.5" '
-        'maxQueueLengthInMeters="20"/></interval><interval begin="60" end="120"><edge id="E_in" '
+        '<queue-export><interval begin="0" end="60"><edge id="E_in" percentileQueueLengthInMeters="30" '
+        'maxQueueLengthInMeters="40"/></interval><interval begin="60" end="120"><edge id="E_in" '
         'percentileQueueLengthInMeters="17.5" maxQueueLengthInMeters="25"/></interval></queue-export>'
     )
     (sumo / "seed7.ssm.xml").write_text("<SSMLog/>")
     run = tmp_path / "run"
     run.mkdir()
-    pd.DataFrame({"episode": [0], "seed": [7], "steps": [36_000]}).to_csv(run / "episodes.csv", index=False)
-    pd.DataFrame(
-        {
-            "vehicle_id": ["av0"],
-            "route": [route.id],
-            "outcome": ["success"],
-            "steps": [400],
-            "end_x": [0.0],
-            "end_y": [0.0],
-        }
-    ).to_csv(run / "vehicles.csv", index=False)
-    assert route.entry == "N_in"
-    summary, approaches, movements, events = layout_report(run, sumo, network, "av", 10.0, 0.1)
+    pd.DataFrame({"episode": [0], "seed": [7], "steps": [37_000]}).to_csv(run / "episodes.csv", index=False)
+    records = {"episode": [0, 0], "vehicle_id": ["av8", "av3"], "route": ["r_N_in_E_out"] * 2,
+               "outcome": ["collision", "success"], "steps": [100, 400], "end_x": [0.0, 0.0], "end_y": [0.0, 0.0],
+               "mean_abs_steer_rate": [0.0, 0.0], "mean_abs_accel": [0.0, 0.0], "mean_abs_jerk": [0.0, 0.0],
+               "red_light_runs": [0, 0], "priority_violations": [0, 0]}  # fmt: skip
+    pd.DataFrame(records).to_csv(run / "vehicles.csv", index=False)
+    summary, approaches, movements, events = layout_report(run, sumo, network, Period(10.0, 3600.0), 10.0, 0.1)
     table = approaches.set_index("approach")
-    assert table.loc["E_in", "control_delay_s"] == pytest.approx(11.0)
-    assert table.loc["E_in", "LOS"] == "B" and table.loc["E_in", "throughput_veh_h"] == pytest.approx(2.0)
-    assert table.loc["E_in", "queue_p95_m"] == pytest.approx(17.5)  # the worst interval's 95th percentile
-    assert table.loc["N_in", "control_delay_s"] == pytest.approx(30.0) and table.loc["N_in", "LOS"] == "D"
-    assert table.loc["N_in", "vehicles"] == 2 and table.loc["N_in", "queue_p95_m"] == 0.0
-    length = network.paths.length[network.route_index[route.id]]
+    assert table.loc["E_in", "control_delay_s"] == pytest.approx(11.0) and table.loc["E_in", "LOS"] == "B"
+    assert table.loc["E_in", ["vehicles", "demand_veh_h", "served_veh_h", "unserved"]].tolist() == [2, 2, 2, 0]
+    assert table.loc["E_in", "queue_p95_m"] == pytest.approx(17.5)  # the warm-up's interval left out
+    assert table.loc["N_in", "control_delay_s"] == pytest.approx(276.8) and table.loc["N_in", "LOS"] == "F"
+    assert table.loc["N_in", ["vehicles", "served_veh_h", "unserved"]].tolist() == [3, 1, 2]
+    assert table.loc["N_in", "queue_p95_m"] == 0.0
+    turns = movements.set_index(["direction", "movement"])
+    assert turns.loc[("E", "through"), "control_delay_s"] == pytest.approx(9.0)
+    assert turns.loc[("E", "right"), ["vehicles", "LOS"]].tolist() == [1, "B"]
+    assert turns.loc[("N", "left"), "control_delay_s"] == pytest.approx(30.4) and turns.loc[("N", "left"), "LOS"] == "D"
+    assert turns.loc[("N", "through"), ["control_delay_s", "LOS", "unserved"]].tolist() == [400.0, "F", 2.0]
+    assert ("E", "left") not in turns.index  # sumo6 came after the period
+    assert summary["control delay [s]"] == pytest.approx(170.48)
+    assert summary["demand [veh/h]"] == 5 and summary["served [veh/h]"] == 3 and summary["unserved [veh/period]"] == 2
+    length = network.paths.length[network.route_index["r_N_in_E_out"]]
     assert summary["AV delay [s]"] == pytest.approx(40.0 - length / 10.0)
-    assert summary["AV throughput [AV/h]"] == pytest.approx(1.0)
-    assert summary["control delay [s]"] == pytest.approx((9 + 13 + 30) / 3)
-    assert summary["worst approach LOS"] == "D"
-    # per movement: from the east (E_in), h1 straight through to W_out (9 s, A), h2 right to N_out (13 s, B)
-    turns = movements.set_index(["approach", "movement"])
-    assert turns.loc[("E_in", "through"), "control_delay_s"] == pytest.approx(9.0)
-    assert turns.loc[("E_in", "right"), ["vehicles", "LOS"]].tolist() == [1, "B"]
-    assert set(movements["direction"]) == {"E", "N"} and table.loc["E_in", "direction"] == "E"
-    assert summary["human travel time [s]"] == pytest.approx(60.0)  # finished SUMO drivers only
+    assert summary["SR"] == 100.0 and summary["CR"] == 0.0  # av8's collision was in the warm-up
+    assert summary["worst approach LOS"] == "F"
+    assert summary["human travel time [s]"] == pytest.approx(60.0)  # finished SUMO drivers of the period
     assert summary["human waiting time [s]"] == pytest.approx(3.0)
     assert summary["SSM conflicts [1/h]"] == 0.0 and len(events) == 0
 
@@ -121,7 +133,7 @@ def test_compare_two_tiny_layouts(tmp_path):
     layout = tmp_path / "cross-b.net.xml"
     layout.write_bytes(resolve_net("intersection").read_bytes())
     out = tmp_path / "cmp"
-    args = ["--demand", "1200", "--av-share", "0.5", "--horizon", "300", "--episodes", "2", "--quiet"]
+    args = ["--demand", "1200", "--av-share", "0.5", "--warmup", "10", "--period", "30", "--episodes", "2", "--quiet"]
     result = subprocess.run(
         [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", str(layout), "--net", "roundabout", *args]
         + ["--out", str(out)],
@@ -131,8 +143,15 @@ def test_compare_two_tiny_layouts(tmp_path):
     assert result.returncode == 0, result.stderr
     table = pd.read_csv(out / "compare.csv")
     assert list(table["network"]) == ["cross-b", "roundabout"] and list(table["policy"]) == ["yield", "yield"]
-    assert {"SR", "CR", "AV throughput [AV/h]", "AV delay [s]", "SSM conflicts [1/h]"} <= set(table.columns)
-    assert (table["AV throughput [AV/h]"] > 0).all()
+    assert {"SR", "CR", "UR", "served [veh/h]", "AV delay [s]", "SSM conflicts [1/h]"} <= set(table.columns)
+    assert (table["served [veh/h]"] > 0).all()
+    # one stream of arrivals for both layouts, vehicle for vehicle (common random numbers)
+    for seed in (0, 1):
+        name = f"yield/sumo/seed{seed}.arrivals.csv"
+        cross, ring = (pd.read_csv(out / layout / name) for layout in ("cross-b", "roundabout"))
+        same = ["id", "time_s", "kind", "direction", "movement"]
+        assert len(cross) > 20 and cross[same].equals(ring[same])
+        assert set(cross["kind"]) == {"av", "sumo"} and cross["time_s"].max() < 40.0
     approaches = pd.read_csv(out / "approaches.csv")
     assert (approaches.groupby("network").size() == 4).all()
     assert set(approaches["LOS"].dropna()) <= set("ABCDEF")
@@ -140,14 +159,9 @@ def test_compare_two_tiny_layouts(tmp_path):
         assert (out / name).read_bytes()[:4] == b"\x89PNG"
     assert "Per approach" in (out / "compare.md").read_text()
 
-    # the roundabout minus the cross on the same two seeds, seed by seed from SUMO's tripinfo
+    # the roundabout minus the cross on the same two seeds, seed by seed from the arrivals and SUMO's tripinfo
     def delays(layout):
-        means = []
-        for seed in (0, 1):
-            trips = read_tripinfo(out / layout / "yield" / "sumo" / f"seed{seed}.tripinfo.xml")
-            done = trips[trips["finished"]]
-            means.append((done["time_loss"] + done["depart_delay"]).mean())
-        return np.array(means)
+        return np.array([_period_delay(out / layout / "yield", seed, 10.0, 40.0) for seed in (0, 1)])
 
     difference = delays("roundabout") - delays("cross-b")
     paired = pd.read_csv(out / "differences.csv").iloc[0]
@@ -171,6 +185,23 @@ def test_compare_two_tiny_layouts(tmp_path):
     assert again.returncode == 2 and "--overwrite" in again.stderr and len(again.stderr.strip().splitlines()) == 1
 
 
+def _period_delay(run, seed, start, end):
+    """Mean control delay [s] of the vehicles arriving in [start, end) s of one seed's episode, worked out
+    from its arrivals and SUMO's tripinfo: time lost + departure - arrival, or for one that never entered,
+    the run's end - arrival."""
+    arrivals = pd.read_csv(run / "sumo" / f"seed{seed}.arrivals.csv")
+    arrivals = arrivals[(arrivals["time_s"] >= start) & (arrivals["time_s"] < end)]
+    trips = read_tripinfo(run / "sumo" / f"seed{seed}.tripinfo.xml").set_index("id")
+    episodes = pd.read_csv(run / "episodes.csv").set_index("seed")
+    total = 0.0
+    for vid, time in zip(arrivals["id"], arrivals["time_s"], strict=True):
+        if vid in trips.index and trips.loc[vid, "depart"] >= 0:
+            total += trips.loc[vid, "time_loss"] + trips.loc[vid, "depart"] - time
+        else:
+            total += episodes.loc[seed, "steps"] * 0.1 - time
+    return total / len(arrivals)
+
+
 def test_episodes_auto_runs_seeds_until_the_control_delay_is_known_within_ten_percent(tmp_path):
     """One layout, --episodes auto: at least 10 seeds; stopping before 25 means the 95 % half-width of the
     per-episode control delay (read back from SUMO's tripinfo) lies within 10 % of its mean, and one seed
@@ -178,18 +209,14 @@ def test_episodes_auto_runs_seeds_until_the_control_delay_is_known_within_ten_pe
     out = tmp_path / "auto"
     result = subprocess.run(
         [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", "intersection", "--demand", "900",
-         "--av-share", "0.3", "--horizon", "200", "--episodes", "auto", "--quiet", "--out", str(out)],
+         "--av-share", "0.3", "--warmup", "0", "--period", "20", "--episodes", "auto", "--quiet", "--out", str(out)],
         capture_output=True, text=True,
     )  # fmt: skip
     assert result.returncode == 0, result.stderr
     episodes = int(pd.read_csv(out / "compare.csv")["episodes"].iloc[0])
     assert 10 <= episodes <= 25
     assert len(pd.read_csv(out / "intersection" / "yield" / "episodes.csv")) == episodes
-    delays = []
-    for seed in range(episodes):
-        trips = read_tripinfo(out / "intersection" / "yield" / "sumo" / f"seed{seed}.tripinfo.xml")
-        done = trips[trips["finished"]]
-        delays.append((done["time_loss"] + done["depart_delay"]).mean())
+    delays = [_period_delay(out / "intersection" / "yield", seed, 0.0, 20.0) for seed in range(episodes)]
     if episodes < 25:
         assert precise_enough(delays) and (episodes == 10 or not precise_enough(delays[:-1]))
         assert "known within 10 %" in (out / "compare.md").read_text()
@@ -202,7 +229,7 @@ def test_a_sweep_runs_the_comparison_at_every_demand_and_av_share(tmp_path):
     sweep.csv (the points' own rows) with a heat map; --episodes auto is refused in a sweep."""
     out = tmp_path / "sweep"
     base = [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", "intersection", "--demand", "600,1200",
-            "--av-share", "0.25,0.5", "--horizon", "150", "--quiet", "--out", str(out)]  # fmt: skip
+            "--av-share", "0.25,0.5", "--warmup", "0", "--period", "15", "--quiet", "--out", str(out)]  # fmt: skip
     result = subprocess.run([*base, "--episodes", "1"], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     sweep = pd.read_csv(out / "sweep.csv")
@@ -216,3 +243,51 @@ def test_a_sweep_runs_the_comparison_at_every_demand_and_av_share(tmp_path):
     refused = subprocess.run([*base, "--episodes", "auto", "--overwrite"], capture_output=True, text=True)
     assert refused.returncode == 2 and "--episodes auto: not in a sweep" in refused.stderr
     assert len(refused.stderr.strip().splitlines()) == 1
+
+
+def test_a_turning_count_table_gives_both_layouts_the_same_movements(tmp_path):
+    """counts.csv with four movements: both layouts get exactly those, the same vehicles, and movements.csv
+    names them by compass point."""
+    counts = tmp_path / "counts.csv"
+    counts.write_text("approach,movement,veh_h\nN,left,600\nN,through,300\nE,right,900\nS,through,0\n")
+    out = tmp_path / "cmp"
+    result = subprocess.run(
+        [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", "intersection", "roundabout", "--demand",
+         str(counts), "--warmup", "0", "--period", "30", "--episodes", "1", "--quiet", "--out", str(out)],
+        capture_output=True, text=True,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    movements = pd.read_csv(out / "movements.csv")
+    for network in ("intersection", "roundabout"):
+        turns = movements[movements["network"] == network]
+        assert set(zip(turns["direction"], turns["movement"], strict=True)) <= {("N", "left"), ("N", "through"),
+                                                                                ("E", "right")}  # fmt: skip
+    arrivals = [pd.read_csv(out / n / "yield" / "sumo" / "seed0.arrivals.csv") for n in ("intersection", "roundabout")]
+    assert arrivals[0][["id", "time_s", "movement"]].equals(arrivals[1][["id", "time_s", "movement"]])
+    assert "turning counts of counts.csv" in (out / "compare.md").read_text()
+
+
+@pytest.mark.parametrize(
+    "table, message",
+    [
+        ("approach,movement,veh_h\nN,left,60\nN,u,30\n", "line 3 (N,u,30): intersection has no u movement from the N"),
+        ("approach,movement,veh_h\nNE,left,60\n", "line 2 (NE,left,60): intersection has no left movement from the NE"),
+        ("approach,movement,veh_h\nN,left,-5\n", "line 2 (N,left,-5): veh_h must be a finite number >= 0"),
+        ("approach,movement,veh_h\nN,left,lots\n", "line 2 (N,left,lots): veh_h not a number: 'lots'"),
+        ("approach,movement,veh_h\nN,sideways,5\n", "line 2 (N,sideways,5): the movement must be one of left"),
+        ("approach,movement,veh_h\nup,left,5\n", "line 2 (up,left,5): the approach must be a compass point"),
+        ("approach,movement,veh_h\nN,left,5\nN,left,7\n", "line 3 (N,left,7): N left is given twice"),
+        ("from,turn,flow\nN,left,5\n", "line 1 must be the header approach,movement,veh_h"),
+    ],
+)
+def test_a_bad_count_table_is_one_line_naming_its_row(tmp_path, table, message):
+    counts = tmp_path / "counts.csv"
+    counts.write_text(table)
+    result = subprocess.run(
+        [sys.executable, "-m", "mach3_sumo.cli", "compare", "--net", "intersection", "--demand", str(counts),
+         "--quiet", "--out", str(tmp_path / "out")],
+        capture_output=True, text=True,
+    )  # fmt: skip
+    assert result.returncode == 2 and message in result.stderr, result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and str(counts) in result.stderr
+    assert not (tmp_path / "out").exists()

@@ -7,12 +7,11 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
-import numpy as np
 import pandas as pd
 import pytest
 
 from mach3_sumo.sim.network import Network, resolve_net
-from mach3_sumo.sim.traffic import Demand, approach_rates, approaches, background_xml
+from mach3_sumo.sim.traffic import approach_rates, approaches, background_xml
 
 
 @pytest.fixture(scope="module")
@@ -32,22 +31,6 @@ def test_rates_per_approach(intersection):
     assert sum(rates.values()) == pytest.approx(900.0)  # split evenly over the exits
 
 
-def test_av_arrivals_are_a_poisson_stream_of_the_rate(intersection):
-    """600 veh/h for 10 h: 6000 expected, Poisson standard deviation 77; none from an approach at 0."""
-    demand = Demand(intersection, 10.0, 12.0)
-    timetable = demand.arrivals({"E_in": 600.0, "W_in": 0.0}, 36_000.0, 0.1, np.random.default_rng(0))
-    steps = [step for step, _ in timetable]
-    assert steps == sorted(steps) and 0 <= steps[0] and steps[-1] <= 360_000
-    assert abs(len(timetable) - 6000) < 4 * 77.5
-    entries = {intersection.routes[p.route].entry for _, p in timetable}
-    assert entries == {"E_in"}
-    gaps = np.diff(steps) * 0.1
-    assert np.mean(gaps) == pytest.approx(6.0, rel=0.05)  # exponential gaps of mean 3600 / 600 s
-    assert np.std(gaps) == pytest.approx(6.0, rel=0.1)
-    same = demand.arrivals({"E_in": 600.0}, 600.0, 0.1, np.random.default_rng(3))
-    assert same == demand.arrivals({"E_in": 600.0}, 600.0, 0.1, np.random.default_rng(3))  # seeded
-
-
 def cli(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "mach3_sumo.cli", *args], capture_output=True, text=True)
 
@@ -61,7 +44,11 @@ def test_a_demand_run_mixes_avs_and_sumo_drivers_on_the_given_approaches(tmp_pat
     assert "demand 1200/1200/0/0 veh/h per approach, 50 % AVs" in result.stdout
     vehicles = pd.read_csv(tmp_path / "r" / "vehicles.csv")
     assert len(vehicles) > 5 and vehicles["vehicle_id"].is_unique
-    assert (vehicles["entry_step"] % 4 == 0).all() and (vehicles["entry_step"] < 400).all()  # the decision clock
+    assert (vehicles["entry_step"] % 4 == 0).all()  # the decision clock
+    arrivals = pd.read_csv(tmp_path / "s" / "seed0.arrivals.csv")  # until the horizon, the AVs among them
+    assert arrivals["time_s"].max() < 40.0 and set(vehicles["vehicle_id"]) == set(
+        arrivals.loc[arrivals["kind"] == "av", "id"]
+    )
     assert set(vehicles["route"].str.split("_").str[1]) <= {"E", "N"}  # only the two approaches with demand
     trips = ET.parse(tmp_path / "s" / "seed0.tripinfo.xml").getroot().findall("tripinfo")
     humans = [t for t in trips if t.get("vType") != "av"]
