@@ -142,7 +142,7 @@ def _compare(args: argparse.Namespace, plans: list):
     import pandas as pd
 
     from ..io import atomic_write_text
-    from ..runs.compare import compare_markdown, layout_differences
+    from ..runs.compare import FLOW_COLUMNS, compare_markdown, layout_differences
     from ..runs.compare_plots import comparison_plot
     from ..runs.report import compare_html
 
@@ -154,12 +154,11 @@ def _compare(args: argparse.Namespace, plans: list):
         approach_tables.append(approaches)
         movement_tables.append(movements)
     table = pd.DataFrame(rows)
-    flows = ["vehicles", "demand_veh_h", "served_veh_h", "unserved", "control_delay_s", "LOS"]
     per_approach = pd.concat(approach_tables, ignore_index=True)[
-        ["network", "policy", "approach", "direction", *flows, "queue_p95_m"]
+        ["network", "policy", "approach", "direction", *FLOW_COLUMNS, "queue_p95_m", "queue_p95_veh"]
     ]
     per_movement = pd.concat(movement_tables, ignore_index=True)[
-        ["network", "policy", "approach", "direction", "movement", *flows]
+        ["network", "policy", "approach", "direction", "movement", *FLOW_COLUMNS]
     ]
     differences = layout_differences(delays)
     atomic_write_text(args.out / "compare.csv", table.to_csv(index=False))

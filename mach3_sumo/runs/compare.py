@@ -28,10 +28,16 @@ import pandas as pd
 
 from ..results.kpi import KPIS, episode_kpis
 from ..results.replications import half_width
-from .trips import Period, period_trips, read_conflicts, read_queues
+from .trips import CONFLICT_TYPES, Period, period_trips, read_conflicts, read_queues
+
+SSM_KINDS = (*dict.fromkeys(CONFLICT_TYPES.values()), "other")
+"""The kinds of SSM conflicts counted apart."""
 
 LOS_UNSIGNALISED = ((10.0, "A"), (15.0, "B"), (25.0, "C"), (35.0, "D"), (50.0, "E"))
 """HCM level of service by mean control delay [s] at unsignalised junctions and roundabouts (F above 50 s)."""
+JAM_SPACING = 7.5
+"""Road a standing car takes in a queue [m]: SUMO's default car, 5 m long with a 2.5 m gap (queues in
+vehicles = queues in m / JAM_SPACING)."""
 LOS_SIGNALISED = ((10.0, "A"), (20.0, "B"), (35.0, "C"), (55.0, "D"), (80.0, "E"))
 """HCM level of service by mean control delay [s] at signalised junctions (F above 80 s)."""
 
@@ -64,6 +70,7 @@ def layout_report(
         float(queues.loc[queues["edge"] == edge, "percentile_m"].max()) if (queues["edge"] == edge).any() else 0.0
         for edge in approaches["approach"]
     ]
+    approaches["queue_p95_veh"] = approaches["queue_p95_m"] / JAM_SPACING
     movements = flow_table(trips, ["approach", "direction", "movement"], n, hours, network.signalised)
     vehicles = _period_avs(run_dir, trips)
     succeeded = vehicles[vehicles["outcome"] == "success"]
@@ -86,6 +93,7 @@ def layout_report(
         "human time loss [s]": float(humans["time_loss"].mean()) if len(humans) else float("nan"),
         "human waiting time [s]": float(humans["waiting_time"].mean()) if len(humans) else float("nan"),
         "SSM conflicts [1/h]": float(len(conflicts) / hours),
+        **{f"SSM {kind} [1/h]": float((conflicts["type"] == kind).sum() / hours) for kind in SSM_KINDS},
     }
     collisions = vehicles.loc[vehicles["outcome"] == "collision", ["end_x", "end_y"]]
     events = pd.concat(
@@ -101,10 +109,13 @@ def layout_report(
 def flow_table(trips: pd.DataFrame, keys: list[str], episodes: int, hours: float, signalised: bool) -> pd.DataFrame:
     """Per group of `keys` of a period's trips (`trips.period_trips`, over `episodes` episodes, `hours` of
     analysis period in all): vehicles, demand and served flow [veh/h], unserved vehicles per period, mean
-    control delay [s] (unfinished trips with their delay so far) and its level of service."""
+    control delay [s] (unfinished trips with their delay so far) with the half-width of its 95 % interval
+    over the episodes, its level of service, and the mean control delay of the AVs and of SUMO's drivers
+    apart [s]."""
     rows = []
     for group, rows_of in trips.groupby(keys, sort=True):
         delay = float(rows_of["control_delay_s"].mean())
+        by_kind = rows_of.groupby("kind")["control_delay_s"].mean()
         rows.append(
             {
                 **dict(zip(keys, group, strict=True)),
@@ -113,11 +124,18 @@ def flow_table(trips: pd.DataFrame, keys: list[str], episodes: int, hours: float
                 "served_veh_h": float(rows_of["finished"].sum() / hours),
                 "unserved": float((~rows_of["finished"]).sum() / episodes),
                 "control_delay_s": delay,
+                "control_delay_pm_s": half_width(rows_of.groupby("seed")["control_delay_s"].mean()),
                 "LOS": level_of_service(delay, signalised),
+                "av_delay_s": float(by_kind.get("av", np.nan)),
+                "sumo_delay_s": float(by_kind.get("sumo", np.nan)),
             }
         )
-    columns = [*keys, "vehicles", "demand_veh_h", "served_veh_h", "unserved", "control_delay_s", "LOS"]
-    return pd.DataFrame(rows, columns=columns)
+    return pd.DataFrame(rows, columns=[*keys, *FLOW_COLUMNS])
+
+
+FLOW_COLUMNS = ["vehicles", "demand_veh_h", "served_veh_h", "unserved", "control_delay_s", "control_delay_pm_s",
+                "LOS", "av_delay_s", "sumo_delay_s"]  # fmt: skip
+"""The columns of `flow_table` after its keys."""
 
 
 def _period_avs(run_dir: Path, trips: pd.DataFrame) -> pd.DataFrame:

@@ -23,6 +23,16 @@ TTC_LIMIT, PET_LIMIT, DRAC_LIMIT = 1.5, 1.5, 3.0
 a crash [m/s^2]."""
 
 
+CONFLICT_TYPES = {
+    **dict.fromkeys((1, 2, 3, 18), "rear-end"),
+    **dict.fromkeys((4, 5, 6, 7, 8, 19), "merging"),
+    **dict.fromkeys(range(9, 18), "crossing"),
+}
+"""SUMO's SSM encounter type codes (`MSDevice_SSM::EncounterType`) by kind: following (rear-end), on
+adjacent lanes or merging paths (merging, lane changes among them), crossing paths or a shared conflict area
+(crossing); any other code is `other`."""
+
+
 class Period(NamedTuple):
     """The analysis period of HCM: a warm-up, not measured, then the period measured."""
 
@@ -87,7 +97,7 @@ def read_queues(path: str | Path) -> pd.DataFrame:
 def read_conflicts(path: str | Path) -> pd.DataFrame:
     """SUMO's SSM file -> one row per conflicting pair of vehicles (each pair once, whichever was ego) that
     breached a threshold: the pair, when the encounter began [s], the measure (TTC, PET or DRAC, the first
-    breached in that order), its value, and where [m]."""
+    breached in that order), its value, where [m], and the kind of encounter then (`CONFLICT_TYPES`)."""
     rows, seen = [], set()
     for conflict in ET.parse(path).getroot().iter("conflict"):
         pair = tuple(sorted((conflict.get("ego"), conflict.get("foe"))))
@@ -104,10 +114,11 @@ def read_conflicts(path: str | Path) -> pd.DataFrame:
                 seen.add((pair, conflict.get("begin")))
                 x, y = (float(c) for c in element.get("position").split(","))
                 begin = float(conflict.get("begin"))
+                kind = CONFLICT_TYPES.get(int(float(element.get("type", "-1"))), "other")
                 rows.append({"a": pair[0], "b": pair[1], "begin": begin, "measure": measure, "value": value,
-                             "x": x, "y": y})  # fmt: skip
+                             "x": x, "y": y, "type": kind})  # fmt: skip
                 break
-    return pd.DataFrame(rows, columns=["a", "b", "begin", "measure", "value", "x", "y"])
+    return pd.DataFrame(rows, columns=["a", "b", "begin", "measure", "value", "x", "y", "type"])
 
 
 def period_trips(run_dir: Path, sumo_dir: Path, period: Period, step_length: float) -> pd.DataFrame:

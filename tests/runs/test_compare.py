@@ -85,7 +85,9 @@ def test_period_measures_with_unfinished_and_unserved_trips_by_hand(tmp_path):
     assert table.loc["E_in", "queue_p95_m"] == pytest.approx(17.5)  # the warm-up's interval left out
     assert table.loc["N_in", "control_delay_s"] == pytest.approx(276.8) and table.loc["N_in", "LOS"] == "F"
     assert table.loc["N_in", ["vehicles", "served_veh_h", "unserved"]].tolist() == [3, 1, 2]
-    assert table.loc["N_in", "queue_p95_m"] == 0.0
+    assert table.loc["N_in", "queue_p95_m"] == 0.0 and table.loc["E_in", "queue_p95_veh"] == pytest.approx(17.5 / 7.5)
+    assert table.loc["N_in", "av_delay_s"] == pytest.approx(30.4) and table.loc["N_in", "sumo_delay_s"] == 400.0
+    assert np.isnan(table.loc["E_in", "av_delay_s"]) and np.isnan(table.loc["E_in", "control_delay_pm_s"])
     turns = movements.set_index(["direction", "movement"])
     assert turns.loc[("E", "through"), "control_delay_s"] == pytest.approx(9.0)
     assert turns.loc[("E", "right"), ["vehicles", "LOS"]].tolist() == [1, "B"]
@@ -125,7 +127,7 @@ def test_a_staged_near_miss_is_read_as_sumo_records_it(tmp_path):
     conflicts = read_conflicts(ssm)
     assert len(conflicts) == 1
     row = conflicts.iloc[0]
-    assert (row["a"], row["b"], row["measure"]) == ("north", "west", "PET")
+    assert (row["a"], row["b"], row["measure"], row["type"]) == ("north", "west", "PET", "crossing")
     assert row["value"] == pytest.approx(1.49) and (row["x"], row["y"]) == pytest.approx((-6.15, -5.25))
 
 
@@ -170,6 +172,9 @@ def test_compare_two_tiny_layouts(tmp_path):
     # n = 2: s = |d0 - d1| / sqrt(2), half-width t(0.975, 1) s / sqrt(2) = 12.7062 |d0 - d1| / 2
     assert paired["+- [s]"] == pytest.approx(12.7062 * abs(difference[0] - difference[1]) / 2, rel=1e-4)
     assert (table["episodes"] == 2).all() and table["control delay +- [s]"].notna().all()
+    assert pd.read_csv(out / "movements.csv")["control_delay_pm_s"].notna().any()  # over the two episodes
+    kinds = table[["SSM crossing [1/h]", "SSM rear-end [1/h]", "SSM merging [1/h]", "SSM other [1/h]"]].sum(axis=1)
+    assert kinds.to_numpy() == pytest.approx(table["SSM conflicts [1/h]"].to_numpy())
     # compare.html, self-contained, in a real headless browser: every table and image shows
     page = (out / "compare.html").read_text()
     assert not re.search(r'(src|href)="(https?:)?//', page)  # nothing fetched from elsewhere
