@@ -142,7 +142,7 @@ def _compare(args: argparse.Namespace, plans: list):
     import pandas as pd
 
     from ..io import atomic_write_text
-    from ..runs.compare import FLOW_COLUMNS, compare_markdown, layout_differences
+    from ..runs.compare import FLOW_COLUMNS, REFERENCE_COLUMNS, compare_markdown, layout_differences
     from ..runs.compare_plots import comparison_plot
     from ..runs.report import compare_html
 
@@ -155,10 +155,11 @@ def _compare(args: argparse.Namespace, plans: list):
         movement_tables.append(movements)
     table = pd.DataFrame(rows)
     per_approach = pd.concat(approach_tables, ignore_index=True)[
-        ["network", "policy", "approach", "direction", *FLOW_COLUMNS, "queue_p95_m", "queue_p95_veh"]
-    ]
+        ["network", "policy", "approach", "direction", *FLOW_COLUMNS, *REFERENCE_COLUMNS, "capacity_veh_h", "v_c",
+         "queue_p95_m", "queue_p95_veh"]
+    ]  # fmt: skip
     per_movement = pd.concat(movement_tables, ignore_index=True)[
-        ["network", "policy", "approach", "direction", "movement", *FLOW_COLUMNS]
+        ["network", "policy", "approach", "direction", "movement", *FLOW_COLUMNS, *REFERENCE_COLUMNS, "v_c"]
     ]
     differences = layout_differences(delays)
     atomic_write_text(args.out / "compare.csv", table.to_csv(index=False))
@@ -210,16 +211,34 @@ def _simulate(args: argparse.Namespace, plans: list) -> tuple[int, dict]:
 
     auto = args.episodes == "auto"
     episodes, how = (MIN_REPLICATIONS if auto else args.episodes), mode(args)
+    for plan in plans:
+        _reference_runs(args, plan, how)
     while True:
         delays = {}
         for name, policy_name, config, policy, checkpoint in plans:
-            _evaluate(args, name, policy_name, config, policy, checkpoint, episodes, how)
+            _evaluate(args, args.out / name / policy_name, config, policy, checkpoint, episodes, how)
             delays[(name, policy_name)] = delay_per_episode(
                 args.out / name / policy_name, Path(config.sim.sumo_output), _period(args), config.sim.step_length
             )
         if not auto or episodes >= MAX_REPLICATIONS or all(precise_enough(d.dropna()) for d in delays.values()):
             return episodes, delays
         episodes, how = episodes + 1, "resume"  # the episodes run so far stay; one more seed for every plan
+
+
+def _reference_runs(args: argparse.Namespace, plan: tuple, how: str) -> None:
+    """A plan's free-flow and saturated runs (`runs.reference`), one episode each on the first seed, into
+    `free-flow/` and `saturated/` of its folder (`how` as its own runs; --resume keeps them); the saturated
+    run stops at the end of the period (its flow out during the period is what it measures)."""
+    from ..runs.reference import free_flow_config, saturated_config
+
+    name, policy_name, config, policy, checkpoint = plan
+    for kind, reference in (("free-flow", free_flow_config(config)), ("saturated", saturated_config(config))):
+        folder = args.out / name / policy_name / kind
+        sumo = str(output_folder(folder / "sumo"))
+        sim = dataclasses.replace(reference.sim, sumo_output=sumo, sumo_outputs=("tripinfo",))
+        if kind == "saturated":
+            sim = dataclasses.replace(sim, max_episode_steps=sim.horizon, av_max_steps=sim.horizon)
+        _evaluate(args, folder, dataclasses.replace(reference, sim=sim), policy, checkpoint, 1, how)
 
 
 def _episodes_said(args: argparse.Namespace, episodes: int, delays: dict) -> str:
@@ -307,8 +326,8 @@ def _demand_text(demand) -> str:
     return "/".join(f"{r:g}" for r in demand)
 
 
-def _evaluate(args: argparse.Namespace, name, policy_name, config, policy, checkpoint, episodes: int, how: str):
-    """The first `episodes` episodes of one layout and policy into its folder (`how`: new, overwrite or
+def _evaluate(args: argparse.Namespace, folder: Path, config, policy, checkpoint, episodes: int, how: str):
+    """The first `episodes` episodes of one layout and policy into `folder` (`how`: new, overwrite or
     resume, which runs only those not yet finished)."""
     from ..runs.evaluate import evaluate
 
@@ -317,7 +336,7 @@ def _evaluate(args: argparse.Namespace, name, policy_name, config, policy, check
         policy,
         episodes,
         args.seed,
-        args.out / name / policy_name,
+        folder,
         progress=not args.quiet,
         mode=how,
         policy_file=policy_file(checkpoint),
@@ -330,18 +349,24 @@ def _report(args: argparse.Namespace, name: str, policy_name: str, config, netwo
     the tables and SUMO's outputs of its run. `networks` caches the layouts read."""
     import pandas as pd
 
-    from ..runs.compare import layout_report
+    from ..runs.compare import layout_report, with_references
     from ..runs.compare_plots import conflict_map
-    from ..sim.network import Network, resolve_net
+    from ..sim.network import Network, mentions, resolve_net
 
     folder = args.out / name / policy_name
     if name not in networks:
         networks[name] = Network(resolve_net(config.sim.net))
     network = networks[name]
+    period, step = _period(args), config.sim.step_length
     measures, approaches, movements, events = layout_report(
-        folder, Path(config.sim.sumo_output), network, _period(args), config.sim.vehicle.max_speed,
-        config.sim.step_length,
-    )  # fmt: skip
+        folder, Path(config.sim.sumo_output), network, period, config.sim.vehicle.max_speed, step
+    )
+    roundabout = mentions(network.path, "roundabout")
+    approaches, movements = with_references(
+        approaches, movements, folder / "free-flow", folder / "saturated", period, step, network.signalised, roundabout
+    )
+    measures["worst approach LOS"] = max(approaches["LOS"], default="")
+    measures["max v/c"] = float(approaches["v_c"].max())
     summary = pd.read_csv(folder / "summary.csv")
     kpis = dict(zip(summary["kpi"], summary["avg"], strict=True))
     row = {"network": name, "policy": policy_name, "episodes": episodes, **kpis, **measures}

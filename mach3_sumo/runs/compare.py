@@ -106,6 +106,47 @@ def layout_report(
     return summary, approaches, movements, events
 
 
+def with_references(
+    approaches: pd.DataFrame,
+    movements: pd.DataFrame,
+    free_flow: Path,
+    saturated: Path,
+    period: Period,
+    step_length: float,
+    signalised: bool,
+    roundabout: bool,
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The approach and movement tables of a layout and policy with its reference runs' measures joined
+    (`runs.reference`; each folder holds a run's tables and `sumo/`): geometric delay from the free-flow
+    run, capacity (approaches) and v/c from the saturated one, then graded again (`hcm_grades`)."""
+    from .reference import capacities, geometric_delays
+
+    capacity = capacities(saturated, saturated / "sumo", period)
+    approaches = approaches.join(geometric_delays(free_flow, free_flow / "sumo", period, step_length, ["approach"]),
+                                 on="approach").join(capacity, on="approach")  # fmt: skip
+    approaches["v_c"] = approaches["demand_veh_h"] / approaches["capacity_veh_h"]
+    keys = ["approach", "movement"]
+    movements = movements.join(geometric_delays(free_flow, free_flow / "sumo", period, step_length, keys), on=keys)
+    movements = movements.merge(approaches[["approach", "v_c"]], on="approach", how="left")
+    return hcm_grades(approaches, signalised, roundabout), hcm_grades(movements, signalised, roundabout)
+
+
+def hcm_grades(table: pd.DataFrame, signalised: bool, roundabout: bool) -> pd.DataFrame:
+    """A flow table (`flow_table`) with `geometric_delay_s` and `v_c` (volume to capacity) joined: its LOS
+    graded again, as HCM does, from the control delay less the geometric delay on a roundabout, and F
+    wherever the demand exceeds the capacity (v/c > 1); `control_less_geometric_s` beside it."""
+    table = table.copy()
+    table["control_less_geometric_s"] = table["control_delay_s"] - table["geometric_delay_s"]
+    graded = table["control_delay_s"]
+    if roundabout:
+        graded = table["control_less_geometric_s"].fillna(graded)
+    table["LOS"] = [
+        "F" if v_c > 1 else level_of_service(delay, signalised)
+        for delay, v_c in zip(graded, table["v_c"].fillna(0.0), strict=True)
+    ]
+    return table
+
+
 def flow_table(trips: pd.DataFrame, keys: list[str], episodes: int, hours: float, signalised: bool) -> pd.DataFrame:
     """Per group of `keys` of a period's trips (`trips.period_trips`, over `episodes` episodes, `hours` of
     analysis period in all): vehicles, demand and served flow [veh/h], unserved vehicles per period, mean
@@ -136,6 +177,8 @@ def flow_table(trips: pd.DataFrame, keys: list[str], episodes: int, hours: float
 FLOW_COLUMNS = ["vehicles", "demand_veh_h", "served_veh_h", "unserved", "control_delay_s", "control_delay_pm_s",
                 "LOS", "av_delay_s", "sumo_delay_s"]  # fmt: skip
 """The columns of `flow_table` after its keys."""
+REFERENCE_COLUMNS = ["geometric_delay_s", "control_less_geometric_s"]
+"""The columns `with_references` adds to both tables (approaches also get capacity_veh_h, both v_c)."""
 
 
 def _period_avs(run_dir: Path, trips: pd.DataFrame) -> pd.DataFrame:
@@ -191,7 +234,7 @@ def markdown_table(table: pd.DataFrame) -> str:
 
 SUMMARY_COLUMNS = ["network", "policy", "SR", "CR", "TR", "UR", "demand [veh/h]", "served [veh/h]",
                    "unserved [veh/period]", "AV delay [s]", "control delay [s]", "control delay +- [s]",
-                   "worst approach LOS", "human time loss [s]", "SSM conflicts [1/h]"]  # fmt: skip
+                   "worst approach LOS", "max v/c", "human time loss [s]", "SSM conflicts [1/h]"]  # fmt: skip
 """The columns of the comparison's Markdown summary."""
 
 

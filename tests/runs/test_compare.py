@@ -150,12 +150,18 @@ def test_compare_two_tiny_layouts(tmp_path):
     # one stream of arrivals for both layouts, vehicle for vehicle (common random numbers)
     for seed in (0, 1):
         name = f"yield/sumo/seed{seed}.arrivals.csv"
-        cross, ring = (pd.read_csv(out / layout / name) for layout in ("cross-b", "roundabout"))
+        cross, ring = (pd.read_csv(out / net / name) for net in ("cross-b", "roundabout"))
         same = ["id", "time_s", "kind", "direction", "movement"]
         assert len(cross) > 20 and cross[same].equals(ring[same])
         assert set(cross["kind"]) == {"av", "sumo"} and cross["time_s"].max() < 40.0
     approaches = pd.read_csv(out / "approaches.csv")
     assert (approaches.groupby("network").size() == 4).all()
+    # the reference runs: geometric delay from free flow, capacity and v/c from saturation
+    for net in ("cross-b", "roundabout"):
+        for kind in ("free-flow", "saturated"):
+            assert len(pd.read_csv(out / net / "yield" / kind / "episodes.csv")) == 1
+    assert (approaches["capacity_veh_h"] > 0).all()
+    assert approaches["v_c"].to_numpy() == pytest.approx((approaches["demand_veh_h"] / approaches["capacity_veh_h"]))
     assert set(approaches["LOS"].dropna()) <= set("ABCDEF")
     for name in ("compare.png", "conflicts-cross-b-yield.png", "conflicts-roundabout-yield.png"):
         assert (out / name).read_bytes()[:4] == b"\x89PNG"
