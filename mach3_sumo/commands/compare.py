@@ -362,7 +362,7 @@ def _report(args: argparse.Namespace, name: str, policy_name: str, config, netwo
         folder, Path(config.sim.sumo_output), network, period, config.sim.vehicle.max_speed, step
     )
     roundabout = mentions(network.path, "roundabout")
-    approaches, movements = with_references(
+    approaches, movements, measures["geometric delay [s]"] = with_references(
         approaches, movements, folder / "free-flow", folder / "saturated", period, step, network.signalised, roundabout
     )
     measures["worst approach LOS"] = max(approaches["LOS"], default="")

@@ -115,10 +115,11 @@ def with_references(
     step_length: float,
     signalised: bool,
     roundabout: bool,
-) -> tuple[pd.DataFrame, pd.DataFrame]:
+) -> tuple[pd.DataFrame, pd.DataFrame, float]:
     """The approach and movement tables of a layout and policy with its reference runs' measures joined
     (`runs.reference`; each folder holds a run's tables and `sumo/`): geometric delay from the free-flow
-    run, capacity (approaches) and v/c from the saturated one, then graded again (`hcm_grades`)."""
+    run, capacity (approaches) and v/c from the saturated one, then graded again (`hcm_grades`); and the
+    junction's geometric delay [s]."""
     from .reference import capacities, geometric_delays
 
     capacity = capacities(saturated, saturated / "sumo", period)
@@ -128,7 +129,8 @@ def with_references(
     keys = ["approach", "movement"]
     movements = movements.join(geometric_delays(free_flow, free_flow / "sumo", period, step_length, keys), on=keys)
     movements = movements.merge(approaches[["approach", "v_c"]], on="approach", how="left")
-    return hcm_grades(approaches, signalised, roundabout), hcm_grades(movements, signalised, roundabout)
+    junction = float(geometric_delays(free_flow, free_flow / "sumo", period, step_length, []).iloc[0])
+    return hcm_grades(approaches, signalised, roundabout), hcm_grades(movements, signalised, roundabout), junction
 
 
 def hcm_grades(table: pd.DataFrame, signalised: bool, roundabout: bool) -> pd.DataFrame:
@@ -234,7 +236,8 @@ def markdown_table(table: pd.DataFrame) -> str:
 
 SUMMARY_COLUMNS = ["network", "policy", "SR", "CR", "TR", "UR", "demand [veh/h]", "served [veh/h]",
                    "unserved [veh/period]", "AV delay [s]", "control delay [s]", "control delay +- [s]",
-                   "worst approach LOS", "max v/c", "human time loss [s]", "SSM conflicts [1/h]"]  # fmt: skip
+                   "geometric delay [s]", "worst approach LOS", "max v/c", "human time loss [s]",
+                   "SSM conflicts [1/h]"]  # fmt: skip
 """The columns of the comparison's Markdown summary."""
 
 

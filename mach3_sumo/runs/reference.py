@@ -57,9 +57,12 @@ def _approaches(config: Config) -> list[str]:
 
 
 def geometric_delays(run_dir: Path, sumo_dir: Path, period: Period, step_length: float, keys: list[str]) -> pd.Series:
-    """Per group of `keys` (`approach`, `movement`) of the free-flow run in `run_dir`: the mean control delay
-    [s] of its period's vehicles, the geometric delay (named `geometric_delay_s`)."""
+    """Per group of `keys` (`approach`, `movement`; none: the junction, one value) of the free-flow run in
+    `run_dir`: the mean control delay [s] of its period's vehicles, the geometric delay (named
+    `geometric_delay_s`)."""
     trips = period_trips(run_dir, sumo_dir, period, step_length)
+    if not keys:
+        return pd.Series([trips["control_delay_s"].mean()], name="geometric_delay_s")
     return trips.groupby(keys)["control_delay_s"].mean().rename("geometric_delay_s")
 
 

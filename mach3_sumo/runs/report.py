@@ -13,14 +13,21 @@ import pandas as pd
 from .compare import SUMMARY_COLUMNS
 
 METHOD = (
-    "Every layout and policy ran the same seeds under the same demand (vehicles per hour per approach, AVs a "
-    "share of it, the rest SUMO's own drivers), with SUMO writing its trip information, queue and "
-    "surrogate-safety (SSM) outputs. Control delay of a vehicle is SUMO's timeLoss plus its departDelay, over "
-    "the trips that finished; the level of service follows the Highway Capacity Manual's thresholds "
-    "(unsignalised: A up to 10 s, B 15, C 25, D 35, E 50, F above; signalised: 10, 20, 35, 55, 80). The "
-    "junction's control delay carries the half-width of its 95 % t-interval over the episodes' means, and a "
-    "layout's difference to the first layout is paired on the same seeds. SSM conflicts are vehicle pairs "
-    "with TTC below 1.5 s, PET below 1.5 s or DRAC above 3 m/s^2."
+    "Every layout and policy ran the same seeds under the same demand: one seeded stream of arrivals, vehicle "
+    "for vehicle the same on every layout (approaches named by compass point, turning movements left, "
+    "through, right, u), AVs a share of it, the rest SUMO's own drivers, with SUMO writing its trip "
+    "information, queue and surrogate-safety (SSM) outputs. As the Highway Capacity Manual works, a warm-up "
+    "is not measured; the vehicles that arrived in the analysis period are, finished or not, and the run went "
+    "on until they had left or a cap. Control delay of a vehicle is the time it lost against its ideal speed "
+    "(SUMO's timeLoss) plus the time from its arrival to its entry; an unfinished vehicle counts with its delay "
+    "so far, and is unserved. A free-flow run of each layout and policy (120 veh/h in all) gives the "
+    "geometric delay, a saturated run (3000 veh/h on every approach) the capacity of each approach and so "
+    "the volume-to-capacity ratio. The level of service follows HCM's thresholds (unsignalised: A up to 10 s, "
+    "B 15, C 25, D 35, E 50, F above; signalised: 10, 20, 35, 55, 80), F wherever v/c exceeds 1, and on a "
+    "roundabout from the control delay less the geometric delay. The junction's control delay carries the "
+    "half-width of its 95 % t-interval over the episodes' means, and a layout's difference to the first "
+    "layout is paired on the same seeds. SSM conflicts are vehicle pairs with TTC below 1.5 s, PET below "
+    "1.5 s or DRAC above 3 m/s^2, by kind (crossing, rear-end, merging) from SUMO's encounter types."
 )
 """The method paragraph of the page."""
 
