@@ -88,3 +88,24 @@ def test_background_count_holds_the_number_of_sumo_cars(tmp_path):
     assert sum(t.get("id").startswith("human") for t in trips) > 10  # replaced as they left
     vehicles = pd.read_csv(tmp_path / "r" / "vehicles.csv")
     assert vehicles["vehicle_id"].str.startswith("av").all()
+
+
+def test_a_demands_avs_still_driving_at_the_cap_are_unfinished(tmp_path):
+    """Arrivals for 20 s, the episode capped at 25 s: AVs still driving then are unfinished (UR), none
+    times out, and the six rates sum to 100 %."""
+    result = cli(
+        "evaluate", "--net", "intersection", "--demand", "1200", "--config", str(_capped(tmp_path, 200, 250)),
+        "--episodes", "1", "--quiet", "--out", str(tmp_path / "r"),
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    vehicles = pd.read_csv(tmp_path / "r" / "vehicles.csv")
+    assert (vehicles["outcome"] == "unfinished").any() and not (vehicles["outcome"] == "timeout").any()
+    assert (vehicles.loc[vehicles["outcome"] == "unfinished", "end_step"] == 250).all()
+    episode = pd.read_csv(tmp_path / "r" / "episodes.csv").iloc[0]
+    assert episode["steps"] == 250 and episode[["SR", "OR", "WR", "TR", "CR", "UR"]].sum() == pytest.approx(100.0)
+
+
+def _capped(tmp_path, horizon: int, cap: int):
+    config = tmp_path / "capped.toml"
+    config.write_text(f"[sim]\nhorizon = {horizon}\nmax_episode_steps = {cap}\n")
+    return config
