@@ -348,7 +348,8 @@ class SimConfig:
     """A folder for SUMO's own outputs of every episode: `seed<K>.fcd.xml` (every vehicle's pose each step,
     AVs included) and `seed<K>.tripinfo.xml` (trip statistics, AVs included: an AV arrives when we end
     it; one that ends in the episode's last step, and every vehicle still driving then, is written as an
-    unfinished trip, arrival -1). None writes nothing."""
+    unfinished trip, arrival -1); with a demand also `seed<K>.arrivals.csv`, every vehicle of its stream
+    (`sim.arrivals`). None writes nothing."""
     sumo_outputs: tuple[str, ...] = ("fcd", "tripinfo")
     """Which of SUMO's outputs `sumo_output` gets: `fcd`, `tripinfo`, `queue` (`seed<K>.queue.xml`: queues
     per approach edge every 60 s with their 95th percentile) and `ssm` (`seed<K>.ssm.xml`: SUMO's
