@@ -106,7 +106,9 @@ def sweep_heatmaps(sweep: pd.DataFrame, out: Path) -> None:
             axis = axes[row, column]
             image = axis.imshow(grid.to_numpy(dtype=float), cmap="viridis", aspect="auto", origin="lower")
             for (i, j), value in np.ndenumerate(grid.to_numpy(dtype=float)):
-                axis.text(j, i, f"{value:.1f}", ha="center", va="center", color="white", fontsize=8)
+                light = np.isfinite(value) and image.norm(value) > 0.6  # viridis runs from dark blue to yellow
+                axis.text(j, i, f"{value:.1f}", ha="center", va="center", color="black" if light else "white",
+                          fontsize=8)  # fmt: skip
             axis.set_xticks(range(len(av_shares)), [f"{s:g}" for s in av_shares])
             axis.set_yticks(range(len(demands)), demands)
             axis.set_xlabel("AV share")
