@@ -20,7 +20,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from mach3_sumo.runs.compare import markdown_table, read_tripinfo
+from mach3_sumo.runs.compare import markdown_table
+from mach3_sumo.runs.trips import read_tripinfo
 
 HERE = Path(__file__).resolve().parent / "mixed"
 TOTALS = {"roundabout": 40, "intersection": 30}

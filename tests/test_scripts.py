@@ -72,8 +72,8 @@ def test_table_prints_the_kpi_table_of_result_folders(tmp_path):
     """`python evaluation/table.py FOLDER...` (evaluation/README.md): a header, then one row per folder with
     avg (std) of each KPI from its summary.csv."""
     folders = [
-        REPOSITORY / "evaluation" / "compare" / net / policy
-        for net, policy in (("intersection", "mach3"), ("roundabout", "yield"))
+        REPOSITORY / "evaluation" / "baselines" / f"{net}-{policy}"
+        for net, policy in (("intersection", "track"), ("roundabout", "yield"))
     ]
     result = subprocess.run(
         [sys.executable, str(REPOSITORY / "evaluation" / "table.py"), *map(str, folders)],
@@ -85,7 +85,7 @@ def test_table_prints_the_kpi_table_of_result_folders(tmp_path):
     assert lines[1] == "|---|---|" + "---|" * len(KPIS)
     assert len(lines) == 4 and all(line.count("|") == len(KPIS) + 3 for line in lines[2:])
     for line, folder, start in zip(
-        lines[2:], folders, ("| intersection | mach3 | ", "| roundabout | yield | "), strict=True
+        lines[2:], folders, ("| intersection | track | ", "| roundabout | yield | "), strict=True
     ):
         assert line.startswith(start), line
         summary = {row.split(",")[0]: row.split(",") for row in (folder / "summary.csv").read_text().splitlines()}

@@ -80,13 +80,8 @@ class CoSimulation(SlotTable):
         background = self._size_slots(config)
         super().__init__(self.n_agents, config.vehicle)
         self._workdir = tempfile.TemporaryDirectory(prefix="mach3-sumo-")
-        self.route_files = route_files(
-            self.network,
-            self.vehicle,
-            background,
-            Path(self._workdir.name),
-            keep_type=config.background_count > 0 or config.has_demand,
-        )
+        keep_type = config.background_count > 0 or config.has_demand  # SUMO's drivers' vType, flows or not
+        self.route_files = route_files(self.network, self.vehicle, background, Path(self._workdir.name), keep_type)
         self.bridge = bridge or SumoBridge(config.backend, config.gui)
         # with a demand, an AV that arrived before the horizon enters when it finds room, until the cap
         entry_until = config.episode_cap if config.has_demand else config.horizon
