@@ -211,6 +211,10 @@ def _simulate(args: argparse.Namespace, plans: list) -> tuple[int, dict]:
 
     auto = args.episodes == "auto"
     episodes, how = (MIN_REPLICATIONS if auto else args.episodes), mode(args)
+    if auto and how == "resume":  # go on from the seeds an interrupted (or finished) comparison ran
+        episodes = min(
+            max(episodes, *(_finished(args.out / name / policy) for name, policy, *_ in plans)), MAX_REPLICATIONS
+        )
     for plan in plans:
         _reference_runs(args, plan, how)
     while True:
@@ -223,6 +227,14 @@ def _simulate(args: argparse.Namespace, plans: list) -> tuple[int, dict]:
         if not auto or episodes >= MAX_REPLICATIONS or all(precise_enough(d.dropna()) for d in delays.values()):
             return episodes, delays
         episodes, how = episodes + 1, "resume"  # the episodes run so far stay; one more seed for every plan
+
+
+def _finished(folder: Path) -> int:
+    """Episodes a run's folder holds finished (its episodes.csv rows; 0 without one)."""
+    import pandas as pd
+
+    table = folder / "episodes.csv"
+    return len(pd.read_csv(table)) if table.is_file() else 0
 
 
 def _reference_runs(args: argparse.Namespace, plan: tuple, how: str) -> None:
